@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(glew_spyglass_volren
+  VERSION 0.1.0
+  DESCRIPTION "GLEW-compatible loader, spyglass GL tracer and volren renderer from one registry"
+  LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "Build out of source: cmake -S . -B build")
+endif()
+
+# Warnings for our own code only; generated code and third-party headers are
+# compiled with the same flags, so they must be clean too.
+set(PROJECT_WARNINGS -Wall -Wextra)
+
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
+
+include(GNUInstallDirs)
+include(CTest)
+include(cmake/GlgenLoader.cmake)
+
+add_subdirectory(registry)
+add_subdirectory(glew)
+
+if(BUILD_TESTING)
+  add_subdirectory(generator/tests)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,31 @@
+# libGLEW (shared and static) for the whole registry, its tools, and its
+# install tree with a CMake package and a pkg-config file.
+glgen_add_loader(GLEW OUTPUT_NAME GLEW SOVERSION 2)
+glgen_add_loader(GLEW_static STATIC OUTPUT_NAME GLEW)
+add_library(GLEW::GLEW ALIAS GLEW)
+add_library(GLEW::glew_s ALIAS GLEW_static)
+get_target_property(GLEW_GENERATED_DIR GLEW GLEW_GENERATED_DIR)
+set(GLEW_GENERATED_DIR "${GLEW_GENERATED_DIR}" PARENT_SCOPE)
+
+add_subdirectory(tools)
+
+# --- install ---------------------------------------------------------------
+install(TARGETS GLEW GLEW_static EXPORT GLEWTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES "${GLEW_GENERATED_DIR}/include/GL/glew.h" "${GLEW_GENERATED_DIR}/include/GL/glxew.h"
+              "${GLEW_GENERATED_DIR}/include/GL/eglew.h"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/GL)
+install(EXPORT GLEWTargets NAMESPACE GLEW:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/GLEW)
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(GLEWConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/GLEWConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/GLEW)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/GLEWConfigVersion.cmake"
+  VERSION 2.2.0 COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/GLEWConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/GLEWConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/GLEW)
+configure_file(glew.pc.in "${CMAKE_CURRENT_BINARY_DIR}/glew.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/glew.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,47 @@
+/*
+ * Fills the entry points of the versions and extensions a context supports,
+ * and sets each flag only when the context reports the version or extension
+ * AND every entry point it needs resolved: no false positives.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "glew_internal.h"
+
+static int version_at_least(int major, int minor, const struct glew_unit *u) {
+  return major > u->major || (major == u->major && minor >= u->minor);
+}
+
+void glew_load_api(int api, glew_getproc_fn getproc, const unsigned char *reported, int major,
+                   int minor, int core_profile) {
+  /* Each entry point is looked up once, however many units share it. */
+  unsigned char *done = calloc(glew_command_count ? glew_command_count : 1, 1);
+  for (unsigned k = 0; k < glew_command_count; ++k)
+    if (glew_commands[k].api == api)
+      *glew_commands[k].slot = NULL;
+
+  for (unsigned i = 0; i < glew_unit_count; ++i) {
+    const struct glew_unit *u = &glew_units[i];
+    if (u->api != api)
+      continue;
+    int on = u->is_feature ? version_at_least(major, minor, u) : reported[i];
+    /* glewExperimental loads the entry points of unreported extensions too,
+       but never turns their flags on. */
+    int load = on || (glewExperimental && !u->is_feature);
+    int complete = 1;
+    for (unsigned j = 0; j < u->nall; ++j) {
+      unsigned k = glew_unit_commands[u->first + j];
+      const struct glew_command *c = &glew_commands[k];
+      if (core_profile && c->compat_only)
+        continue;
+      if (load && !done[k] && getproc) {
+        *c->slot = getproc(glew_names + c->name);
+        done[k] = 1;
+      }
+      if (j < u->nflag && *c->slot == NULL)
+        complete = 0;
+    }
+    *u->flag = (GLboolean)(on && complete && !u->undeclared);
+  }
+  free(done);
+}

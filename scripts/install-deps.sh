@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs every Debian package the project needs to build, test and benchmark.
+# Idempotent: packages already present are skipped by apt-get, and the package
+# lists are refreshed once per run.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake pkg-config python3 git
+  # the Khronos registry the generator reads
+  khronos-api
+  # GL contexts the loader and its tests run under (headers for the tests only)
+  libosmesa6-dev libegl-dev libgl-dev libx11-dev libgl1-mesa-dri libegl-mesa0
+  libglx-mesa0 xvfb xauth
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # peers measured by the benchmarks (never linked into the product)
+  libglew-dev
+)
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: error: must run as root (apt-get)" >&2
+  exit 1
+fi
+
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+echo "install-deps: ${#packages[@]} packages present"
