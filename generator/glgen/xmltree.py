@@ -83,11 +83,10 @@ def parse_bytes(data, name):
         parser.Parse(data, True)
     except xml.parsers.expat.ExpatError as e:
         what = xml.parsers.expat.ErrorString(e.code)
-        if e.code == xml.parsers.expat.errors.codes[xml.parsers.expat.errors.XML_ERROR_NO_ELEMENTS]:
-            what = "not XML or truncated: " + what
-        elif stack:
-            what = f"truncated or malformed XML ({what}) inside <{stack[-1].tag}> opened at line {stack[-1].line}"
-        else:
-            what = f"not XML ({what})"
-        raise GenError(what, file=name, line=e.lineno)
+        if stack:
+            open_node = stack[-1]
+            raise GenError(f"truncated or malformed XML ({what}); <{open_node.tag}> opened "
+                           f"at line {open_node.line} is not closed",
+                           file=name, line=e.lineno, element=f"<{open_node.tag}>")
+        raise GenError(f"not XML ({what})", file=name, line=e.lineno)
     return root[0]

@@ -31,6 +31,9 @@ static inline const char *glew_unit_name(const struct glew_unit *u) {
 GLEW_HIDDEN void glew_mark_reported(unsigned char *reported, int api, const char *list);
 GLEW_HIDDEN void glew_mark_one(unsigned char *reported, int api, const char *name, size_t len);
 
+/* init.c: per unit, whether the driver reported it (NULL before glewInit) */
+GLEW_HIDDEN const unsigned char *glew_reported_units(void);
+
 /* resolve.c: fills the pointers of units and sets their flags */
 GLEW_HIDDEN void glew_load_api(int api, glew_getproc_fn getproc, const unsigned char *reported,
                                int major, int minor, int core_profile);

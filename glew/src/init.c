@@ -6,6 +6,23 @@
 
 GLboolean glewExperimental = GL_FALSE;
 
+/* What the driver reported, per unit; kept so glewinfo can tell "reported
+   but an entry point is missing" from "not reported". */
+static unsigned char *reported_units;
+
+const unsigned char *glew_reported_units(void) { return reported_units; }
+
+/* The reported marks of one API, cleared; NULL when out of memory. */
+static unsigned char *begin_reports(int api) {
+  if (!reported_units)
+    reported_units = calloc(glew_unit_count ? glew_unit_count : 1, 1);
+  if (reported_units)
+    for (unsigned i = 0; i < glew_unit_count; ++i)
+      if (glew_units[i].api == api)
+        reported_units[i] = 0;
+  return reported_units;
+}
+
 typedef const GLubyte *(GLAPIENTRY *get_string_fn)(GLenum);
 typedef const GLubyte *(GLAPIENTRY *get_stringi_fn)(GLenum, GLuint);
 typedef void(GLAPIENTRY *get_integerv_fn)(GLenum, GLint *);
@@ -40,7 +57,7 @@ GLenum GLEWAPIENTRY glewContextInit(void) {
     core_profile = (mask & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
   }
 
-  unsigned char *reported = calloc(glew_unit_count ? glew_unit_count : 1, 1);
+  unsigned char *reported = begin_reports(GLEW_API_GL);
   if (!reported)
     return GLEW_ERROR_NO_GL_VERSION;
   get_stringi_fn get_stringi = (get_stringi_fn)p.getproc("glGetStringi");
@@ -57,7 +74,6 @@ GLenum GLEWAPIENTRY glewContextInit(void) {
     glew_mark_reported(reported, GLEW_API_GL, (const char *)get_string(GL_EXTENSIONS));
   }
   glew_load_api(GLEW_API_GL, p.getproc, reported, major, minor, core_profile);
-  free(reported);
   return GLEW_OK;
 }
 
@@ -103,12 +119,11 @@ GLenum GLEWAPIENTRY glxewInit(void) {
   if (major == 1 && minor < 2)
     return GLEW_ERROR_GLX_VERSION_11_ONLY;
 
-  unsigned char *reported = calloc(glew_unit_count ? glew_unit_count : 1, 1);
+  unsigned char *reported = begin_reports(GLEW_API_GLX);
   if (!reported)
     return GLEW_ERROR_NO_GLX_DISPLAY;
   glew_mark_reported(reported, GLEW_API_GLX, query_extensions(display, DefaultScreen(display)));
   glew_load_api(GLEW_API_GLX, getproc, reported, major, minor, 0);
-  free(reported);
   return GLEW_OK;
 }
 
@@ -126,13 +141,12 @@ GLenum GLEWAPIENTRY eglewInit(EGLDisplay display) {
   if (!parse_version(query_string(display, EGL_VERSION), &major, &minor))
     return GLEW_ERROR_NO_EGL_DISPLAY;
 
-  unsigned char *reported = calloc(glew_unit_count ? glew_unit_count : 1, 1);
+  unsigned char *reported = begin_reports(GLEW_API_EGL);
   if (!reported)
     return GLEW_ERROR_NO_EGL_DISPLAY;
   /* Client extensions (platforms, devices) are reported without a display. */
   glew_mark_reported(reported, GLEW_API_EGL, query_string(EGL_NO_DISPLAY, EGL_EXTENSIONS));
   glew_mark_reported(reported, GLEW_API_EGL, query_string(display, EGL_EXTENSIONS));
   glew_load_api(GLEW_API_EGL, getproc, reported, major, minor, 0);
-  free(reported);
   return GLEW_OK;
 }

@@ -1,0 +1,11 @@
+# libGLEW's exported symbols only grow: glew/abi/libGLEW.symbols is the promise.
+# After adding an extension: cmake --build build --target update-abi-list
+set(abi_list "${PROJECT_SOURCE_DIR}/glew/abi/libGLEW.symbols")
+add_test(NAME abi.symbols_only_grow
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.py
+          $<TARGET_FILE:GLEW> ${abi_list} libGLEW.so.2)
+set_tests_properties(abi.symbols_only_grow PROPERTIES LABELS unit)
+add_custom_target(update-abi-list
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.py
+          $<TARGET_FILE:GLEW> ${abi_list} libGLEW.so.2 --update
+  DEPENDS GLEW)
