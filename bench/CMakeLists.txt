@@ -1,1 +1,4 @@
-
+# Benchmarks print figures; none passes or fails on time. `make bench` runs
+# them all; the bench-smoke ctest label runs each once, briefly.
+add_custom_target(bench)
+add_subdirectory(glewinit)

@@ -20,3 +20,27 @@ gtest_discover_tests(loader_context_test TEST_PREFIX "loader." NO_PRETTY_VALUES
 add_subdirectory(headers)
 add_subdirectory(abi)
 add_subdirectory(consumer)
+
+# A driver that reports an extension but lacks one of its entry points: the
+# flag is false and glewinfo names the missing function.
+add_library(hide_entry_points SHARED loader/hide_entry_points.c)
+target_link_libraries(hide_entry_points PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME glewinfo.reported_but_missing_entry_point
+  COMMAND ${CMAKE_COMMAND} -E env LD_PRELOAD=$<TARGET_FILE:hide_entry_points>
+          HIDE_ENTRY_POINTS=glDebugMessageCallback $<TARGET_FILE:glewinfo> -platform osmesa)
+set_tests_properties(glewinfo.reported_but_missing_entry_point PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "GL_VERSION_4_3: +MISSING.*glDebugMessageCallback: +MISSING.*GL_KHR_debug: +MISSING \\[reported by the driver, entry points missing\\]")
+add_test(NAME glewinfo.osmesa COMMAND glewinfo -platform osmesa)
+set_tests_properties(glewinfo.osmesa PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "GLEW version 2.2.0.*OpenGL version 4.5.*GL_KHR_debug: +OK")
+add_test(NAME glewinfo.bad_option COMMAND glewinfo -platform vulkan)
+set_tests_properties(glewinfo.bad_option PROPERTIES LABELS unit WILL_FAIL TRUE)
+add_test(NAME glewinfo.bad_option_message COMMAND glewinfo -version x.y)
+set_tests_properties(glewinfo.bad_option_message PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "^glewinfo: error: -version: expected MAJOR.MINOR such as 3.3\n$")
+add_test(NAME visualinfo.egl COMMAND visualinfo -platform egl)
+set_tests_properties(visualinfo.egl PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "OpenGL renderer string: .+[0-9]+ configs")
+add_test(NAME visualinfo.glx COMMAND visualinfo -platform glx -display ${TEST_X_DISPLAY})
+set_tests_properties(visualinfo.glx PROPERTIES LABELS unit FIXTURES_REQUIRED xvfb
+  PASS_REGULAR_EXPRESSION "[0-9]+ FBConfigs")

@@ -8,14 +8,53 @@
 
 #include "glew_internal.h"
 
+/*
+ * Entry points from glXGetProcAddress, eglGetProcAddress and
+ * OSMesaGetProcAddress do not depend on the context, so a name is asked of a
+ * getter once per process; a later glewInit (a new context) reuses the answer.
+ */
+static glew_getproc_fn cache_owner[3];
+static void **cached;
+static unsigned char *asked;
+
+static void *lookup(glew_getproc_fn getproc, unsigned k) {
+  if (!cached)
+    return getproc(glew_names + glew_commands[k].name);
+  if (!asked[k]) {
+    cached[k] = getproc(glew_names + glew_commands[k].name);
+    asked[k] = 1;
+  }
+  return cached[k];
+}
+
+static void begin_cache(int api, glew_getproc_fn getproc) {
+  if (!cached) {
+    cached = calloc(glew_command_count ? glew_command_count : 1, sizeof *cached);
+    asked = calloc(glew_command_count ? glew_command_count : 1, 1);
+    if (!cached || !asked) {
+      free(cached);
+      free(asked);
+      cached = NULL;
+      asked = NULL;
+      return;
+    }
+  }
+  if (cache_owner[api] != getproc) {
+    for (unsigned k = 0; k < glew_command_count; ++k)
+      if (glew_commands[k].api == api)
+        asked[k] = 0;
+    cache_owner[api] = getproc;
+  }
+}
+
 static int version_at_least(int major, int minor, const struct glew_unit *u) {
   return major > u->major || (major == u->major && minor >= u->minor);
 }
 
 void glew_load_api(int api, glew_getproc_fn getproc, const unsigned char *reported, int major,
                    int minor, int core_profile) {
-  /* Each entry point is looked up once, however many units share it. */
-  unsigned char *done = calloc(glew_command_count ? glew_command_count : 1, 1);
+  if (getproc)
+    begin_cache(api, getproc);
   for (unsigned k = 0; k < glew_command_count; ++k)
     if (glew_commands[k].api == api)
       *glew_commands[k].slot = NULL;
@@ -34,14 +73,12 @@ void glew_load_api(int api, glew_getproc_fn getproc, const unsigned char *report
       const struct glew_command *c = &glew_commands[k];
       if (core_profile && c->compat_only)
         continue;
-      if (load && !done[k] && getproc) {
-        *c->slot = getproc(glew_names + c->name);
-        done[k] = 1;
-      }
+      /* Units share entry points; the cache asks the getter once for each. */
+      if (load && !*c->slot && getproc)
+        *c->slot = lookup(getproc, k);
       if (j < u->nflag && *c->slot == NULL)
         complete = 0;
     }
     *u->flag = (GLboolean)(on && complete && !u->undeclared);
   }
-  free(done);
 }

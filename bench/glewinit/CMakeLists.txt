@@ -1,0 +1,33 @@
+# bench/glewinit: glewInit for the full loader, a subset loader and, when
+# Debian's libglew-dev is installed, stock GLEW 2.2 on the same contexts.
+glgen_add_loader(glew_subset STATIC VERSION 3.3 PROFILE core
+  EXTENSIONS "GL_KHR_debug GL_ARB_texture_storage GL_ARB_direct_state_access GLX_ARB_create_context EGL_MESA_platform_surfaceless")
+
+function(add_glewinit_bench name loader)
+  add_executable(${name} glewinit_bench.c)
+  target_link_libraries(${name} PRIVATE ${loader} glcontext ${CMAKE_DL_LIBS})
+  target_compile_definitions(${name} PRIVATE LOADER_NAME="${name}")
+  target_compile_options(${name} PRIVATE ${PROJECT_WARNINGS})
+endfunction()
+add_glewinit_bench(full GLEW_static)
+add_glewinit_bench(subset glew_subset)
+set(glewinit_targets full subset)
+
+# Stock GLEW is compiled separately, against the system header only.
+find_library(STOCK_GLEW_LIBRARY NAMES libGLEW.so.2.2 PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
+if(STOCK_GLEW_LIBRARY AND EXISTS /usr/include/GL/glew.h)
+  add_executable(stock glewinit_bench.c)
+  target_link_libraries(stock PRIVATE ${STOCK_GLEW_LIBRARY} glcontext ${CMAKE_DL_LIBS})
+  target_compile_definitions(stock PRIVATE LOADER_NAME="stock")
+  list(APPEND glewinit_targets stock)
+endif()
+
+set(runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_glewinit.py
+           --bin-dir ${CMAKE_CURRENT_BINARY_DIR} --xvfb ${PROJECT_SOURCE_DIR}/tests/xvfb.sh)
+add_custom_target(bench-glewinit COMMAND ${runner} --processes 15 --repeats 200
+                  DEPENDS ${glewinit_targets} USES_TERMINAL)
+add_dependencies(bench bench-glewinit)
+if(BUILD_TESTING)
+  add_test(NAME bench.glewinit COMMAND ${runner} --processes 2 --repeats 5)
+  set_tests_properties(bench.glewinit PROPERTIES LABELS bench-smoke)
+endif()

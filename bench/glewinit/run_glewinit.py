@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Runs the glewinit benchmarks and prints one table, with ratios to stock GLEW.
+
+Each loader runs in --processes fresh processes per platform: "cold" is the
+median first glewInit of a process, "warm" the median of the per-process
+medians of --repeats further calls. Timing figures are printed, never judged;
+the run fails only if a benchmark fails or the loaders disagree on flags.
+"""
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+
+LOADERS = ("stock", "full", "subset")
+DISPLAY = ":94"
+
+
+def run(binary, platform, repeats, env):
+    out = subprocess.run([binary, platform, str(repeats)], capture_output=True, text=True,
+                         env=env, timeout=60)
+    if out.returncode != 0:
+        raise RuntimeError(f"{os.path.basename(binary)} {platform}: {out.stderr.strip()}")
+    _name, _platform, cold, warm, flags = out.stdout.split()
+    return float(cold), float(warm), flags
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--bin-dir", required=True)
+    p.add_argument("--xvfb", required=True, help="the tests' xvfb.sh")
+    p.add_argument("--processes", type=int, default=15)
+    p.add_argument("--repeats", type=int, default=200)
+    args = p.parse_args()
+
+    env = dict(os.environ)
+    started = False
+    if "DISPLAY" not in env:
+        if subprocess.run([args.xvfb, "start", DISPLAY]).returncode == 0:
+            env["DISPLAY"] = DISPLAY
+            started = True
+    try:
+        rows = {}
+        for platform in ("osmesa", "egl", "glx"):
+            for loader in LOADERS:
+                binary = os.path.join(args.bin_dir, loader)
+                # Stock GLEW is a GLX build: it cannot run under OSMesa or EGL.
+                if not os.path.exists(binary) or (loader == "stock" and platform != "glx"):
+                    continue
+                if platform == "glx" and "DISPLAY" not in env:
+                    continue
+                runs = [run(binary, platform, args.repeats, env) for _ in range(args.processes)]
+                rows[(platform, loader)] = (statistics.median(r[0] for r in runs),
+                                            statistics.median(r[1] for r in runs),
+                                            {r[2] for r in runs})
+    finally:
+        if started:
+            subprocess.run([args.xvfb, "stop", DISPLAY])
+
+    print(f"glewInit, microseconds (median of {args.processes} processes; "
+          f"warm: median of {args.repeats} calls)")
+    print(f"{'platform':8} {'loader':7} {'cold us':>9} {'warm us':>9} {'cold/stock':>11} {'warm/stock':>11}")
+    status = 0
+    for (platform, loader), (cold, warm, flags) in rows.items():
+        stock = rows.get((platform, "stock"))
+        ratio = (f"{cold / stock[0]:11.2f} {warm / stock[1]:11.2f}" if stock
+                 else f"{'-':>11} {'-':>11}")
+        print(f"{platform:8} {loader:7} {cold:9.1f} {warm:9.1f} {ratio}")
+        full = rows.get((platform, "full"))
+        if loader == "stock" and full and flags != full[2]:
+            print(f"run_glewinit: error: {platform}: stock and full loaders disagree on flags "
+                  f"{flags} vs {full[2]}", file=sys.stderr)
+            status = 1
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
