@@ -3,27 +3,36 @@
 glgen_add_loader(glew_subset STATIC VERSION 3.3 PROFILE core
   EXTENSIONS "GL_KHR_debug GL_ARB_texture_storage GL_ARB_direct_state_access GLX_ARB_create_context EGL_MESA_platform_surfaceless")
 
+# One binary per loader and program: <loader> times glewInit,
+# <loader>_experimental counts flags glewExperimental turns on.
 function(add_glewinit_bench name loader)
-  add_executable(${name} glewinit_bench.c)
-  target_link_libraries(${name} PRIVATE ${loader} glcontext ${CMAKE_DL_LIBS})
-  target_compile_definitions(${name} PRIVATE LOADER_NAME="${name}")
-  target_compile_options(${name} PRIVATE ${PROJECT_WARNINGS})
+  foreach(program glewinit_bench experimental_flags)
+    set(target ${name})
+    if(program STREQUAL "experimental_flags")
+      set(target ${name}_experimental)
+    endif()
+    add_executable(${target} ${program}.c)
+    target_link_libraries(${target} PRIVATE ${loader} glcontext ${CMAKE_DL_LIBS})
+    target_compile_definitions(${target} PRIVATE LOADER_NAME="${name}")
+    list(APPEND targets ${target})
+  endforeach()
+  set(glewinit_targets ${glewinit_targets} ${targets} PARENT_SCOPE)
 endfunction()
 add_glewinit_bench(full GLEW_static)
 add_glewinit_bench(subset glew_subset)
-set(glewinit_targets full subset)
 
-# Stock GLEW is compiled separately, against the system header only.
+# Stock GLEW is compiled separately, against the system header only: the
+# target gets no include folder of ours.
 find_library(STOCK_GLEW_LIBRARY NAMES libGLEW.so.2.2 PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
 if(STOCK_GLEW_LIBRARY AND EXISTS /usr/include/GL/glew.h)
-  add_executable(stock glewinit_bench.c)
-  target_link_libraries(stock PRIVATE ${STOCK_GLEW_LIBRARY} glcontext ${CMAKE_DL_LIBS})
-  target_compile_definitions(stock PRIVATE LOADER_NAME="stock")
-  list(APPEND glewinit_targets stock)
+  add_glewinit_bench(stock ${STOCK_GLEW_LIBRARY})
 endif()
 
+# The registry's GL extension names, for the experimental_flags count.
+get_target_property(full_dir GLEW GLEW_GENERATED_DIR)
+
 set(runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_glewinit.py
-           --bin-dir ${CMAKE_CURRENT_BINARY_DIR} --xvfb ${PROJECT_SOURCE_DIR}/tests/xvfb.sh)
+           --bin-dir ${CMAKE_CURRENT_BINARY_DIR} --tables ${full_dir}/src/glew_tables.c --xvfb ${PROJECT_SOURCE_DIR}/tests/xvfb.sh)
 add_custom_target(bench-glewinit COMMAND ${runner} --processes 15 --repeats 200
                   DEPENDS ${glewinit_targets} USES_TERMINAL)
 add_dependencies(bench bench-glewinit)

@@ -8,9 +8,11 @@ the run fails only if a benchmark fails or the loaders disagree on flags.
 """
 import argparse
 import os
+import re
 import statistics
 import subprocess
 import sys
+import tempfile
 
 LOADERS = ("stock", "full", "subset")
 DISPLAY = ":94"
@@ -29,6 +31,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--bin-dir", required=True)
     p.add_argument("--xvfb", required=True, help="the tests' xvfb.sh")
+    p.add_argument("--tables", required=True, help="the full loader's glew_tables.c (names)")
     p.add_argument("--processes", type=int, default=15)
     p.add_argument("--repeats", type=int, default=200)
     args = p.parse_args()
@@ -53,6 +56,7 @@ def main():
                 rows[(platform, loader)] = (statistics.median(r[0] for r in runs),
                                             statistics.median(r[1] for r in runs),
                                             {r[2] for r in runs})
+        experimental = experimental_counts(args, env)
     finally:
         if started:
             subprocess.run([args.xvfb, "stop", DISPLAY])
@@ -71,7 +75,35 @@ def main():
             print(f"run_glewinit: error: {platform}: stock and full loaders disagree on flags "
                   f"{flags} vs {full[2]}", file=sys.stderr)
             status = 1
+    if experimental:
+        print("\nglewExperimental: GL extensions marked supported that the driver does not report")
+        for line in experimental:
+            print("  " + line)
     return status
+
+
+def experimental_counts(args, env):
+    """Runs <loader>_experimental with and without glewExperimental on GLX."""
+    if "DISPLAY" not in env:
+        return []
+    with open(args.tables, encoding="utf-8") as f:
+        names = sorted(set(re.findall(r'"(GL_[A-Za-z0-9_]+)\\0"', f.read())))
+    names = [n for n in names if not n.startswith("GL_VERSION_")]
+    lines = []
+    with tempfile.NamedTemporaryFile("w", suffix=".txt") as listing:
+        listing.write("\n".join(names) + "\n")
+        listing.flush()
+        for loader in ("stock", "full"):
+            binary = os.path.join(args.bin_dir, loader + "_experimental")
+            if not os.path.exists(binary):
+                continue
+            for flag in ("0", "1"):
+                out = subprocess.run([binary, "glx", flag, listing.name], capture_output=True,
+                                     text=True, env=env, timeout=60)
+                if out.returncode != 0:
+                    raise RuntimeError(f"{binary}: {out.stderr.strip()}")
+                lines.append(out.stdout.strip() + f" (of {len(names)} registry names)")
+    return lines
 
 
 if __name__ == "__main__":
