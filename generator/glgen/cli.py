@@ -34,6 +34,8 @@ def _read_extensions(arg):
                 text = f.read()
         except OSError as e:
             raise GenError(f"cannot read extension list: {e.strerror}", file=path)
+        except UnicodeDecodeError as e:
+            raise GenError(f"extension list is not UTF-8 text (byte {e.start})", file=path)
         words = []
         for line in text.splitlines():
             words += line.split("#", 1)[0].replace(",", " ").split()

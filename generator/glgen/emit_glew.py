@@ -7,6 +7,7 @@ glew/src reads the tables; nothing here knows how a context is found.
 import os
 from dataclasses import dataclass
 
+from .select import select
 from .cwriter import (banner, enum_define, param_list, pfn_name, resolve_khronos,
                       write_if_changed)
 
@@ -79,10 +80,10 @@ class LoaderEmitter:
         self.loaded = [c for c in selection.commands
                        if c not in self.linked and c not in self.undeclarable
                        and self._api_of(c) in self.apis]
-        # Whatever the selected profile, a core context must not need these.
-        self.compat_only = {c for f in self.reg.features if f.api == "gl"
-                            for r in f.requirements if r.kind == "remove" and r.profile == "core"
-                            for c in r.commands}
+        # Whatever the selected profile, a core context must not need these:
+        # everything a core selection of the newest version leaves out.
+        core = select(self.reg, apis=["gl"], profile="core")
+        self.compat_only = set(selection.commands) - set(core.commands)
 
     def _api_of(self, command):
         ns = self.reg.commands[command].namespace
@@ -115,6 +116,10 @@ class LoaderEmitter:
             lines.append(resolve_khronos(t.text))
         return lines
 
+    def _any_enum(self, name):
+        """An extension's enum that the registry defines for another API only."""
+        return next(e for (n, _api), e in self.reg.enums.items() if n == name)
+
     def _type_api(self, t):
         first = os.path.splitext(os.path.basename(t.loc.file))[0]
         return {"gl": "gl", "glx": "glx", "egl": "egl"}.get(first, first)
@@ -122,8 +127,7 @@ class LoaderEmitter:
     def _unit_block(self, unit, style, declared):
         out = [banner(unit.name), "", f"#ifndef {unit.name}", f"#define {unit.name} 1"]
         for name in unit.enums:
-            enum = self.reg.enum(name, unit.api)
-            out.append(enum_define(enum))
+            out.append(enum_define(self.reg.enum(name, unit.api) or self._any_enum(name)))
         out.append("#endif")
         fresh = [c for c in unit.commands if c not in declared and c not in self.undeclarable]
         declared.update(fresh)

@@ -4,6 +4,8 @@ Plain data classes only; parse.py builds them, select.py filters them.
 Everything keeps its source location so later checks can report it.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass, field
 
 

@@ -158,6 +158,9 @@ class _FileParser:
 
     def _feature(self, node):
         name, api, number = node.get("name"), node.get("api"), node.get("number")
+        if not name or not api:
+            self.fail(node, f"<feature {name or ''}>".replace(" >", ">"),
+                      "feature needs both name and api")
         try:
             major, minor = (int(x) for x in number.split("."))
         except (AttributeError, ValueError):
@@ -225,15 +228,23 @@ def _check_references(reg):
                 raise GenError(f"parameter '{p.name}' has undefined type '{p.ptype}'",
                                file=cmd.loc.file, line=line, element=f"<command {cmd.name}>")
 
-    owners = [(f"<feature {f.name}>", f) for f in reg.features]
-    owners += [(f"<extension {e.name}>", e) for e in reg.extensions.values()]
-    for element, owner in owners:
+    enums_for_api = {}
+    owners = [(f"<feature {f.name}>", f, f.api) for f in reg.features]
+    owners += [(f"<extension {e.name}>", e, None) for e in reg.extensions.values()]
+    for element, owner, owner_api in owners:
         for req in owner.requirements:
+            # An enum a feature or API-specific block needs must exist for that API.
+            api = req.api or owner_api
+            if api not in enums_for_api:
+                enums_for_api[api] = {name for name, enum_api in reg.enums
+                                      if api is None or enum_api in (None, api)}
+            enums_here = enums_for_api[api]
             for kind, names, known in (("command", req.commands, reg.commands),
-                                       ("enum", req.enums, enum_names),
+                                       ("enum", req.enums, enums_here),
                                        ("type", req.types, type_names)):
                 for name in names:
                     if name not in known:
                         line = req._item_lines.get((kind, name), req.loc.line)
-                        raise GenError(f"requires unknown {kind} '{name}'",
+                        where = f" for API '{api}'" if kind == "enum" and name in enum_names else ""
+                        raise GenError(f"requires unknown {kind} '{name}'{where}",
                                        file=req.loc.file, line=line, element=element)

@@ -5,12 +5,17 @@ list; it resolves which commands, enums and types that brings in, honouring
 per-profile <require>/<remove> blocks and per-API requirements.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass, field
 
 from .errors import GenError
 
 # Desktop-GL window-system APIs that travel with the GL API in one product.
 DEFAULT_APIS = ("gl", "glx", "egl", "osmesa")
+
+# The command line says compat; the registry's profile attribute says compatibility.
+REGISTRY_PROFILE = {"compat": "compatibility", "core": "core"}
 
 
 @dataclass
@@ -72,14 +77,23 @@ def select(registry, apis=None, version=None, profile="compat", extensions=None)
 
     sel = Selection(registry=registry, apis=apis, gl_version=gl_version, profile=profile)
 
+    # Features apply in version order: a later one may require again what an
+    # earlier one removed from the profile (GL 4.3 core brings glGetPointerv back).
+    ever, present = set(), set()
     for f in sorted(registry.features, key=lambda f: (f.api, f.number)):
         if f.api not in apis or (f.api == "gl" and f.number > gl_version):
             continue
         sel.features.append(_unit(f.name, f.api, True, f.number, f.requirements, profile))
         for req in f.requirements:
-            if req.kind == "remove" and req.profile in (None, profile) and req.api in (None, f.api):
-                sel.removed.update(req.commands)
-                sel.removed.update(req.enums)
+            if not _applies(req, f.api, profile):
+                continue
+            names = set(req.commands) | set(req.enums)
+            if req.kind == "require":
+                ever |= names
+                present |= names
+            else:
+                present -= names
+    sel.removed = ever - present
 
     wanted = None if extensions is None else set(extensions)
     if wanted is not None:
@@ -96,8 +110,8 @@ def select(registry, apis=None, version=None, profile="compat", extensions=None)
             continue
         sel.extensions.append(_unit(name, api, False, None, ext.requirements, profile))
 
-    # Removal applies to what the core profile lost; extensions keep their own
-    # copies of a command only when they are not removed from the core API.
+    # Extensions bring back what they require, even if a version removed it.
+    sel.removed -= {n for u in sel.extensions for n in u.commands + u.enums}
     for unit in sel.units():
         unit.commands = [c for c in unit.commands if c not in sel.removed]
         unit.flag_commands = [c for c in unit.flag_commands if c not in sel.removed]
@@ -115,12 +129,14 @@ def _extension_api(ext, apis, profile):
     return None
 
 
+def _applies(req, api, profile):
+    return req.profile in (None, REGISTRY_PROFILE[profile]) and req.api in (None, api)
+
+
 def _unit(name, api, is_feature, number, requirements, profile):
     commands, flag_commands, enums, types = [], [], [], []
     for req in requirements:
-        if req.kind != "require" or req.profile not in (None, profile):
-            continue
-        if req.api not in (None, api):
+        if req.kind != "require" or not _applies(req, api, profile):
             continue
         for c in req.commands:
             if c not in commands:

@@ -89,4 +89,6 @@ def parse_bytes(data, name):
                            f"at line {open_node.line} is not closed",
                            file=name, line=e.lineno, element=f"<{open_node.tag}>")
         raise GenError(f"not XML ({what})", file=name, line=e.lineno)
+    except (LookupError, ValueError) as e:  # an encoding expat does not know
+        raise GenError(f"not XML ({e})", file=name, line=parser.CurrentLineNumber)
     return root[0]
