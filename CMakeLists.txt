@@ -24,13 +24,15 @@ endif()
 set(PROJECT_WARNINGS -Wall -Wextra)
 
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
+find_package(Threads REQUIRED)
 
 include(GNUInstallDirs)
 include(CTest)
-include(cmake/GlgenLoader.cmake)
+include(cmake/Glgen.cmake)
 
 add_subdirectory(registry)
 add_subdirectory(glew)
+add_subdirectory(spyglass)
 
 if(BUILD_TESTING)
   add_subdirectory(generator/tests)

@@ -12,8 +12,10 @@ packages=(
   # GL contexts the loader and its tests run under (headers for the tests only)
   libosmesa6-dev libegl-dev libgl-dev libx11-dev libgl1-mesa-dri libegl-mesa0
   libglx-mesa0 xvfb xauth
+  # command lines
+  libcli11-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev gdb
   # peers measured by the benchmarks (never linked into the product)
   libglew-dev
 )

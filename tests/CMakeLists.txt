@@ -20,6 +20,7 @@ gtest_discover_tests(loader_context_test TEST_PREFIX "loader." NO_PRETTY_VALUES
 add_subdirectory(headers)
 add_subdirectory(abi)
 add_subdirectory(consumer)
+add_subdirectory(spyglass)
 
 # A driver that reports an extension but lacks one of its entry points: the
 # flag is false and glewinfo names the missing function.

@@ -60,3 +60,21 @@ def write_if_changed(path, text):
         f.write(text)
     os.replace(tmp, path)
     return True
+
+
+def type_origin(t):
+    """The API whose registry file declares a type: gl.xml -> gl, egl.xml -> egl."""
+    return os.path.splitext(os.path.basename(t.loc.file))[0]
+
+
+def type_lines(registry, api):
+    """C declarations of every type the registry file of `api` defines, in order."""
+    lines = []
+    for t in registry.type_order:
+        if t.placeholder or t.api not in (None, api) or type_origin(t) != api:
+            continue
+        if t.name == "khrplatform":
+            lines.append("#include <stdint.h>  /* khronos_* types, resolved for LP64 */")
+            continue
+        lines.append(resolve_khronos(t.text))
+    return lines

@@ -12,6 +12,22 @@ set(GLEW_RUNTIME_SOURCES
   ${PROJECT_SOURCE_DIR}/glew/src/init.c
   ${PROJECT_SOURCE_DIR}/glew/src/query.c)
 
+# glgen_generate(<name> EMIT <what> OUT_DIR <dir> OUTPUTS <files...> [ARGS <args...>])
+# runs the generator at build time; <name>_generate is the target to depend on.
+function(glgen_generate name)
+  cmake_parse_arguments(arg "" "EMIT;OUT_DIR" "OUTPUTS;ARGS" ${ARGN})
+  add_custom_command(
+    OUTPUT "${arg_OUT_DIR}/generated.stamp"
+    BYPRODUCTS ${arg_OUTPUTS}
+    COMMAND Python3::Interpreter "${GLGEN}" --registry ${GLGEN_REGISTRY_FILES}
+            ${arg_ARGS} --emit ${arg_EMIT} --out-dir "${arg_OUT_DIR}"
+    COMMAND ${CMAKE_COMMAND} -E touch "${arg_OUT_DIR}/generated.stamp"
+    DEPENDS ${GLGEN_SOURCES} ${GLGEN_REGISTRY_FILES}
+    COMMENT "glgen: generating ${arg_EMIT} ${name}"
+    VERBATIM)
+  add_custom_target(${name}_generate DEPENDS "${arg_OUT_DIR}/generated.stamp")
+endfunction()
+
 function(glgen_add_loader name)
   cmake_parse_arguments(arg "STATIC" "VERSION;PROFILE;EXTENSIONS;OUTPUT_NAME;SOVERSION" "" ${ARGN})
   set(out "${CMAKE_CURRENT_BINARY_DIR}/${name}")
@@ -30,16 +46,8 @@ function(glgen_add_loader name)
   set(generated
     "${out}/include/GL/glew.h" "${out}/include/GL/glxew.h" "${out}/include/GL/eglew.h"
     "${out}/src/glew_tables.c")
-  add_custom_command(
-    OUTPUT "${out}/generated.stamp"
-    BYPRODUCTS ${generated}
-    COMMAND Python3::Interpreter "${GLGEN}" --registry ${GLGEN_REGISTRY_FILES}
-            --api gl --api glx --api egl ${select_args} --emit loader --out-dir "${out}"
-    COMMAND ${CMAKE_COMMAND} -E touch "${out}/generated.stamp"
-    DEPENDS ${GLGEN_SOURCES} ${GLGEN_REGISTRY_FILES}
-    COMMENT "glgen: generating loader ${name}"
-    VERBATIM)
-  add_custom_target(${name}_generate DEPENDS "${out}/generated.stamp")
+  glgen_generate(${name} EMIT loader OUT_DIR "${out}" OUTPUTS ${generated}
+                 ARGS --api gl --api glx --api egl ${select_args})
 
   if(arg_STATIC)
     add_library(${name} STATIC ${GLEW_RUNTIME_SOURCES} "${out}/src/glew_tables.c")

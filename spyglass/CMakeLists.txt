@@ -1,0 +1,30 @@
+# spyglass: libspyglass.so, the LD_PRELOAD shim whose wrappers are generated
+# from the same model as the loader, and the spyglass launcher beside it.
+set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated")
+glgen_generate(spyglass EMIT spyglass OUT_DIR "${gen}"
+  OUTPUTS "${gen}/spy_types.h" "${gen}/spy_wrappers.c" "${gen}/spy_enums.c"
+  ARGS --api gl --api glx --api egl --api osmesa)
+
+add_library(spyglass_shim SHARED
+  shim/config.cpp shim/format.cpp shim/init.cpp shim/output.cpp shim/resolve.cpp
+  shim/special.cpp shim/trace.cpp "${gen}/spy_wrappers.c" "${gen}/spy_enums.c")
+add_dependencies(spyglass_shim spyglass_generate)
+target_include_directories(spyglass_shim PRIVATE shim "${gen}")
+target_link_libraries(spyglass_shim PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+target_compile_options(spyglass_shim PRIVATE ${PROJECT_WARNINGS})
+# The generated wrappers use every registry signature as written.
+set_source_files_properties("${gen}/spy_wrappers.c" PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
+set_target_properties(spyglass_shim PROPERTIES
+  OUTPUT_NAME spyglass
+  C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# References inside the shim bind to the shim: an application's own glFoo
+# cannot hijack them.
+target_link_options(spyglass_shim PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
+
+add_executable(spyglass_launcher launcher/spyglass.cpp)
+set_target_properties(spyglass_launcher PROPERTIES OUTPUT_NAME spyglass)
+target_compile_options(spyglass_launcher PRIVATE ${PROJECT_WARNINGS})
+add_dependencies(spyglass_launcher spyglass_shim)
+
+install(TARGETS spyglass_shim LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS spyglass_launcher RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

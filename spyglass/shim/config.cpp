@@ -1,0 +1,86 @@
+// The launcher's options, as SPYGLASS_* environment variables, and what they
+// mean for each command: printed, counted, checked, or a breakpoint.
+#include <fnmatch.h>
+
+#include <cstdlib>
+#include <cstring>
+
+#include "spy_internal.h"
+
+namespace spy {
+
+namespace {
+
+Config the_config;
+
+bool flag(const char *name, bool fallback) {
+  const char *v = std::getenv(name);
+  return v && *v ? std::strcmp(v, "0") != 0 : fallback;
+}
+
+std::vector<std::string> globs(const char *name) {
+  std::vector<std::string> out;
+  const char *v = std::getenv(name);
+  for (const char *p = v; p && *p;) {
+    const char *comma = std::strchr(p, ',');
+    size_t n = comma ? static_cast<size_t>(comma - p) : std::strlen(p);
+    if (n)
+      out.emplace_back(p, n);
+    p = comma ? comma + 1 : p + n;
+  }
+  return out;
+}
+
+bool matches_any(const std::vector<std::string> &patterns, const char *name) {
+  for (const std::string &g : patterns)
+    if (fnmatch(g.c_str(), name, 0) == 0)
+      return true;
+  return false;
+}
+
+}  // namespace
+
+const Config &config() { return the_config; }
+
+void load_config() {
+  Config &c = the_config;
+  const char *output = std::getenv("SPYGLASS_OUTPUT");
+  c.output = output ? output : "";
+  c.errors = flag("SPYGLASS_ERRORS", true);
+  c.symbolize = flag("SPYGLASS_SYMBOLIZE", false);
+  c.break_on_error = flag("SPYGLASS_BREAK_ON_ERROR", false);
+  c.stats = flag("SPYGLASS_STATS", false);
+  c.deterministic = flag("SPYGLASS_DETERMINISTIC", false);
+  c.follow = flag("SPYGLASS_FOLLOW", true);
+  c.trace = flag("SPYGLASS_TRACE", true);
+  c.breaks = globs("SPYGLASS_BREAK");
+  c.filters = globs("SPYGLASS_FILTER");
+  c.excludes = globs("SPYGLASS_EXCLUDE");
+  const char *frames = std::getenv("SPYGLASS_FRAMES");
+  c.frames = frames ? std::atol(frames) : 0;
+}
+
+// Decided once per command, so a wrapper tests one byte per call.
+void apply_states() {
+  const Config &c = the_config;
+  for (unsigned i = 0; i < spy_command_count; ++i) {
+    const char *name = spy_commands[i].name;
+    unsigned char state = 0;
+    bool chosen = (c.filters.empty() || matches_any(c.filters, name)) && !matches_any(c.excludes, name);
+    if (chosen) {
+      if (c.trace)
+        state |= SPY_S_PRINT;
+      if (c.stats)
+        state |= SPY_S_STATS;
+      if (c.errors || c.break_on_error)
+        state |= SPY_S_ERRORS;
+    }
+    if (matches_any(c.breaks, name))
+      state |= SPY_S_BREAK;
+    spy_state[i] = state;
+  }
+}
+
+void stop_tracing() { std::memset(spy_state, 0, spy_command_count); }
+
+}  // namespace spy

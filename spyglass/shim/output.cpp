@@ -1,0 +1,134 @@
+// Where the trace goes: one buffer behind one lock, written with write(2)
+// only when full, at exit, before exec and fork, and on a fatal signal. Every
+// line enters the buffer whole, so threads never tear each other's lines.
+#include <fcntl.h>
+#include <pthread.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "spy_internal.h"
+
+namespace spy {
+
+namespace {
+
+constexpr size_t kBufferSize = 1 << 18;
+char buffer[kBufferSize];
+size_t used = 0;
+int fd = -1;
+pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+
+void write_all(const char *data, size_t n) {
+  while (n > 0 && fd >= 0) {
+    ssize_t w = ::write(fd, data, n);
+    if (w < 0 && errno == EINTR)
+      continue;
+    if (w <= 0)
+      return;  // nowhere to write: the application must not die of it
+    data += w;
+    n -= static_cast<size_t>(w);
+  }
+}
+
+void flush_locked() {
+  write_all(buffer, used);
+  used = 0;
+}
+
+void append_locked(const char *data, size_t n) {
+  if (used + n > kBufferSize)
+    flush_locked();
+  if (n > kBufferSize) {
+    write_all(data, n);
+    return;
+  }
+  std::memcpy(buffer + used, data, n);
+  used += n;
+}
+
+// The first traced process writes FILE; a forked or exec'd child of another
+// pid writes FILE.<pid>, so no two processes share a file.
+std::string path_for_this_process() {
+  const std::string &base = config().output;
+  const char *owner = std::getenv("SPYGLASS_OWNER_PID");
+  long pid = static_cast<long>(getpid());
+  if (!owner || !*owner) {
+    setenv("SPYGLASS_OWNER_PID", std::to_string(pid).c_str(), 1);
+    return base;
+  }
+  return std::atol(owner) == pid ? base : base + "." + std::to_string(pid);
+}
+
+void open_path(bool truncate) {
+  if (config().output.empty()) {
+    fd = STDERR_FILENO;
+    return;
+  }
+  std::string path = path_for_this_process();
+  // An exec'd image with the owner's pid continues its file.
+  const char *started = std::getenv("SPYGLASS_STARTED");
+  bool continuing = path == config().output && started && *started;
+  int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (truncate && !continuing ? O_TRUNC : O_APPEND);
+  fd = ::open(path.c_str(), flags, 0644);
+  if (fd < 0) {
+    std::fprintf(stderr, "spyglass: error: %s: %s; tracing to stderr\n", path.c_str(),
+                 std::strerror(errno));
+    fd = STDERR_FILENO;
+  }
+  setenv("SPYGLASS_STARTED", "1", 1);
+}
+
+void prepare_fork() {
+  pthread_mutex_lock(&lock);
+  flush_locked();
+}
+void parent_after_fork() { pthread_mutex_unlock(&lock); }
+void child_after_fork() {
+  pthread_mutex_init(&lock, nullptr);
+  used = 0;
+  if (fd >= 0 && fd != STDERR_FILENO)
+    ::close(fd);
+  open_path(true);
+  output_after_fork_child();
+}
+
+}  // namespace
+
+void open_output() {
+  open_path(true);
+  pthread_atfork(prepare_fork, parent_after_fork, child_after_fork);
+}
+
+void write_line(const Line &line) {
+  pthread_mutex_lock(&lock);
+  append_locked(line.text, line.size);
+  pthread_mutex_unlock(&lock);
+}
+
+void write_text(const char *text) {
+  pthread_mutex_lock(&lock);
+  append_locked(text, std::strlen(text));
+  pthread_mutex_unlock(&lock);
+}
+
+void flush_output() {
+  pthread_mutex_lock(&lock);
+  flush_locked();
+  pthread_mutex_unlock(&lock);
+}
+
+// A thread may hold the lock when the signal arrives; writing what the buffer
+// holds is still better than losing it, and the process is about to die.
+void flush_for_signal() {
+  bool locked = pthread_mutex_trylock(&lock) == 0;
+  flush_locked();
+  if (locked)
+    pthread_mutex_unlock(&lock);
+}
+
+}  // namespace spy

@@ -1,0 +1,77 @@
+// The shim's C++ modules and what they share. Nothing here is exported.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "spy_runtime.h"
+
+namespace spy {
+
+// What the launcher asked for, read once from SPYGLASS_* variables.
+struct Config {
+  std::string output;  // empty: stderr
+  bool errors = true, symbolize = false, break_on_error = false, stats = false;
+  bool deterministic = false, follow = true, trace = true;
+  std::vector<std::string> breaks, filters, excludes;
+  long frames = 0;     // 0: unlimited
+};
+const Config &config();
+void load_config();
+void apply_states();       // fills spy_state from the config
+void stop_tracing();       // --frames reached: every command passes through
+
+// A line being built; wrappers format into a thread's own line, then commit it whole.
+struct Line {
+  static constexpr size_t capacity = 4096;
+  char text[capacity];
+  size_t size = 0;
+  void put(char c) {
+    if (size < capacity - 2)
+      text[size++] = c;
+  }
+  void put(const char *s);
+  void put(const char *s, size_t n);
+  void put_int(int64_t v);
+  void put_uint(uint64_t v);
+  void put_hex(uint64_t v);
+  void put_double(double v);
+  void put_float(float v);
+};
+
+// format.cpp
+void format_call(Line &line, unsigned command, const spy_arg *args);
+void format_result(Line &line, unsigned command, const spy_arg &result);
+void format_value(Line &line, const spy_param &param, unsigned ns, const spy_arg *args, unsigned index);
+const char *group_name_of(unsigned group, uint32_t value); // nullptr: none
+const char *gl_enum_name(uint32_t value);
+void format_pointer(Line &line, uint64_t value);
+
+// output.cpp: buffered, whole lines, one lock
+void open_output();
+void write_line(const Line &line);
+void write_text(const char *text);
+void flush_output();
+void flush_for_signal();  // best effort, from a fatal-signal handler
+void output_after_fork_child();
+
+// trace.cpp
+void thread_prefix(Line &line);
+void print_stats();
+void enable_stats();
+double tick_ns();
+bool take_pending_error(unsigned *error);
+void close_open_line_for_signal(int sig);
+
+// resolve.cpp
+void *real_getter(unsigned ns);   // the real OSMesa/EGL/GLX getter, or null
+int find_command(const char *name);  // index in spy_commands, or -1
+void note_untraced(const char *name);
+
+// clock for --stats
+uint64_t ticks();
+
+}  // namespace spy

@@ -1,0 +1,305 @@
+// What happens around each traced call: the line, the error check after it,
+// breakpoints before it, frame markers, and the statistics.
+#include <dlfcn.h>
+#include <execinfo.h>
+#include <signal.h>
+#include <time.h>
+#include <x86intrin.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "spy_internal.h"
+
+namespace spy {
+
+namespace {
+
+constexpr int kMaxPending = 8;
+
+// Per thread: its number, whether it is inside glBegin/glEnd, the errors the
+// shim read that the application has not asked for yet, and the line.
+struct ThreadState {
+  int id = 0;
+  bool in_begin_end = false;
+  unsigned pending[kMaxPending];
+  int npending = 0;
+  Line line;
+  bool line_open = false;
+};
+thread_local ThreadState thread_state;
+
+std::atomic<int> thread_count{0};
+std::atomic<long> frame_count{0};
+
+struct CommandStats {
+  std::atomic<uint64_t> calls{0}, ticks{0};
+};
+CommandStats *command_stats;  // spy_command_count entries, with --stats
+
+ThreadState &current() {
+  ThreadState &t = thread_state;
+  if (t.id == 0)
+    t.id = thread_count.fetch_add(1, std::memory_order_relaxed) + 1;
+  return t;
+}
+
+unsigned real_gl_get_error() {
+  static int index = find_command("glGetError");
+  using fn = unsigned (*)();
+  return index < 0 ? 0 : reinterpret_cast<fn>(SPY_REAL(index))();
+}
+
+bool debugger_attached() {
+  FILE *f = std::fopen("/proc/self/status", "r");
+  if (!f)
+    return false;
+  char line[256];
+  long tracer = 0;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "TracerPid: %ld", &tracer) == 1)
+      break;
+  std::fclose(f);
+  return tracer != 0;
+}
+
+// SIGTRAP stops a debugger right here; without one the shim says so and goes on.
+void breakpoint(const char *why, unsigned command, const spy_arg *args) {
+  if (debugger_attached()) {
+    flush_output();
+    raise(SIGTRAP);
+    return;
+  }
+  Line line;
+  thread_prefix(line);
+  line.put("// breakpoint (");
+  line.put(why);
+  line.put(", no debugger attached): ");
+  format_call(line, command, args);
+  line.put('\n');
+  write_line(line);
+}
+
+void put_stack(Line &line) {
+  void *frames[24];
+  int n = backtrace(frames, 24);
+  Dl_info self;
+  dladdr(reinterpret_cast<void *>(&put_stack), &self);
+  line.put(" [");
+  if (config().deterministic) {
+    line.put(" <stack> ]");
+    return;
+  }
+  for (int i = 0; i < n; ++i) {
+    Dl_info info;
+    if (!dladdr(frames[i], &info) || info.dli_fbase == self.dli_fbase)
+      continue;  // the shim's own frames
+    uintptr_t offset = reinterpret_cast<uintptr_t>(frames[i]) - reinterpret_cast<uintptr_t>(info.dli_fbase);
+    line.put(' ');
+    if (config().symbolize && info.dli_sname) {
+      line.put(info.dli_sname);
+      line.put('+');
+      line.put_hex(reinterpret_cast<uintptr_t>(frames[i]) - reinterpret_cast<uintptr_t>(info.dli_saddr));
+    } else {
+      // Offsets into the object, which addr2line -e OBJECT resolves.
+      line.put_hex(offset);
+    }
+    const char *base = info.dli_fname ? std::strrchr(info.dli_fname, '/') : nullptr;
+    line.put('(');
+    line.put(base ? base + 1 : (info.dli_fname ? info.dli_fname : "?"));
+    line.put(')');
+  }
+  line.put(" ]");
+}
+
+void check_error(ThreadState &t, unsigned command, const spy_arg *args) {
+  unsigned error = real_gl_get_error();
+  if (error == 0)
+    return;
+  if (t.npending < kMaxPending)
+    t.pending[t.npending++] = error;  // handed back by the glGetError wrapper
+  Line line;
+  thread_prefix(line);
+  line.put("Error: ");
+  const char *name = group_name_of(spy_commands[find_command("glGetError")].result.group, error);
+  if (name)
+    line.put(name);
+  else
+    line.put_hex(error);
+  put_stack(line);
+  line.put('\n');
+  write_line(line);
+  if (config().break_on_error)
+    breakpoint("error", command, args);
+}
+
+void end_frame() {
+  long frame = frame_count.fetch_add(1, std::memory_order_relaxed) + 1;
+  Line line;
+  line.put("// frame ");
+  line.put_int(frame);
+  line.put(" end\n");
+  write_line(line);
+  if (config().frames > 0 && frame >= config().frames)
+    stop_tracing();
+}
+
+}  // namespace
+
+uint64_t ticks() { return __rdtsc(); }
+
+// The time-stamp counter's rate, measured against the monotonic clock over
+// the whole run, so no calibration loop delays the application.
+namespace {
+uint64_t start_ticks_value;
+double start_ns_value;
+double now_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec * 1e9 + ts.tv_nsec;
+}
+}  // namespace
+
+double tick_ns() {
+  uint64_t elapsed = ticks() - start_ticks_value;
+  return elapsed ? (now_ns() - start_ns_value) / static_cast<double>(elapsed) : 0.0;
+}
+
+// From a fatal-signal handler: the call that never returned still gets its line.
+void close_open_line_for_signal(int sig) {
+  ThreadState &t = thread_state;
+  if (!t.line_open)
+    return;
+  t.line.put("; // did not return: signal ");
+  t.line.put_int(sig);
+  t.line.put('\n');
+  t.line_open = false;
+  write_line(t.line);
+}
+
+void thread_prefix(Line &line) {
+  if (thread_count.load(std::memory_order_relaxed) > 1) {
+    line.put("[T");
+    line.put_int(current().id);
+    line.put("] ");
+  }
+}
+
+void output_after_fork_child() { thread_state.line_open = false; }
+
+// Errors the shim read and the application has not asked for yet.
+bool take_pending_error(unsigned *error) {
+  ThreadState &t = current();
+  if (t.npending == 0)
+    return false;
+  *error = t.pending[0];
+  std::memmove(t.pending, t.pending + 1, sizeof t.pending[0] * static_cast<size_t>(--t.npending));
+  return true;
+}
+
+void print_stats() {
+  if (!command_stats)
+    return;
+  struct Row {
+    unsigned command;
+    uint64_t calls, ticks;
+  };
+  std::vector<Row> rows;
+  uint64_t total_calls = 0, total_ticks = 0;
+  for (unsigned i = 0; i < spy_command_count; ++i) {
+    uint64_t calls = command_stats[i].calls.load(), t = command_stats[i].ticks.load();
+    if (calls) {
+      rows.push_back({i, calls, t});
+      total_calls += calls;
+      total_ticks += t;
+    }
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row &a, const Row &b) {
+    return a.ticks != b.ticks ? a.ticks > b.ticks : a.command < b.command;
+  });
+  double ns_per_tick = tick_ns();
+  char text[256];
+  write_text("// spyglass statistics\n");
+  std::snprintf(text, sizeof text, "// %-40s %12s %14s %10s\n", "function", "calls", "total ms", "mean ns");
+  write_text(text);
+  for (const Row &r : rows) {
+    if (config().deterministic)
+      std::snprintf(text, sizeof text, "// %-40s %12llu %14s %10s\n", spy_commands[r.command].name,
+                    static_cast<unsigned long long>(r.calls), "<time>", "<time>");
+    else
+      std::snprintf(text, sizeof text, "// %-40s %12llu %14.3f %10.1f\n", spy_commands[r.command].name,
+                    static_cast<unsigned long long>(r.calls), r.ticks * ns_per_tick / 1e6,
+                    r.ticks * ns_per_tick / static_cast<double>(r.calls));
+    write_text(text);
+  }
+  long frames = frame_count.load();
+  std::snprintf(text, sizeof text, "// %llu calls, %ld frames%s", static_cast<unsigned long long>(total_calls),
+                frames, frames ? ", " : "\n");
+  write_text(text);
+  if (frames) {
+    std::snprintf(text, sizeof text, "%.1f calls per frame\n", static_cast<double>(total_calls) / frames);
+    write_text(text);
+  }
+}
+
+void enable_stats() {
+  if (!command_stats)
+    command_stats = new CommandStats[spy_command_count];
+  start_ticks_value = ticks();
+  start_ns_value = now_ns();
+}
+
+}  // namespace spy
+
+extern "C" {
+
+void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args) {
+  using namespace spy;
+  unsigned char state = spy_state[command];
+  call->command = command;
+  call->args = args;
+  if (state & SPY_S_BREAK)
+    breakpoint("--break", command, args);
+  if (state & SPY_S_PRINT) {
+    ThreadState &t = current();
+    t.line.size = 0;
+    thread_prefix(t.line);
+    format_call(t.line, command, args);
+    t.line_open = true;
+  }
+  call->start_ticks = (state & SPY_S_STATS) ? ticks() : 0;
+}
+
+void spy_end(struct spy_call *call, const spy_arg *result) {
+  using namespace spy;
+  unsigned command = call->command;
+  unsigned char state = spy_state[command];
+  if (state & SPY_S_STATS) {
+    uint64_t spent = ticks() - call->start_ticks;
+    command_stats[command].calls.fetch_add(1, std::memory_order_relaxed);
+    command_stats[command].ticks.fetch_add(spent, std::memory_order_relaxed);
+  }
+  const spy_command &c = spy_commands[command];
+  ThreadState &t = current();
+  if ((state & SPY_S_PRINT) && t.line_open) {
+    if (result)
+      format_result(t.line, command, *result);
+    t.line.put(";\n");
+    t.line_open = false;
+    write_line(t.line);
+  }
+  if (c.flags & SPY_F_BEGIN)
+    t.in_begin_end = true;
+  if (c.flags & SPY_F_END)
+    t.in_begin_end = false;
+  // Asking glGetError between glBegin and glEnd is itself an error.
+  if ((state & SPY_S_ERRORS) && c.ns == SPY_NS_GL && !t.in_begin_end && !(c.flags & SPY_F_NO_ERROR_CHECK))
+    check_error(t, command, call->args);
+  if (c.flags & SPY_F_FRAME)
+    end_frame();
+}
+
+}  // extern "C"

@@ -1,0 +1,20 @@
+# spyglass end to end: test programs run under the launcher, traces checked
+# by spy_test.py; golden traces live in tests/golden/.
+add_subdirectory(programs)
+
+set(spy_cases osmesa_golden value_formats transparent_errors symbolize crash threads fork
+    breakpoint breakpoint_without_debugger filter stats glx egl no_gl launcher_errors)
+set(spy_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.py
+    --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs
+    --golden ${PROJECT_SOURCE_DIR}/tests/golden --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+foreach(case IN LISTS spy_cases)
+  add_test(NAME spyglass.${case} COMMAND ${spy_runner} ${case})
+  set_tests_properties(spyglass.${case} PROPERTIES LABELS unit)
+endforeach()
+set_tests_properties(spyglass.osmesa_golden PROPERTIES LABELS golden)
+set_tests_properties(spyglass.glx PROPERTIES FIXTURES_REQUIRED xvfb ENVIRONMENT "DISPLAY=${TEST_X_DISPLAY}")
+
+# cmake --build build --target update-golden-traces rewrites them after a deliberate change.
+add_custom_target(update-golden-traces
+  COMMAND ${spy_runner} --update osmesa_golden
+  DEPENDS spyglass_launcher spyglass_shim spy_osmesa_calls)

@@ -1,0 +1,34 @@
+# Programs the spyglass tests run with and without the tracer preloaded. They
+# are plain C11 against the system's GL, GLX, EGL and OSMesa libraries, never
+# the project's loader, so that every gl* call is a real call into a system
+# library that a preload shim can interpose.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Plain libGL.so.1 and libEGL.so.1, as a hand build with -lGL -lEGL gets:
+# FindOpenGL's GLVND targets would link libOpenGL/libGLX instead.
+find_library(SPY_LIBGL NAMES GL REQUIRED)
+find_library(SPY_LIBEGL NAMES EGL REQUIRED)
+find_package(X11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# spy_program(NAME LIBS...): builds NAME.c as spy_NAME, linking LIBS in the
+# order given (the order in which the program's gl* symbols bind).
+function(spy_program name)
+  add_executable(spy_${name} ${name}.c)
+  target_link_libraries(spy_${name} PRIVATE ${ARGN})
+  target_compile_options(spy_${name} PRIVATE -Wall -Wextra)
+  # ENABLE_EXPORTS (-rdynamic): dladdr, and so --symbolize, sees main and friends.
+  set_target_properties(spy_${name} PROPERTIES
+    C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF ENABLE_EXPORTS ON)
+endfunction()
+
+spy_program(osmesa_calls PkgConfig::OSMESA)
+spy_program(crash_after PkgConfig::OSMESA)
+spy_program(threads PkgConfig::OSMESA Threads::Threads)
+spy_program(forker PkgConfig::OSMESA)
+spy_program(glx_frames ${SPY_LIBGL} X11::X11)
+spy_program(egl_surfaceless ${SPY_LIBEGL} ${SPY_LIBGL})
+# libOSMesa first: its gl* exports work on the GLX and EGL contexts too (they
+# dispatch through Mesa's shared libglapi), libGL's do nothing under OSMesa.
+spy_program(uniform_loop PkgConfig::OSMESA ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
+spy_program(no_gl)

@@ -1,0 +1,282 @@
+#!/usr/bin/env python3
+"""spyglass end-to-end tests: run a test program under the launcher, check the trace.
+
+spy_test.py --launcher PATH --programs DIR --golden DIR --work DIR CASE
+Each CASE is one ctest test; `--update` rewrites the golden trace of a golden case.
+"""
+import argparse
+import collections
+import difflib
+import glob
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+
+LINE = re.compile(r"^(\[T\d+\] )?([A-Za-z_][A-Za-z0-9_]*\(.*\)( = .*)?;|Error: .*|// .*)$")
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    if not condition:
+        raise Failure(message)
+
+
+class Runner:
+    def __init__(self, args):
+        self.args = args
+        self.work = os.path.join(args.work, args.case)
+        shutil.rmtree(self.work, ignore_errors=True)
+        os.makedirs(self.work)
+
+    def program(self, name):
+        return os.path.join(self.args.programs, "spy_" + name)
+
+    def trace_path(self, name="trace.txt"):
+        return os.path.join(self.work, name)
+
+    def run(self, argv, options=(), traced=True, timeout=120, env=None):
+        cmd = ([self.args.launcher, *options, "--"] if traced else []) + argv
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                              env=env or os.environ, cwd=self.work)
+
+    def trace(self, argv, options=(), **kw):
+        path = self.trace_path()
+        result = self.run(argv, ["--output", path, *options], **kw)
+        with open(path, encoding="utf-8", errors="replace") as f:
+            return result, f.read()
+
+
+def golden_compare(r, name, text):
+    path = os.path.join(r.args.golden, name + ".trace")
+    if r.args.update:
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        print(f"spy_test: wrote {path}")
+        return
+    check(os.path.exists(path), f"no golden trace {path}; run tests/golden/regenerate.sh")
+    with open(path, encoding="utf-8") as f:
+        want = f.read()
+    if want != text:
+        diff = "".join(difflib.unified_diff(want.splitlines(True), text.splitlines(True),
+                                            "golden/" + name, "traced", n=2))
+        raise Failure(f"trace differs from {path}:\n{diff}")
+
+
+# --- cases -------------------------------------------------------------------
+
+def case_osmesa_golden(r):
+    """Both call paths under OSMesa, byte-identical to the golden trace."""
+    result, text = r.trace([r.program("osmesa_calls")], ["--deterministic"])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    _, again = r.trace([r.program("osmesa_calls")], ["--deterministic"])
+    check(text == again, "two --deterministic runs differ")
+    golden_compare(r, "osmesa_calls", text)
+
+
+def case_value_formats(r):
+    """Zero values by group, bitmasks, invalid enums, strings, return values."""
+    _, text = r.trace([r.program("osmesa_calls")])
+    wanted = [
+        "glBegin(GL_POINTS);",
+        "glBlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);",
+        "glDrawBuffer(GL_NONE);",
+        "glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);",
+        "glClearColor(0.5, 0.5, 0.5, 1);",
+        "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);",
+        "glPushAttrib(GL_ALL_ATTRIB_BITS);",
+        "glPushAttrib(GL_CURRENT_BIT | 0x800000);",
+        "glEnable(0x0 /* invalid EnableCap */);",
+        "glIsEnabled(GL_BLEND) = GL_TRUE;",
+        "glCreateShader(GL_FRAGMENT_SHADER) = 1;",
+        "glGetError() = GL_INVALID_ENUM;",
+        "glGetError() = GL_NO_ERROR;",
+    ]
+    lines = text.splitlines()
+    for w in wanted:
+        check(w in lines, f"missing line: {w}")
+    check(any(re.fullmatch(r'glGetString\(GL_VENDOR\) = "[^"]+";', l) for l in lines),
+          "glGetString's return value is not a quoted string")
+    check(any(re.fullmatch(r'glShaderSource\(1, 1, \["#version 110\\n.*"\.\.\.\], NULL\);', l)
+              for l in lines), "the shader source is not a truncated string array")
+    check(any(re.fullmatch(r"glGenBuffers\(1, 0x[0-9a-f]+\);", l) for l in lines),
+          "a pointer argument is not hex")
+
+
+def case_transparent_errors(r):
+    """glEnable(0) is reported, and the program still sees GL_INVALID_ENUM itself."""
+    plain = r.run([r.program("osmesa_calls")], traced=False)
+    result, text = r.trace([r.program("osmesa_calls")])
+    check(plain.returncode == 0 and result.returncode == 0, "a run failed")
+    check(plain.stdout == result.stdout,
+          f"output differs with spyglass:\n{plain.stdout}\n---\n{result.stdout}")
+    check("glGetError after glEnable(0): 0x0500" in result.stdout, "program did not see its error")
+    check(re.search(r"^Error: GL_INVALID_ENUM \[( 0x[0-9a-f]+\([^)]+\))+ \]$", text, re.M),
+          "no Error: GL_INVALID_ENUM [ addresses ] line")
+    errors = [l for l in text.splitlines() if l.startswith("Error: ")]
+    check(len(errors) == 1, f"expected exactly one error line, got {errors}")
+
+
+def case_symbolize(r):
+    """--symbolize names the function of each return address."""
+    _, text = r.trace([r.program("osmesa_calls")], ["--symbolize"])
+    check(re.search(r"^Error: GL_INVALID_ENUM \[.* main\+0x[0-9a-f]+\(spy_osmesa_calls\)", text, re.M),
+          "no main+offset in the symbolized stack")
+
+
+def case_crash(r):
+    """A program that segfaults after N calls: all N are in the trace; it still dies of SIGSEGV."""
+    n = 2000
+    result, text = r.trace([r.program("crash_after"), str(n)])
+    check(result.returncode == -signal.SIGSEGV, f"exit {result.returncode}, expected SIGSEGV")
+    calls = [l for l in text.splitlines() if l.startswith("glClearColor(")]
+    check(len(calls) == n, f"{len(calls)} glClearColor lines of {n}")
+    check(calls[-1] == f"glClearColor({(n - 1) / n:g}, 0, 0, 1);" or calls[-1].startswith("glClearColor(0.9995"),
+          f"last call is {calls[-1]}")
+
+
+def case_threads(r):
+    """8 threads x 100000 calls: no torn or lost line."""
+    threads, calls = 8, 100000
+    result, text = r.trace([r.program("threads"), str(threads), str(calls)], ["--no-errors"],
+                           timeout=600)
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    per_thread = collections.Counter()
+    for line in text.splitlines():
+        check(LINE.match(line), f"torn line: {line[:120]!r}")
+        m = re.match(r"^(?:\[T(\d+)\] )?glClearColor\([0-9.e-]+, (\d+), 0, 1\);$", line)
+        if m:
+            per_thread[m.group(2)] += 1
+    check(sorted(per_thread.values()) == [calls] * threads,
+          f"glClearColor per thread: {dict(per_thread)}")
+
+
+def case_fork(r):
+    """Parent and child traces are both complete, and separate."""
+    result, parent = r.trace([r.program("forker")])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    children = glob.glob(r.trace_path() + ".*")
+    check(len(children) == 1, f"expected one child trace, found {children}")
+    with open(children[0], encoding="utf-8") as f:
+        child = f.read()
+    count = lambda text, name: sum(l.startswith(name + "(") for l in text.splitlines())
+    check(count(parent, "glClearColor") == 10 and count(parent, "glClearStencil") == 10,
+          "parent trace incomplete")
+    check(count(parent, "glClearDepth") == 0, "child's calls in the parent's trace")
+    check(count(child, "glClearDepth") == 5, "child trace incomplete")
+    check(count(child, "glClearColor") == 0 and count(child, "glClearStencil") == 0,
+          "parent's calls in the child's trace")
+
+
+def case_breakpoint(r):
+    """Under gdb in batch mode, --break stops at the named call."""
+    gdb = shutil.which("gdb")
+    check(gdb, "gdb is not installed")
+    result = subprocess.run(
+        # An exact name: gdb hands arguments to a shell, which would expand a glob.
+        [gdb, "-batch", "-nx", "-ex", "run", "-ex", "bt",
+         "--args", r.args.launcher, "--break", "glBlendFunc", "--", r.program("osmesa_calls")],
+        capture_output=True, text=True, timeout=120, cwd=r.work)
+    out = result.stdout + result.stderr
+    check("SIGTRAP" in out, f"gdb did not stop on SIGTRAP:\n{out[-2000:]}")
+    check(re.search(r"#\d+ .*glBlendFunc", out), f"the stop is not in glBlendFunc:\n{out[-2000:]}")
+
+
+def case_breakpoint_without_debugger(r):
+    """Without a debugger, a breakpoint is a line in the trace and the program goes on."""
+    result, text = r.trace([r.program("osmesa_calls")], ["--break", "glBlend*"])
+    check(result.returncode == 0, "program did not run to the end")
+    check("// breakpoint (--break, no debugger attached): glBlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA)"
+          in text, "no breakpoint line")
+
+
+def case_filter(r):
+    """--filter and --exclude choose what is printed; the program is unaffected."""
+    result, text = r.trace([r.program("osmesa_calls")], ["--filter", "glBlend*", "--filter", "glDraw*"])
+    calls = [l.split("(")[0] for l in text.splitlines() if "(" in l and not l.startswith(("Error", "//"))]
+    check(result.returncode == 0 and set(calls) == {"glBlendFunc", "glDrawBuffer"}, f"printed {set(calls)}")
+    result, text = r.trace([r.program("osmesa_calls")], ["--exclude", "gl*", "--exclude", "OSMesa*"])
+    check(result.returncode == 0 and not [l for l in text.splitlines() if "(" in l], "excluded calls printed")
+
+
+def case_stats(r):
+    """--stats prints calls per function at exit."""
+    _, text = r.trace([r.program("threads"), "2", "1000"], ["--stats", "--no-trace"])
+    m = re.search(r"^// glClearColor +(\d+) +[0-9.]+ +[0-9.]+$", text, re.M)
+    check(m and int(m.group(1)) == 2000, f"no glClearColor row with 2000 calls:\n{text[-800:]}")
+    check(not [l for l in text.splitlines() if not l.startswith("//")], "--no-trace printed calls")
+
+
+def case_glx(r):
+    """A GLX program under Xvfb: traced, one frame marker per glXSwapBuffers; --frames stops."""
+    result, text = r.trace([r.program("glx_frames"), "4"])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    check(len(re.findall(r"^glXSwapBuffers\(", text, re.M)) == 4, "glXSwapBuffers not traced 4 times")
+    check(re.findall(r"^// frame (\d+) end$", text, re.M) == ["1", "2", "3", "4"], "frame markers")
+    check(re.search(r'^glXGetProcAddressARB\("glGenBuffers"\) = 0x[0-9a-f]+;$', text, re.M), "getter")
+    check(re.search(r"^glGenBuffers\(1, 0x[0-9a-f]+\);$", text, re.M), "call through the GLX pointer")
+    _, text = r.trace([r.program("glx_frames"), "4"], ["--frames", "2"])
+    check(len(re.findall(r"^glXSwapBuffers\(", text, re.M)) == 2, "--frames 2 did not stop the trace")
+
+
+def case_egl(r):
+    """An EGL surfaceless program: GL and EGL calls traced, pointers from eglGetProcAddress too."""
+    result, text = r.trace([r.program("egl_surfaceless")])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    for pattern in (r"^eglInitialize\(", r"^eglMakeCurrent\(", r"^glClear\(GL_COLOR_BUFFER_BIT\);$",
+                    r'^eglGetProcAddress\("glGenBuffers"\) = 0x', r"^glGenBuffers\(1, 0x",
+                    r"^// frame 2 end$"):
+        check(re.search(pattern, text, re.M), f"no line matching {pattern}")
+
+
+def case_no_gl(r):
+    """A program that uses no GL is unaffected, and its trace is empty."""
+    plain = r.run([r.program("no_gl")], traced=False)
+    result, text = r.trace([r.program("no_gl")])
+    check((result.returncode, result.stdout) == (plain.returncode, plain.stdout), "output changed")
+    check(text == "", f"trace not empty: {text[:200]!r}")
+
+
+def case_launcher_errors(r):
+    """Bad command lines end with one error line and a non-zero exit."""
+    for argv, code, message in (
+            ([], 2, "spyglass: error: PROGRAM: missing"),
+            (["--frames", "x", "--", "true"], 2, "spyglass: error: --frames"),
+            (["--", "/nonexistent/program"], 127, "spyglass: error: /nonexistent/program: No such file")):
+        result = subprocess.run([r.args.launcher, *argv], capture_output=True, text=True, timeout=30)
+        check(result.returncode == code, f"{argv}: exit {result.returncode}, expected {code}")
+        check(result.stderr.startswith(message) and result.stderr.count("\n") == 1,
+              f"{argv}: stderr {result.stderr!r}")
+
+
+CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--launcher", required=True)
+    p.add_argument("--programs", required=True)
+    p.add_argument("--golden", required=True)
+    p.add_argument("--work", required=True)
+    p.add_argument("--update", action="store_true", help="rewrite golden traces")
+    p.add_argument("case", choices=sorted(CASES))
+    args = p.parse_args()
+    try:
+        CASES[args.case](Runner(args))
+    except Failure as e:
+        print(f"spy_test: {args.case}: FAILED: {e}")
+        return 1
+    except subprocess.TimeoutExpired as e:
+        print(f"spy_test: {args.case}: FAILED: timed out: {e.cmd}")
+        return 1
+    print(f"spy_test: {args.case}: passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
