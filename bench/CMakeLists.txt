@@ -2,3 +2,4 @@
 # them all; the bench-smoke ctest label runs each once, briefly.
 add_custom_target(bench)
 add_subdirectory(glewinit)
+add_subdirectory(trace_overhead)

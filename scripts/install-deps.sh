@@ -17,7 +17,7 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev gdb
   # peers measured by the benchmarks (never linked into the product)
-  libglew-dev
+  libglew-dev apitrace apitrace-tracers
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -8,6 +8,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # FindOpenGL's GLVND targets would link libOpenGL/libGLX instead.
 find_library(SPY_LIBGL NAMES GL REQUIRED)
 find_library(SPY_LIBEGL NAMES EGL REQUIRED)
+# As a plain path too: CMake keeps plain paths in the order given.
+find_library(SPY_LIBOSMESA NAMES OSMesa REQUIRED)
 find_package(X11 REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -30,5 +32,5 @@ spy_program(glx_frames ${SPY_LIBGL} X11::X11)
 spy_program(egl_surfaceless ${SPY_LIBEGL} ${SPY_LIBGL})
 # libOSMesa first: its gl* exports work on the GLX and EGL contexts too (they
 # dispatch through Mesa's shared libglapi), libGL's do nothing under OSMesa.
-spy_program(uniform_loop PkgConfig::OSMESA ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
+spy_program(uniform_loop ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
 spy_program(no_gl)

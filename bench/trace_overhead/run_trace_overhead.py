@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""ns per glUniform1f call: native, under spyglass (excluded, stats, full trace), and apitrace.
+
+Each setting runs --runs times; the table shows the median ns/call and the cost over the
+native run of the same platform, measured in the same invocation. Figures are printed,
+never judged; the run fails only when a program fails.
+"""
+import argparse
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+
+DISPLAY = ":92"
+
+
+def ns_per_call(cmd, env):
+    out = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
+    m = re.search(r"ns_per_call=([0-9.]+)", out.stdout)
+    if out.returncode != 0 or not m:
+        raise RuntimeError(f"{' '.join(cmd)}: exit {out.returncode}: {out.stderr.strip()[-300:]}")
+    return float(m.group(1))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--program", required=True, help="spy_uniform_loop")
+    p.add_argument("--launcher", required=True, help="spyglass")
+    p.add_argument("--xvfb", required=True, help="the tests' xvfb.sh")
+    p.add_argument("--calls", type=int, default=1000000)
+    p.add_argument("--runs", type=int, default=5)
+    args = p.parse_args()
+
+    env = dict(os.environ)
+    started = False
+    if "DISPLAY" not in env and subprocess.run([args.xvfb, "start", DISPLAY]).returncode == 0:
+        env["DISPLAY"] = DISPLAY
+        started = True
+    apitrace = shutil.which("apitrace")
+    rows = []
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            trace = os.path.join(tmp, "trace.txt")
+            settings = [
+                ("native", []),
+                ("spyglass, all excluded", [args.launcher, "--exclude", "*", "--"]),
+                ("spyglass --stats", [args.launcher, "--stats", "--no-trace", "--no-errors",
+                                      "--output", trace, "--"]),
+                ("spyglass, text trace", [args.launcher, "--output", trace, "--"]),
+            ]
+            if apitrace:
+                settings.append(("apitrace trace", [apitrace, "trace", "--output",
+                                                    os.path.join(tmp, "a.trace")]))
+            for platform in ("osmesa", "glx"):
+                if platform == "glx" and "DISPLAY" not in env:
+                    continue
+                native = None
+                for name, prefix in settings:
+                    # apitrace cannot trace OSMesa: its pointers bypass it.
+                    if name.startswith("apitrace") and platform == "osmesa":
+                        continue
+                    runs = [ns_per_call(prefix + [args.program, str(args.calls), platform], env)
+                            for _ in range(args.runs)]
+                    value = statistics.median(runs)
+                    native = value if native is None else native
+                    rows.append((platform, name, value, value - native))
+    finally:
+        if started:
+            subprocess.run([args.xvfb, "stop", DISPLAY])
+
+    print(f"glUniform1f, ns per call (median of {args.runs} runs of {args.calls} calls)")
+    print(f"{'platform':8} {'setting':24} {'ns/call':>9} {'over native':>12}")
+    for platform, name, value, over in rows:
+        print(f"{platform:8} {name:24} {value:9.1f} {over:12.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
