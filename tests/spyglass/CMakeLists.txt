@@ -2,7 +2,7 @@
 # by spy_test.py; golden traces live in tests/golden/.
 add_subdirectory(programs)
 
-set(spy_cases osmesa_golden value_formats transparent_errors symbolize crash threads fork
+set(spy_cases osmesa_golden value_formats transparent_errors symbolize crash threads fork exec
     breakpoint breakpoint_without_debugger filter stats glx egl no_gl launcher_errors)
 set(spy_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.py
     --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs

@@ -173,6 +173,24 @@ def case_fork(r):
           "parent's calls in the child's trace")
 
 
+def case_exec(r):
+    """Programs the traced program executes are traced too, unless --no-follow."""
+    def traced_calls():
+        text = ""
+        for path in glob.glob(r.trace_path() + "*"):
+            with open(path, encoding="utf-8") as f:
+                text += f.read()
+            os.remove(path)
+        return [l for l in text.splitlines() if l.startswith("glBlendFunc(")]
+    shell = ["/bin/sh", "-c", f"{r.program('osmesa_calls')} >/dev/null; echo done"]
+    result, _ = r.trace(shell)
+    check(result.returncode == 0 and result.stdout == "done\n", f"shell failed: {result.stderr}")
+    check(len(traced_calls()) == 1, "the exec'd program was not traced")
+    result, _ = r.trace(shell, ["--no-follow"])
+    check(result.returncode == 0, "shell failed with --no-follow")
+    check(traced_calls() == [], "--no-follow still traced the exec'd program")
+
+
 def case_breakpoint(r):
     """Under gdb in batch mode, --break stops at the named call."""
     gdb = shutil.which("gdb")
