@@ -14,6 +14,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from xdisplay import x_display  # noqa: E402
+
 LOADERS = ("stock", "full", "subset")
 DISPLAY = ":94"
 
@@ -36,13 +39,7 @@ def main():
     p.add_argument("--repeats", type=int, default=200)
     args = p.parse_args()
 
-    env = dict(os.environ)
-    started = False
-    if "DISPLAY" not in env:
-        if subprocess.run([args.xvfb, "start", DISPLAY]).returncode == 0:
-            env["DISPLAY"] = DISPLAY
-            started = True
-    try:
+    with x_display(args.xvfb, DISPLAY) as env:
         rows = {}
         for platform in ("osmesa", "egl", "glx"):
             for loader in LOADERS:
@@ -57,9 +54,6 @@ def main():
                                             statistics.median(r[1] for r in runs),
                                             {r[2] for r in runs})
         experimental = experimental_counts(args, env)
-    finally:
-        if started:
-            subprocess.run([args.xvfb, "stop", DISPLAY])
 
     print(f"glewInit, microseconds (median of {args.processes} processes; "
           f"warm: median of {args.repeats} calls)")

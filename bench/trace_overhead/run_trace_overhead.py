@@ -14,6 +14,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from xdisplay import x_display  # noqa: E402
+
 DISPLAY = ":92"
 
 
@@ -34,42 +37,33 @@ def main():
     p.add_argument("--runs", type=int, default=5)
     args = p.parse_args()
 
-    env = dict(os.environ)
-    started = False
-    if "DISPLAY" not in env and subprocess.run([args.xvfb, "start", DISPLAY]).returncode == 0:
-        env["DISPLAY"] = DISPLAY
-        started = True
     apitrace = shutil.which("apitrace")
     rows = []
-    try:
-        with tempfile.TemporaryDirectory() as tmp:
-            trace = os.path.join(tmp, "trace.txt")
-            settings = [
-                ("native", []),
-                ("spyglass, all excluded", [args.launcher, "--exclude", "*", "--"]),
-                ("spyglass --stats", [args.launcher, "--stats", "--no-trace", "--no-errors",
-                                      "--output", trace, "--"]),
-                ("spyglass, text trace", [args.launcher, "--output", trace, "--"]),
-            ]
-            if apitrace:
-                settings.append(("apitrace trace", [apitrace, "trace", "--output",
-                                                    os.path.join(tmp, "a.trace")]))
-            for platform in ("osmesa", "glx"):
-                if platform == "glx" and "DISPLAY" not in env:
+    with x_display(args.xvfb, DISPLAY) as env, tempfile.TemporaryDirectory() as tmp:
+        trace = os.path.join(tmp, "trace.txt")
+        settings = [
+            ("native", []),
+            ("spyglass, all excluded", [args.launcher, "--exclude", "*", "--"]),
+            ("spyglass --stats", [args.launcher, "--stats", "--no-trace", "--no-errors",
+                                  "--output", trace, "--"]),
+            ("spyglass, text trace", [args.launcher, "--output", trace, "--"]),
+        ]
+        if apitrace:
+            settings.append(("apitrace trace", [apitrace, "trace", "--output",
+                                                os.path.join(tmp, "a.trace")]))
+        for platform in ("osmesa", "glx"):
+            if platform == "glx" and "DISPLAY" not in env:
+                continue
+            native = None
+            for name, prefix in settings:
+                # apitrace cannot trace OSMesa: its pointers bypass it.
+                if name.startswith("apitrace") and platform == "osmesa":
                     continue
-                native = None
-                for name, prefix in settings:
-                    # apitrace cannot trace OSMesa: its pointers bypass it.
-                    if name.startswith("apitrace") and platform == "osmesa":
-                        continue
-                    runs = [ns_per_call(prefix + [args.program, str(args.calls), platform], env)
-                            for _ in range(args.runs)]
-                    value = statistics.median(runs)
-                    native = value if native is None else native
-                    rows.append((platform, name, value, value - native))
-    finally:
-        if started:
-            subprocess.run([args.xvfb, "stop", DISPLAY])
+                runs = [ns_per_call(prefix + [args.program, str(args.calls), platform], env)
+                        for _ in range(args.runs)]
+                value = statistics.median(runs)
+                native = value if native is None else native
+                rows.append((platform, name, value, value - native))
 
     print(f"glUniform1f, ns per call (median of {args.runs} runs of {args.calls} calls)")
     print(f"{'platform':8} {'setting':24} {'ns/call':>9} {'over native':>12}")

@@ -8,7 +8,7 @@ target_compile_options(glcontext PRIVATE ${PROJECT_WARNINGS})
 # glewinfo and visualinfo link the static loader: they read its internal
 # tables (entry point names, reported extensions) to print each one's status.
 add_library(tool_args STATIC tool_args.c)
-target_link_libraries(tool_args PUBLIC glcontext)
+target_link_libraries(tool_args PUBLIC glcontext PRIVATE GLEW_static)
 target_compile_options(tool_args PRIVATE ${PROJECT_WARNINGS})
 
 foreach(tool glewinfo visualinfo)

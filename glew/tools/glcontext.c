@@ -236,10 +236,36 @@ static int osm_load(osm_api *a, char *err, size_t n)
   return 0;
 }
 
+/* A required entry point of a library: its name and where it goes in the api struct. */
+typedef struct { const char *name; size_t off; } required_sym;
+
+/* Opens the first of `names` and fills every required symbol of `api`, or
+   fails with "<platform>: <library> ..." and leaves nothing open. */
+static int load_required(void **lib, const char *const *names, const char **libname,
+                         const required_sym *req, size_t count, void *api,
+                         const char *platform, char *err, size_t n)
+{
+  char why[256];
+  size_t i;
+  *lib = open_first(names, libname, why, sizeof why);
+  if (!*lib) {
+    set_err(err, n, "%s: %s not found: %s", platform, names[0], why);
+    return -1;
+  }
+  for (i = 0; i < count; ++i) {
+    if (load_sym(*lib, req[i].name, (char *)api + req[i].off, sizeof(void (*)(void)))) {
+      set_err(err, n, "%s: %s does not export %s", platform, *libname, req[i].name);
+      unload(lib);
+      return -1;
+    }
+  }
+  return 0;
+}
+
 static int egl_load(egl_api *a, char *err, size_t n)
 {
   static const char *const names[] = { "libEGL.so.1", "libEGL.so", NULL };
-  static const struct { const char *name; size_t off; } req[] = {
+  static const required_sym req[] = {
 #define R(f, m) { f, offsetof(egl_api, m) }
     R("eglGetProcAddress", GetProcAddress), R("eglGetError", GetError),
     R("eglQueryString", QueryString), R("eglInitialize", Initialize),
@@ -252,21 +278,9 @@ static int egl_load(egl_api *a, char *err, size_t n)
     R("eglGetCurrentContext", GetCurrentContext),
 #undef R
   };
-  char why[256];
-  size_t i;
   memset(a, 0, sizeof *a);
-  a->lib = open_first(names, &a->libname, why, sizeof why);
-  if (!a->lib) {
-    set_err(err, n, "EGL: libEGL.so.1 not found: %s", why);
+  if (load_required(&a->lib, names, &a->libname, req, sizeof req / sizeof req[0], a, "EGL", err, n))
     return -1;
-  }
-  for (i = 0; i < sizeof req / sizeof req[0]; ++i) {
-    if (load_sym(a->lib, req[i].name, (char *)a + req[i].off, sizeof(void (*)(void)))) {
-      set_err(err, n, "EGL: %s does not export %s", a->libname, req[i].name);
-      unload(&a->lib);
-      return -1;
-    }
-  }
   LOADSYM(a->lib, a->GetPlatformDisplay, "eglGetPlatformDisplay");
   {
     __eglMustCastToProperFunctionPointerType p;
@@ -281,7 +295,7 @@ static int egl_load(egl_api *a, char *err, size_t n)
 static int x11_load(x11_api *a, char *err, size_t n)
 {
   static const char *const names[] = { "libX11.so.6", "libX11.so", NULL };
-  static const struct { const char *name; size_t off; } req[] = {
+  static const required_sym req[] = {
 #define R(f, m) { f, offsetof(x11_api, m) }
     R("XOpenDisplay", OpenDisplay), R("XCloseDisplay", CloseDisplay),
     R("XSetErrorHandler", SetErrorHandler), R("XSync", Sync), R("XFree", Free),
@@ -289,29 +303,17 @@ static int x11_load(x11_api *a, char *err, size_t n)
     R("XCreateWindow", CreateWindow), R("XDestroyWindow", DestroyWindow),
 #undef R
   };
-  char why[256];
-  size_t i;
   const char *libname = NULL;
   memset(a, 0, sizeof *a);
-  a->lib = open_first(names, &libname, why, sizeof why);
-  if (!a->lib) {
-    set_err(err, n, "GLX: libX11.so.6 not found: %s", why);
+  if (load_required(&a->lib, names, &libname, req, sizeof req / sizeof req[0], a, "GLX", err, n))
     return -1;
-  }
-  for (i = 0; i < sizeof req / sizeof req[0]; ++i) {
-    if (load_sym(a->lib, req[i].name, (char *)a + req[i].off, sizeof(void (*)(void)))) {
-      set_err(err, n, "GLX: %s does not export %s", libname, req[i].name);
-      unload(&a->lib);
-      return -1;
-    }
-  }
   return 0;
 }
 
 static int glx_load(glx_api *a, char *err, size_t n)
 {
   static const char *const names[] = { "libGL.so.1", "libGLX.so.0", NULL };
-  static const struct { const char *name; size_t off; } req[] = {
+  static const required_sym req[] = {
 #define R(f, m) { f, offsetof(glx_api, m) }
     R("glXQueryVersion", QueryVersion),
     R("glXQueryExtensionsString", QueryExtensionsString),
@@ -325,21 +327,9 @@ static int glx_load(glx_api *a, char *err, size_t n)
     R("glXGetCurrentContext", GetCurrentContext),
 #undef R
   };
-  char why[256];
-  size_t i;
   memset(a, 0, sizeof *a);
-  a->lib = open_first(names, &a->libname, why, sizeof why);
-  if (!a->lib) {
-    set_err(err, n, "GLX: libGL.so.1 not found (nor libGLX.so.0): %s", why);
+  if (load_required(&a->lib, names, &a->libname, req, sizeof req / sizeof req[0], a, "GLX", err, n))
     return -1;
-  }
-  for (i = 0; i < sizeof req / sizeof req[0]; ++i) {
-    if (load_sym(a->lib, req[i].name, (char *)a + req[i].off, sizeof(void (*)(void)))) {
-      set_err(err, n, "GLX: %s does not export %s", a->libname, req[i].name);
-      unload(&a->lib);
-      return -1;
-    }
-  }
   if (LOADSYM(a->lib, a->GetProcAddressARB, "glXGetProcAddressARB") &&
       LOADSYM(a->lib, a->GetProcAddressARB, "glXGetProcAddress")) {
     set_err(err, n, "GLX: %s does not export glXGetProcAddressARB", a->libname);

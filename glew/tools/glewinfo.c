@@ -52,23 +52,11 @@ static void print_api(int api, const unsigned char *reported) {
 
 int main(int argc, char **argv) {
   tool_args args;
-  if (tool_args_parse(tool, argc, argv, &args))
-    return 2;
-  if (args.help) {
-    tool_args_usage(tool, "Reports the OpenGL versions and extensions the driver supports, "
-                          "and the status of each entry point.");
-    return 0;
-  }
-  glctx *ctx = tool_create_context(tool, &args);
+  int exit_code;
+  glctx *ctx = tool_start(tool, "Reports the OpenGL versions and extensions the driver supports, "
+                          "and the status of each entry point.", argc, argv, &args, &exit_code);
   if (!ctx)
-    return 1;
-  glewExperimental = args.experimental ? GL_TRUE : GL_FALSE;
-  GLenum status = glewInit();
-  if (status != GLEW_OK) {
-    fprintf(stderr, "%s: error: glewInit: %s\n", tool, glewGetErrorString(status));
-    glctx_destroy(ctx);
-    return 1;
-  }
+    return exit_code;
   typedef const GLubyte *(*get_string_fn)(GLenum);
   get_string_fn get_string = (get_string_fn)glewGetProcAddress("glGetString");
   glctx_platform platform = glctx_get_platform(ctx);

@@ -1,5 +1,7 @@
 #include "tool_args.h"
 
+#include <GL/glew.h>
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -96,5 +98,30 @@ glctx *tool_create_context(const char *tool, const tool_args *args) {
                                     ? glctx_default_platform(args->context.display)
                                     : args->context.platform),
             err);
+  return ctx;
+}
+
+glctx *tool_start(const char *tool, const char *summary, int argc, char **argv, tool_args *args,
+                  int *exit_code) {
+  *exit_code = 2;
+  if (tool_args_parse(tool, argc, argv, args))
+    return NULL;
+  *exit_code = 0;
+  if (args->help) {
+    tool_args_usage(tool, summary);
+    return NULL;
+  }
+  *exit_code = 1;
+  glctx *ctx = tool_create_context(tool, args);
+  if (!ctx)
+    return NULL;
+  glewExperimental = args->experimental ? GL_TRUE : GL_FALSE;
+  GLenum status = glewInit();
+  if (status != GLEW_OK) {
+    fprintf(stderr, "%s: error: glewInit: %s\n", tool, glewGetErrorString(status));
+    glctx_destroy(ctx);
+    return NULL;
+  }
+  *exit_code = 0;
   return ctx;
 }

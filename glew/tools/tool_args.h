@@ -18,4 +18,10 @@ void tool_args_usage(const char *tool, const char *summary);
 /* Creates the context the arguments ask for, or prints the error and returns NULL. */
 glctx *tool_create_context(const char *tool, const tool_args *args);
 
+/* What every tool does first: parse argv, answer -h, create the context, run
+   glewInit (with glewExperimental from -experimental). Returns the context, or
+   NULL with *exit_code set: 0 after -h, 1 or 2 after a printed error. */
+glctx *tool_start(const char *tool, const char *summary, int argc, char **argv, tool_args *args,
+                  int *exit_code);
+
 #endif
