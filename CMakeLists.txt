@@ -33,6 +33,7 @@ include(cmake/Glgen.cmake)
 add_subdirectory(registry)
 add_subdirectory(glew)
 add_subdirectory(spyglass)
+add_subdirectory(volren)
 
 if(BUILD_TESTING)
   add_subdirectory(generator/tests)

@@ -1,10 +1,12 @@
 # glgen_add_loader(<name> [STATIC] [VERSION x.y] [PROFILE compat|core]
-#                  [EXTENSIONS "GL_A GL_B ..."] [OUTPUT_NAME n] [SOVERSION s])
+#                  [EXTENSIONS "GL_A GL_B ..."] [OUTPUT_NAME n] [SOVERSION s]
+#                  [LOAD_ALL_GL])
 #
 # Generates a GLEW-compatible loader for one selection of the registry and
 # builds it with the hand-written runtime. The generated headers live in the
 # build tree only: <binary dir>/<name>/include. Without VERSION, PROFILE and
-# EXTENSIONS the loader covers the whole registry.
+# EXTENSIONS the loader covers the whole registry. LOAD_ALL_GL resolves GL
+# 1.0/1.1 through the context too, so the program links no libGL.
 set(GLEW_RUNTIME_SOURCES
   ${PROJECT_SOURCE_DIR}/glew/src/platform.c
   ${PROJECT_SOURCE_DIR}/glew/src/units.c
@@ -29,7 +31,7 @@ function(glgen_generate name)
 endfunction()
 
 function(glgen_add_loader name)
-  cmake_parse_arguments(arg "STATIC" "VERSION;PROFILE;EXTENSIONS;OUTPUT_NAME;SOVERSION" "" ${ARGN})
+  cmake_parse_arguments(arg "STATIC;LOAD_ALL_GL" "VERSION;PROFILE;EXTENSIONS;OUTPUT_NAME;SOVERSION" "" ${ARGN})
   set(out "${CMAKE_CURRENT_BINARY_DIR}/${name}")
   set(select_args)
   if(arg_VERSION)
@@ -42,6 +44,9 @@ function(glgen_add_loader name)
     # An empty list still means "only these", so pass it through a file.
     file(WRITE "${out}.extensions" "${arg_EXTENSIONS}\n")
     list(APPEND select_args "--extensions=@${out}.extensions")
+  endif()
+  if(arg_LOAD_ALL_GL)
+    list(APPEND select_args --load-all-gl)
   endif()
   set(generated
     "${out}/include/GL/glew.h" "${out}/include/GL/glxew.h" "${out}/include/GL/eglew.h"

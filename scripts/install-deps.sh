@@ -14,10 +14,12 @@ packages=(
   libglx-mesa0 xvfb xauth
   # command lines
   libcli11-dev
+  # volren: NRRD volumes (Teem), PNG images, MPI, the study's plot
+  libteem-dev libpng-dev gnuplot-nox
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev gdb
   # peers measured by the benchmarks (never linked into the product)
-  libglew-dev apitrace apitrace-tracers
+  libglew-dev apitrace apitrace-tracers python3-vtk9
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -21,6 +21,7 @@ add_subdirectory(headers)
 add_subdirectory(abi)
 add_subdirectory(consumer)
 add_subdirectory(spyglass)
+add_subdirectory(volren)
 
 # A driver that reports an extension but lacks one of its entry points: the
 # flag is false and glewinfo names the missing function.

@@ -63,6 +63,9 @@ def build_parser():
     p.add_argument("--emit", action="append", default=[], metavar="WHAT",
                    help="output to write: loader, spyglass; repeatable")
     p.add_argument("--out-dir", metavar="DIR", help="where emitters write")
+    p.add_argument("--load-all-gl", action="store_true",
+                   help="loader: resolve GL 1.0/1.1 commands through the context too, "
+                        "so the program needs no libGL (GLEW links them)")
     p.add_argument("--dump-model", metavar="FILE", help="write the parsed model as JSON")
     p.add_argument("--timing", action="store_true", help="print the time of each stage")
     return p
@@ -95,7 +98,11 @@ def run(argv):
                  extensions=_read_extensions(args.extensions))
     t2 = time.perf_counter()
     for name in args.emit:
-        _emitter(name)(sel).write(args.out_dir)
+        emitter = _emitter(name)
+        if name == "loader":
+            emitter(sel, load_all_gl=args.load_all_gl).write(args.out_dir)
+        else:
+            emitter(sel).write(args.out_dir)
     t3 = time.perf_counter()
     if args.timing:
         print(f"glgen: parse {t1 - t0:.3f}s, select {t2 - t1:.3f}s, emit {t3 - t2:.3f}s",

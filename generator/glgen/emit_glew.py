@@ -69,11 +69,17 @@ def is_linked(unit):
 
 
 class LoaderEmitter:
-    def __init__(self, selection):
+    def __init__(self, selection, load_all_gl=False):
+        """load_all_gl: resolve GL 1.0/1.1 through the context as well, so the
+        program needs no libGL (GLEW links them; a program that chooses its
+        context at run time, OSMesa or EGL, cannot)."""
         self.sel = selection
         self.reg = selection.registry
         self.apis = [a for a in ("gl", "glx", "egl") if a in selection.apis]
-        self.linked = {c for u in selection.units() if is_linked(u) for c in u.commands}
+        self.linked_units = {u.name for u in selection.units()
+                             if is_linked(u) and not (load_all_gl and u.api == "gl")}
+        self.linked = {c for u in selection.units() if u.name in self.linked_units
+                       for c in u.commands}
         self.undeclarable = {c for c in selection.commands
                              if any(p.ptype in UNDECLARED_TYPES for p in self.reg.commands[c].params)}
         # Loaded commands: those the loader resolves into pointers.
@@ -173,7 +179,7 @@ class LoaderEmitter:
             refs += loaded_flag + loaded_rest
             major, minor = u.number or (0, 0)
             rows.append(f"  {{ {names.add(u.name)}, &{STYLES[u.api].var(u.name)}, {API_IDS[u.api]}, "
-                        f"{int(u.is_feature)}, {major}, {minor}, {int(is_linked(u))}, "
+                        f"{int(u.is_feature)}, {major}, {minor}, {int(u.name in self.linked_units)}, "
                         f"{int(any(c in self.undeclarable for c in u.flag_commands))}, {first}, "
                         f"{len(loaded_flag)}, {len(loaded_flag) + len(loaded_rest)} }},")
         out.append("const unsigned short glew_unit_commands[] = {")

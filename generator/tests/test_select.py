@@ -242,6 +242,23 @@ class VersionTest(unittest.TestCase):
         self.assertIn("#define GLEW_VERSION_4_5 ", glew_h)
         self.assertEqual(words_in(glew_h, only_46), set())
 
+    def test_load_all_gl_turns_gl_1_1_prototypes_into_pointers(self):
+        sel = select(self.reg, apis=list(BUILD_APIS), version="3.3", profile="core",
+                     extensions=[])
+        with tempfile.TemporaryDirectory(prefix="glgen-select-") as out:
+            LoaderEmitter(sel).write(out)
+            linked = read_text(os.path.join(out, "include", "GL", "glew.h"))
+            LoaderEmitter(sel, load_all_gl=True).write(out)
+            loaded = read_text(os.path.join(out, "include", "GL", "glew.h"))
+            glxew = read_text(os.path.join(out, "include", "GL", "glxew.h"))
+        self.assertIn("GLAPI GLenum GLAPIENTRY glGetError (void);", linked)
+        self.assertNotIn("#define glGetError ", linked)
+        self.assertNotIn("GLAPIENTRY glGetError (void);", loaded)
+        self.assertIn("#define glGetError GLEW_GET_FUN(__glewGetError)", loaded)
+        # Only GL: the window-system APIs keep GLEW's linked prototypes.
+        self.assertIn("glXGetCurrentContext (", glxew)
+        self.assertNotIn("#define glXGetCurrentContext ", glxew)
+
     def test_default_version_is_the_newest(self):
         sel = select(self.reg, apis=list(BUILD_APIS), extensions=[])
         newest = max(f.number for f in self.features.values())

@@ -1,0 +1,19 @@
+# volren's tests: units without GL, rendering against the reference and the
+# exact integrals (OSMesa), and the command line's errors.
+set(VOLREN_TEST_FLAGS ${PROJECT_WARNINGS})
+
+function(volren_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE volren_app GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE VOLREN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE ${VOLREN_TEST_FLAGS})
+  gtest_discover_tests(${name} TEST_PREFIX "volren." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS unit ENVIRONMENT "VOLREN_STENT=${PROJECT_SOURCE_DIR}/../shared/data/stent.nrrd")
+endfunction()
+
+volren_test(volren_classify_test classify_test.cpp)
+volren_test(volren_synthetic_test synthetic_test.cpp)
+volren_test(volren_analytic_test analytic_test.cpp)
+volren_test(volren_extremes_test extremes_test.cpp)
+volren_test(volren_io_test io_test.cpp)

@@ -1,0 +1,66 @@
+# volren: the texture-slicing volume renderer. It sees GL only through a
+# subset loader generated for GL 3.3 core (our glew), never system GL headers.
+# Debian's TeemConfig.cmake points its imported target at the package's
+# build directory, so find the header and library directly.
+find_path(TEEM_INCLUDE_DIR teem/nrrd.h)
+find_library(TEEM_LIBRARY teem)
+if(NOT TEEM_INCLUDE_DIR OR NOT TEEM_LIBRARY)
+  message(FATAL_ERROR "Teem not found: install the Debian package libteem-dev")
+endif()
+find_package(PNG REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
+
+# LOAD_ALL_GL: the context is OSMesa or EGL, chosen at run time, so even GL
+# 1.1 must come from that context, never from a linked libGL.
+glgen_add_loader(volren_glew STATIC LOAD_ALL_GL VERSION 3.3 PROFILE core
+  EXTENSIONS GL_KHR_debug OUTPUT_NAME volren_glew)
+
+# Everything without GL: volume, classification, geometry, reference.
+add_library(volren_core STATIC
+  src/core/volume.cpp
+  src/core/image.cpp
+  src/core/bricks.cpp
+  src/core/image_metrics.cpp
+  src/io/nrrd_reader.cpp
+  src/io/raw_reader.cpp
+  src/io/volume_checks.cpp
+  src/io/image_writer.cpp
+  src/classify/transfer_function.cpp
+  src/classify/opacity.cpp
+  src/classify/tables.cpp
+  src/scene/synthetic.cpp
+  src/scene/analytic.cpp
+  src/render/camera.cpp
+  src/render/slicing.cpp
+  src/render/visibility.cpp
+  src/render/empty_space.cpp
+  src/render/settings.cpp
+  src/reference/field_sampler.cpp
+  src/reference/ray_caster.cpp
+)
+target_include_directories(volren_core PUBLIC src ${TEEM_INCLUDE_DIR})
+target_link_libraries(volren_core PUBLIC ${TEEM_LIBRARY} PNG::PNG Threads::Threads)
+target_compile_options(volren_core PRIVATE ${PROJECT_WARNINGS})
+
+# The GL renderer, through the subset loader and a run-time chosen context.
+add_library(volren_gl STATIC
+  src/render/gl_context.cpp
+  src/render/gl_objects.cpp
+  src/render/shaders.cpp
+  src/render/slice_renderer.cpp
+)
+target_link_libraries(volren_gl PUBLIC volren_core volren_glew glcontext ${CMAKE_DL_LIBS})
+target_compile_options(volren_gl PRIVATE ${PROJECT_WARNINGS})
+
+add_library(volren_app STATIC
+  src/app/options.cpp
+  src/app/scene_setup.cpp
+  src/app/progress.cpp
+  src/app/frame_loop.cpp
+)
+target_link_libraries(volren_app PUBLIC volren_gl CLI11::CLI11)
+target_compile_options(volren_app PRIVATE ${PROJECT_WARNINGS})
+
+add_executable(volren src/app/main.cpp)
+target_link_libraries(volren PRIVATE volren_app)
+target_compile_options(volren PRIVATE ${PROJECT_WARNINGS})

@@ -1,0 +1,141 @@
+#include "app/options.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <vector>
+
+#include "core/error.h"
+
+namespace volren {
+
+namespace {
+
+std::array<double, 3> triple(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+// CLI11's messages name the option first ("--size: ..."); keep them as one
+// line and give the others a place.
+InputError from_cli11(const CLI::ParseError& e) {
+  std::string what = e.what();
+  for (char& c : what)
+    if (c == '\n') c = ' ';
+  if (!what.empty() && what[0] == '-') {
+    const size_t colon = what.find(':');
+    if (colon != std::string::npos)
+      return InputError(what.substr(0, colon), what.substr(colon + 2 <= what.size() ? colon + 2 : colon + 1));
+  }
+  return InputError("command line", what);
+}
+
+}  // namespace
+
+std::array<int, 2> parse_size(const std::string& s, const std::string& where) {
+  int w = 0, h = 0;
+  char extra = 0;
+  if (std::sscanf(s.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 || h < 1 || w > 32768 || h > 32768)
+    throw InputError(where, "expected WIDTHxHEIGHT with sides in 1..32768, got '" + s + "'");
+  return {w, h};
+}
+
+std::optional<Options> parse_options(int argc, char** argv) {
+  Options o;
+  CLI::App app{"volren: texture-slicing volume renderer (one rank; see mpirun for several)", "volren"};
+  app.set_version_flag("--version", "volren 0.1.0");
+  std::string size = "512x512", classify = "post", target = "rgba16f", context = "osmesa";
+  std::vector<double> view, background, range, spacing;
+  std::vector<int64_t> dims;
+  std::string type = "uint8", endian = "little";
+
+  auto* in = app.add_option("-i,--input", o.scene.input, "volume file: NRRD (.nrrd/.nhdr), or raw with --dims")
+                 ->check(CLI::ExistingFile);
+  app.add_option("--dims", dims, "raw input: voxels X,Y,Z")->delimiter(',')->expected(3)->needs(in)
+      ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
+  app.add_option("--type", type, "raw input: uint8|int8|uint16|int16|uint32|int32|float32|float64")
+      ->capture_default_str();
+  app.add_option("--endian", endian, "raw input: little|big")->capture_default_str();
+  app.add_option("--spacing", spacing, "raw input: voxel spacing X,Y,Z")->delimiter(',')->expected(3)
+      ->check(CLI::PositiveNumber);
+  auto* synth = app.add_option("--synthetic", o.scene.synthetic, "built-in field instead of a file")
+                    ->check(CLI::IsMember({"sphere", "slab", "marschner-lobb", "turbulence"}))->excludes(in);
+  app.add_option("--synthetic-size", o.scene.synthetic_size, "voxels per side of the built-in field")
+      ->check(CLI::Range(1, 1024))->capture_default_str();
+  app.add_flag("--demo", o.scene.demo, "render the built-in demo scene (no file needed)")->excludes(in)->excludes(synth);
+  app.add_option("--range", range, "data values mapped to 0 and 1 (default: the volume's min,max)")
+      ->delimiter(',')->expected(2);
+  app.add_option("--tf", o.scene.tf, "transfer function: ct-bone|ct-soft|grey-ramp or a file of 'value r g b a' lines "
+                 "(default: grey-ramp for files, a matching one for built-in fields)");
+
+  app.add_option("--classify", classify, "pre|post|preintegrated")->capture_default_str();
+  app.add_option("--target", target, "render target: rgba8|rgba16f|rgba32f")->capture_default_str();
+  app.add_flag("!--keep-target", o.render.promote_faint_target,
+               "keep rgba8 even when every sample is too faint for it (default: switch to rgba16f)");
+  app.add_option("--slices-per-voxel", o.render.slices_per_voxel, "slice planes per voxel")
+      ->check(CLI::Range(1.0 / 64, 64.0))->capture_default_str();
+  app.add_flag("--lighting", o.render.lighting, "shade with gradients (central differences)");
+  app.add_flag("!--no-skip-empty", o.render.skip_empty, "draw blocks the transfer function makes invisible too");
+  app.add_option("--block-size", o.render.block_size, "voxels per empty-space block edge")
+      ->check(CLI::Range(2, 1024))->capture_default_str();
+  app.add_option("--texture-budget", o.render.texture_budget_mb, "MB of 3D texture per brick; larger volumes are bricked (0 = no limit)")
+      ->check(CLI::Range(int64_t(0), int64_t(1) << 20))->capture_default_str();
+
+  app.add_option("--size", size, "image WIDTHxHEIGHT")->capture_default_str();
+  app.add_option("--view", view, "camera azimuth,elevation in degrees")->delimiter(',')->expected(2);
+  app.add_option("--zoom", o.view.zoom, "magnification")->check(CLI::Range(1e-3, 1e3))->capture_default_str();
+  app.add_option("--fov", o.view.fov_deg, "perspective vertical field of view in degrees (0 = orthographic)")
+      ->check(CLI::Range(0.0, 170.0))->capture_default_str();
+  app.add_option("--background", background, "background r,g,b in [0,1], added once at the end")
+      ->delimiter(',')->expected(3)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--context", context, "GL context: osmesa|egl|egl-device")->capture_default_str();
+
+  app.add_option("-o,--output", o.output.png, "write the image as PNG");
+  app.add_option("--png-bits", o.output.png_bits, "PNG bits per channel: 8|16")
+      ->check(CLI::IsMember({8, 16}))->capture_default_str();
+  app.add_option("--nrrd", o.output.nrrd, "write the float image (premultiplied RGBA) as NRRD");
+  app.add_flag("--stats", o.output.stats, "print the time breakdown per frame");
+  app.add_option("--frames", o.output.frames, "render an orbit of N frames (benchmarks)")
+      ->check(CLI::Range(1, 1000000))->capture_default_str();
+  app.add_flag("--reference", o.output.reference, "render with the CPU double-precision ray caster");
+  app.add_option("--reference-rate", o.output.reference_rate, "reference samples per voxel (0 = --slices-per-voxel)")
+      ->check(CLI::Range(0.0, 1024.0));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    app.exit(e);
+    return std::nullopt;
+  } catch (const CLI::CallForVersion& e) {
+    app.exit(e);
+    return std::nullopt;
+  } catch (const CLI::ParseError& e) {
+    throw from_cli11(e);
+  }
+
+  if (!dims.empty()) {
+    RawFormat raw;
+    raw.dims = {dims[0], dims[1], dims[2]};
+    raw.type = parse_voxel_type(type, "--type");
+    raw.big_endian = parse_endian(endian, "--endian");
+    if (!spacing.empty()) raw.spacing = triple(spacing);
+    o.scene.raw = raw;
+  }
+  if (!range.empty()) {
+    if (!(range[1] > range[0])) throw InputError("--range", "expected lo,hi with lo < hi");
+    o.scene.range = std::array<double, 2>{range[0], range[1]};
+  }
+  if (o.scene.input.empty() && o.scene.synthetic.empty() && !o.scene.demo)
+    throw InputError("command line", "no volume: give --input FILE, --synthetic NAME or --demo (see --help)");
+  o.render.classification = parse_classification(classify);
+  o.render.target = parse_target(target);
+  o.context = parse_context_platform(context);
+  const auto wh = parse_size(size, "--size");
+  o.view.width = wh[0];
+  o.view.height = wh[1];
+  if (!view.empty()) {
+    o.view.azimuth_deg = view[0];
+    o.view.elevation_deg = view[1];
+  }
+  if (!background.empty()) o.output.background = triple(background);
+  return o;
+}
+
+}  // namespace volren

@@ -1,0 +1,51 @@
+// options.h - volren's command line (CLI11), parsed into plain settings.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "io/raw_reader.h"
+#include "render/camera.h"
+#include "render/gl_context.h"
+#include "render/settings.h"
+
+namespace volren {
+
+struct SceneOptions {
+  std::string input;                      // NRRD, or raw with `raw`
+  std::optional<RawFormat> raw;           // set by --dims
+  std::string synthetic;                  // sphere|slab|marschner-lobb|turbulence
+  int synthetic_size = 64;
+  bool demo = false;
+  std::optional<std::array<double, 2>> range;  // --range lo,hi
+  std::string tf;                         // preset name or file; empty = per scene
+};
+
+struct OutputOptions {
+  std::string png;       // -o
+  int png_bits = 8;
+  std::string nrrd;      // --nrrd: the float image
+  std::array<double, 3> background{0, 0, 0};
+  bool stats = false;
+  int frames = 1;
+  bool reference = false;         // render with the CPU ray caster instead
+  double reference_rate = 0;      // its samples per voxel; 0 = same as slices
+};
+
+struct Options {
+  SceneOptions scene;
+  RenderSettings render;
+  ViewParams view;
+  OutputOptions output;
+  ContextPlatform context = ContextPlatform::osmesa;
+};
+
+// Parses argv. Returns nullopt after printing --help / --version (exit 0).
+// Throws InputError for bad options.
+std::optional<Options> parse_options(int argc, char** argv);
+
+// "512x512" -> {512, 512}; throws InputError(where, ...).
+std::array<int, 2> parse_size(const std::string& s, const std::string& where);
+
+}  // namespace volren

@@ -1,0 +1,69 @@
+#include "app/scene_setup.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "io/nrrd_reader.h"
+#include "io/volume_checks.h"
+#include "io/raw_reader.h"
+#include "scene/synthetic.h"
+
+namespace volren {
+
+Volume synthetic_volume(const std::string& name, int size) {
+  if (name == "sphere") return sphere_field(size, "--synthetic-size");
+  if (name == "slab") return slab_field(size, "--synthetic-size");
+  if (name == "marschner-lobb") return marschner_lobb(size, "--synthetic-size");
+  if (name == "turbulence") return turbulence(size, 1, 0, "--synthetic-size");
+  throw InputError("--synthetic", "unknown field '" + name + "'");
+}
+
+namespace {
+
+bool is_preset(const std::string& name) {
+  for (const std::string& p : TransferFunction::preset_names())
+    if (p == name) return true;
+  return false;
+}
+
+// Used when --tf is not given: what shows each built-in field best.
+TransferFunction default_tf(const SceneOptions& o) {
+  const std::string field = o.demo ? kDemoSynthetic : o.synthetic;
+  if (field == "sphere" || field == "slab") return TransferFunction::step(0.5, kAnalyticInside);
+  if (field == "marschner-lobb")
+    return TransferFunction({{0.0, {0, 0, 0, 0}}, {0.45, {0.1, 0.2, 0.8, 0}}, {0.6, {0.9, 0.6, 0.2, 0.08}},
+                             {1.0, {1, 1, 0.9, 0.4}}});
+  return TransferFunction::preset("grey-ramp");
+}
+
+}  // namespace
+
+TransferFunction transfer_function_for(const SceneOptions& o) {
+  if (o.tf.empty()) return default_tf(o);
+  if (is_preset(o.tf)) return TransferFunction::preset(o.tf);
+  if (std::filesystem::exists(o.tf)) return TransferFunction::load(o.tf);
+  return TransferFunction::preset(o.tf);  // reports the unknown name
+}
+
+LoadedScene load_scene(const SceneOptions& o) {
+  LoadedScene s{Volume{}, ValueRange{}, TransferFunction::preset("grey-ramp"), ""};
+  if (o.demo) {
+    s.volume = synthetic_volume(kDemoSynthetic, o.synthetic_size);
+    s.description = std::string("demo: ") + kDemoSynthetic;
+  } else if (!o.synthetic.empty()) {
+    s.volume = synthetic_volume(o.synthetic, o.synthetic_size);
+    s.description = "synthetic " + o.synthetic;
+  } else if (o.raw) {
+    s.volume = read_raw(o.input, *o.raw);
+    s.description = o.input;
+  } else {
+    s.volume = read_nrrd(o.input);
+    s.description = o.input;
+  }
+  s.description += " " + dims_text(s.volume.dims) + " " + voxel_type_name(s.volume.source_type);
+  s.range = o.range ? ValueRange{(*o.range)[0], (*o.range)[1]} : value_range_of(s.volume);
+  s.tf = transfer_function_for(o);
+  return s;
+}
+
+}  // namespace volren

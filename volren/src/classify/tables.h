@@ -1,0 +1,31 @@
+// tables.h - classification tables and pre-classified voxels.
+//
+// All take ratio = Δ/Δ0 (sample distance over the reference length) and
+// correct TF opacity for it. Bad sizes or ratios throw InputError.
+#pragma once
+
+#include <vector>
+
+#include "classify/transfer_function.h"
+#include "core/volume.h"
+
+namespace volren {
+
+constexpr int kDefaultPostTableSize = 4096;
+constexpr int kMaxPostTableSize = 1 << 20;
+constexpr int kDefaultPreintegratedSize = 256;
+constexpr int kMaxPreintegratedSize = 1024;  // cost grows as n^3
+
+// n RGBA entries for v = i/(n-1): straight colour, corrected alpha.
+std::vector<float> post_table(const TransferFunction& tf, int n, double ratio);
+
+// n*n RGBA entries, index (j*n + i)*4 for front value sf = i/(n-1) and back
+// value sb = j/(n-1): premultiplied colour and opacity of a segment of length
+// ratio·Δ0 along which the value goes linearly from sf to sb.
+std::vector<float> preintegrated_table(const TransferFunction& tf, int n, double ratio);
+
+// Pre-classification: one straight RGBA (corrected alpha) per voxel, x fastest.
+std::vector<float> classify_voxels(const Volume& vol, const ValueRange& range, const TransferFunction& tf,
+                                   double ratio);
+
+}  // namespace volren

@@ -1,0 +1,81 @@
+#include "core/bricks.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace volren {
+
+Box VolumeGeometry::box_of(const Index3& lo, const Index3& hi) const {
+  return {{world(0, lo[0]), world(1, lo[1]), world(2, lo[2])},
+          {world(0, hi[0]), world(1, hi[1]), world(2, hi[2])}};
+}
+
+double VolumeGeometry::min_spacing() const {
+  return std::min({spacing[0], spacing[1], spacing[2]});
+}
+
+std::vector<Brick> split_brick(const VolumeGeometry& g, const Brick& parent, const Index3& counts,
+                               int ghost) {
+  for (int a = 0; a < 3; ++a)
+    if (counts[a] < 1 || counts[a] > parent.hi[a] - parent.lo[a])
+      throw std::invalid_argument("split_brick: bad brick count");
+  auto cut = [&](int axis, int64_t i) {
+    return parent.lo[axis] + (parent.hi[axis] - parent.lo[axis]) * i / counts[axis];
+  };
+  std::vector<Brick> bricks;
+  for (int64_t k = 0; k < counts[2]; ++k)
+    for (int64_t j = 0; j < counts[1]; ++j)
+      for (int64_t i = 0; i < counts[0]; ++i) {
+        Brick b;
+        b.grid_pos = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          b.lo[a] = cut(a, b.grid_pos[a]);
+          b.hi[a] = cut(a, b.grid_pos[a] + 1);
+          b.tex_lo[a] = std::max<int64_t>(parent.tex_lo[a], b.lo[a] - ghost);
+          b.tex_hi[a] = std::min<int64_t>(parent.tex_hi[a], b.hi[a] + ghost);
+        }
+        b.box = g.box_of(b.lo, b.hi);
+        bricks.push_back(b);
+      }
+  return bricks;
+}
+
+std::vector<Brick> split_into_bricks(const VolumeGeometry& g, const Index3& counts, int ghost) {
+  Brick whole;
+  whole.hi = whole.tex_hi = g.dims;
+  return split_brick(g, whole, counts, ghost);
+}
+
+Index3 brick_counts_for_budget(const Index3& dims, int64_t max_voxels, int64_t max_edge, int ghost) {
+  Index3 counts{1, 1, 1};
+  auto tex_edge = [&](int a) { return (dims[a] + counts[a] - 1) / counts[a] + 2 * ghost; };
+  for (;;) {
+    const int64_t voxels = tex_edge(0) * tex_edge(1) * tex_edge(2);
+    const int64_t edge = std::max({tex_edge(0), tex_edge(1), tex_edge(2)});
+    if (voxels <= max_voxels && edge <= max_edge) return counts;
+    // Split the longest texture edge that can still be split.
+    int axis = -1;
+    for (int a = 0; a < 3; ++a)
+      if (counts[a] < dims[a] && (axis < 0 || tex_edge(a) > tex_edge(axis))) axis = a;
+    if (axis < 0) return counts;  // one voxel per brick: the caller reports it
+    ++counts[axis];
+  }
+}
+
+Volume extract_region(const Volume& v, const Index3& lo, const Index3& hi) {
+  Volume r;
+  r.dims = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+  r.spacing = v.spacing;
+  r.source_type = v.source_type;
+  r.values.resize(static_cast<size_t>(r.voxel_count()));
+  size_t out = 0;
+  for (int64_t z = lo[2]; z < hi[2]; ++z)
+    for (int64_t y = lo[1]; y < hi[1]; ++y) {
+      const float* row = &v.values[v.index(lo[0], y, z)];
+      std::copy(row, row + r.dims[0], r.values.begin() + out);
+      out += r.dims[0];
+    }
+  return r;
+}
+
+}  // namespace volren

@@ -1,0 +1,45 @@
+// volume.h - a scalar volume (or one brick of it) in memory.
+//
+// Voxels are cell-centred: voxel (i,j,k) covers [i,i+1]x[j,j+1]x[k,k+1] in
+// voxel units, so a volume of N voxels along an axis spans N * spacing in
+// world units. This keeps a 1x1x1 volume a real (one-voxel) box.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace volren {
+
+using Index3 = std::array<int64_t, 3>;
+
+// The element type the data had on disk (values are held as float).
+enum class VoxelType { u8, i8, u16, i16, u32, i32, f32, f64 };
+
+const char* voxel_type_name(VoxelType t);
+
+struct Volume {
+  Index3 dims{0, 0, 0};                 // voxels along x, y, z (x fastest)
+  std::array<double, 3> spacing{1, 1, 1};  // world units per voxel, > 0
+  VoxelType source_type = VoxelType::f32;
+  std::vector<float> values;           // dims[0]*dims[1]*dims[2], raw units
+
+  int64_t voxel_count() const { return dims[0] * dims[1] * dims[2]; }
+  size_t index(int64_t x, int64_t y, int64_t z) const {
+    return static_cast<size_t>((z * dims[1] + y) * dims[0] + x);
+  }
+  float at(int64_t x, int64_t y, int64_t z) const { return values[index(x, y, z)]; }
+};
+
+// The one global mapping from data values to [0,1]: (v - lo) / (hi - lo).
+struct ValueRange {
+  double lo = 0.0, hi = 1.0;
+  double normalize(double v) const { return hi > lo ? (v - lo) / (hi - lo) : 0.0; }
+};
+
+// Minimum and maximum over all voxels (lo == hi for a constant volume).
+ValueRange value_range_of(const Volume& v);
+
+}  // namespace volren

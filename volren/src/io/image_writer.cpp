@@ -1,0 +1,147 @@
+#include "io/image_writer.h"
+
+#include <png.h>
+#include <teem/nrrd.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "core/error.h"
+#include "io/nrrd_reader.h"
+
+namespace volren {
+namespace {
+
+struct PngLayout {
+  int width, height, bits, channels;
+};
+
+// The message of the libpng error that ended a write.
+struct PngError {
+  char text[256] = "unknown libpng error";
+};
+
+void on_png_error(png_structp png, png_const_charp message) {
+  auto* error = static_cast<PngError*>(png_get_error_ptr(png));
+  std::snprintf(error->text, sizeof error->text, "%s", message);
+  png_longjmp(png, 1);
+}
+
+void on_png_warning(png_structp, png_const_charp) {}  // warnings change nothing we write
+
+// Only plain C data lives in this frame, so libpng's longjmp skips no destructor.
+bool encode_png(std::FILE* file, const PngLayout& layout, png_bytep* rows, PngError* error) {
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, layout.width, layout.height, layout.bits,
+               layout.channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+bool all_opaque(const Image& img) {
+  for (size_t i = 3; i < img.rgba.size(); i += 4)
+    if (!(img.rgba[i] >= 1.0f)) return false;
+  return true;
+}
+
+// Clamped to [0,1] (NaN as 0) and rounded to nearest.
+unsigned quantize(float v, unsigned max) {
+  if (!(v > 0.0f)) return 0;
+  if (v >= 1.0f) return max;
+  return static_cast<unsigned>(v * static_cast<float>(max) + 0.5f);
+}
+
+// Straight colour channels, then alpha when it is kept.
+void straight_pixel(const float* p, int channels, float out[4]) {
+  const float a = p[3] > 0.0f ? (p[3] < 1.0f ? p[3] : 1.0f) : 0.0f;
+  for (int c = 0; c < 3; ++c) out[c] = channels == 3 ? p[c] : (a > 0.0f ? p[c] / a : 0.0f);
+  out[3] = a;
+}
+
+// PNG samples, top row first, 16-bit ones big-endian as PNG stores them.
+std::vector<png_byte> png_samples(const Image& img, const PngLayout& layout) {
+  const unsigned max = layout.bits == 16 ? 65535 : 255;
+  const int bytes = layout.bits / 8;
+  std::vector<png_byte> out;
+  out.reserve(static_cast<size_t>(img.width) * img.height * layout.channels * bytes);
+  for (int y = img.height - 1; y >= 0; --y) {
+    for (int x = 0; x < img.width; ++x) {
+      float straight[4];
+      straight_pixel(img.pixel(x, y), layout.channels, straight);
+      for (int c = 0; c < layout.channels; ++c) {
+        const unsigned q = quantize(straight[c], max);
+        if (bytes == 2) out.push_back(static_cast<png_byte>(q >> 8));
+        out.push_back(static_cast<png_byte>(q & 0xff));
+      }
+    }
+  }
+  return out;
+}
+
+void check_image(const std::string& path, const Image& img) {
+  if (img.width <= 0 || img.height <= 0 ||
+      img.rgba.size() != static_cast<size_t>(img.width) * img.height * 4)
+    throw InputError(path, "cannot write an empty or inconsistent image (" +
+                               std::to_string(img.width) + "x" + std::to_string(img.height) + ")");
+}
+
+}  // namespace
+
+void write_png(const std::string& path, const Image& img, int bits) {
+  if (bits != 8 && bits != 16)
+    throw InputError(path, "PNG bit depth must be 8 or 16, not " + std::to_string(bits));
+  check_image(path, img);
+  const PngLayout layout{img.width, img.height, bits, all_opaque(img) ? 3 : 4};
+  std::vector<png_byte> samples = png_samples(img, layout);
+  std::vector<png_bytep> rows(static_cast<size_t>(img.height));
+  const size_t stride = samples.size() / rows.size();
+  for (size_t r = 0; r < rows.size(); ++r) rows[r] = samples.data() + r * stride;
+
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+  PngError error;
+  const bool encoded = encode_png(file, layout, rows.data(), &error);
+  const bool closed = std::fclose(file) == 0;
+  if (!encoded) throw InputError(path, std::string("cannot write PNG: ") + error.text);
+  if (!closed) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+}
+
+void write_nrrd_float(const std::string& path, const Image& img) {
+  check_image(path, img);
+  const size_t row = static_cast<size_t>(img.width) * 4;
+  std::vector<float> flipped(img.rgba.size());
+  for (int y = 0; y < img.height; ++y)
+    std::memcpy(&flipped[(img.height - 1 - y) * row], img.pixel(0, y), row * sizeof(float));
+
+  Nrrd* nrrd = nrrdNew();
+  NrrdIoState* nio = nrrdIoStateNew();
+  nio->encoding = nrrdEncodingRaw;
+  nio->format = nrrdFormatNRRD;  // else Teem picks the format from the file name
+  int failed = nrrdWrap_va(nrrd, flipped.data(), nrrdTypeFloat, 3, size_t{4},
+                           static_cast<size_t>(img.width), static_cast<size_t>(img.height));
+  if (!failed) {
+    nrrd->axis[0].kind = nrrdKindRGBAColor;
+    nrrdCommentAdd(nrrd, "premultiplied RGBA; the first row is the top of the image");
+    failed = nrrdSave(path.c_str(), nrrd, nio);
+  }
+  nrrdIoStateNix(nio);
+  nrrdNix(nrrd);  // the data belongs to `flipped`
+  if (failed) throw InputError(path, "cannot write NRRD: " + take_nrrd_error());
+}
+
+}  // namespace volren

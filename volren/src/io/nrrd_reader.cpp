@@ -1,0 +1,200 @@
+#include "io/nrrd_reader.h"
+
+#include <sys/stat.h>
+#include <teem/biff.h>
+#include <teem/nrrd.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+#include "io/raw_reader.h"
+#include "io/volume_checks.h"
+
+namespace volren {
+namespace {
+
+// Owns one Teem load, closing the data file that keepNrrdDataFileOpen leaves.
+struct TeemLoad {
+  Nrrd* nrrd = nrrdNew();
+  NrrdIoState* nio = nrrdIoStateNew();
+  TeemLoad(const TeemLoad&) = delete;
+  TeemLoad& operator=(const TeemLoad&) = delete;
+  TeemLoad() = default;
+  ~TeemLoad() {
+    if (nio->dataFile && nio->dataFile != stdin) std::fclose(nio->dataFile);
+    nio->dataFile = nullptr;
+    nrrdIoStateNix(nio);
+    nrrdNuke(nrrd);
+  }
+};
+
+struct TypeMatch {
+  int nrrd_type;
+  VoxelType type;
+};
+
+constexpr TypeMatch kTypes[] = {
+    {nrrdTypeUChar, VoxelType::u8},   {nrrdTypeChar, VoxelType::i8},
+    {nrrdTypeUShort, VoxelType::u16}, {nrrdTypeShort, VoxelType::i16},
+    {nrrdTypeUInt, VoxelType::u32},   {nrrdTypeInt, VoxelType::i32},
+    {nrrdTypeFloat, VoxelType::f32},  {nrrdTypeDouble, VoxelType::f64},
+};
+
+VoxelType voxel_type_of(int nrrd_type, const std::string& path) {
+  for (const TypeMatch& m : kTypes)
+    if (m.nrrd_type == nrrd_type) return m.type;
+  const std::string name = airEnumStr(nrrdType, nrrd_type);
+  if (nrrd_type == nrrdTypeLLong || nrrd_type == nrrdTypeULLong)
+    throw InputError(path, "64-bit integer type '" + name +
+                               "' is not supported (convert it to int, float or double)");
+  throw InputError(path, "type '" + name + "' is not a supported scalar type");
+}
+
+// Spacing of one axis: "spacings", else the norm of its space direction, else 1.
+double axis_spacing(const Nrrd* nrrd, unsigned axis) {
+  double spacing = AIR_NAN, direction[NRRD_SPACE_DIM_MAX];
+  const int status = nrrdSpacingCalculate(nrrd, axis, &spacing, direction);
+  if (status == nrrdSpacingStatusNone || std::isnan(spacing)) return 1.0;
+  return spacing;
+}
+
+// Shape, spacing and type from a header; validates them all.
+Volume describe(const Nrrd* nrrd, const std::string& path) {
+  if (nrrd->dim < 1 || nrrd->dim > 3)
+    throw InputError(
+        path, "dimension " + std::to_string(nrrd->dim) + " is not supported (need 1, 2 or 3)");
+  Volume v;
+  v.source_type = voxel_type_of(nrrd->type, path);
+  v.dims = {1, 1, 1};  // for the axes a 1- or 2-D file lacks
+  for (unsigned axis = 0; axis < nrrd->dim; ++axis) {
+    v.dims[axis] = static_cast<int64_t>(nrrd->axis[axis].size);
+    v.spacing[axis] = axis_spacing(nrrd, axis);
+  }
+  check_dims(v.dims, path);
+  check_spacing(v.spacing, path);
+  return v;
+}
+
+// "-" makes Teem read standard input, which could block forever.
+void reject_stdin_data(const NrrdIoState* nio, const std::string& path) {
+  for (unsigned i = 0; i < nio->dataFNArr->len; ++i)
+    if (std::strcmp(nio->dataFN[i], "-") == 0)
+      throw InputError(path, "data file '-' (standard input) is not supported");
+}
+
+// With a single data file Teem leaves it open after the header, positioned at
+// the data: it must be a regular file and, for raw data, hold enough bytes.
+void check_data_file(const TeemLoad& header, const std::string& path) {
+  std::FILE* file = header.nio->dataFile;
+  if (!file) return;
+  struct stat st {};
+  if (fstat(fileno(file), &st) != 0 || !S_ISREG(st.st_mode))
+    throw InputError(path, "the data file is not a regular file");
+  if (header.nio->encoding != nrrdEncodingRaw) return;
+  const long start = std::ftell(file);
+  const uint64_t found = start < 0 || start > st.st_size ? 0 : st.st_size - start;
+  const uint64_t expected = nrrdElementNumber(header.nrrd) * nrrdElementSize(header.nrrd);
+  if (found < expected)
+    throw InputError(path, "truncated: expected " + std::to_string(expected) +
+                               " bytes of data, found " + std::to_string(found));
+}
+
+// Teem would also take PNG, PNM, VTK and plain text (any "1 2 3" file would
+// pass as a volume), so we insist on the NRRD magic.
+void check_magic(const std::string& path) {
+  char magic[4] = {};
+  std::ifstream in(path, std::ios::binary);
+  in.read(magic, sizeof magic);
+  if (in.gcount() != sizeof magic || std::memcmp(magic, "NRRD", sizeof magic) != 0)
+    throw InputError(path, "not a NRRD file (it does not start with \"NRRD\")");
+}
+
+void load(TeemLoad& teem, const std::string& path, bool with_data) {
+  // nrrdLoad reads standard input for "-"; "./-" names the file.
+  const std::string name = path == "-" ? "./-" : path;
+  if (nrrdLoad(teem.nrrd, name.c_str(), teem.nio) == 0) return;
+  const std::string context =
+      with_data ? "reading " + std::string(teem.nio->encoding->name) + " data: " : "";
+  throw InputError(path, context + take_nrrd_error());
+}
+
+// Reads the header only, so that nothing is allocated before the checks.
+Volume read_header(const std::string& path) {
+  TeemLoad header;
+  nrrdIoStateSet(header.nio, nrrdIoStateSkipData, AIR_TRUE);
+  nrrdIoStateSet(header.nio, nrrdIoStateKeepNrrdDataFileOpen, AIR_TRUE);
+  load(header, path, false);
+  Volume v = describe(header.nrrd, path);
+  reject_stdin_data(header.nio, path);
+  check_data_file(header, path);
+  return v;
+}
+
+// The line without its "[nrrd] " tag and leading "function: " prefixes.
+std::string strip_prefixes(std::string line) {
+  if (line.rfind('[', 0) == 0 && line.find("] ") != std::string::npos)
+    line.erase(0, line.find("] ") + 2);
+  for (;;) {
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos || colon == 0) break;
+    if (line.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+        colon)
+      break;
+    line.erase(0, colon + 1);
+    line.erase(0, line.find_first_not_of(" \t"));
+  }
+  return line;
+}
+
+// Teem quotes file bytes in some messages; keep them short and on one line.
+std::string printable(std::string line) {
+  constexpr size_t kMaxLength = 300;
+  if (line.size() > kMaxLength) line.resize(kMaxLength);
+  for (char& c : line)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return line;
+}
+
+}  // namespace
+
+std::string condense_biff(const std::string& text) {
+  // biff lists the outermost message first; the last non-empty one is the cause.
+  std::istringstream lines(text);
+  std::string line, best;
+  while (std::getline(lines, line)) {
+    line = strip_prefixes(line);
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    if (!line.empty()) best = line;
+  }
+  return best.empty() ? "Teem reported an unknown error" : printable(best);
+}
+
+std::string take_nrrd_error() {
+  char* text = biffGetDone(NRRD);
+  std::string message = condense_biff(text ? text : "");
+  std::free(text);
+  return message;
+}
+
+Volume read_nrrd(const std::string& path) {
+  check_input_file(path);
+  check_magic(path);
+  Volume v = read_header(path);
+  TeemLoad full;
+  load(full, path, true);
+  if (nrrdElementNumber(full.nrrd) != static_cast<size_t>(v.voxel_count()))
+    throw InputError(path, "the file changed while it was read");
+  v.values.resize(static_cast<size_t>(v.voxel_count()));
+  convert_to_float(full.nrrd->data, voxel_type_of(full.nrrd->type, path), v.values);
+  check_finite(v, path);
+  return v;
+}
+
+}  // namespace volren

@@ -1,0 +1,23 @@
+// nrrd_reader.h - NRRD volumes through Teem.
+#pragma once
+
+#include <string>
+
+#include "core/volume.h"
+
+namespace volren {
+
+// Reads a 1-, 2- or 3-D scalar NRRD (attached or detached header; raw, gzip,
+// bzip2 or ascii; any 8- to 32-bit integer type, float or double). Spacing
+// comes from "spacings" or the norms of "space directions" (1 when absent).
+// Every problem is an InputError(path, one line).
+Volume read_nrrd(const std::string& path);
+
+// Takes and frees Teem's pending NRRD biff error, condensed to one line.
+std::string take_nrrd_error();
+
+// Condenses a multi-line biff text to its most specific line, without the
+// "[nrrd] " tags and function-name prefixes.
+std::string condense_biff(const std::string& text);
+
+}  // namespace volren

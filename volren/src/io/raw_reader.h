@@ -1,0 +1,36 @@
+// raw_reader.h - headerless volumes: the caller gives sizes, type and endian.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/volume.h"
+
+namespace volren {
+
+struct RawFormat {
+  Index3 dims{0, 0, 0};
+  VoxelType type = VoxelType::u8;
+  bool big_endian = false;
+  std::array<double, 3> spacing{1, 1, 1};
+};
+
+// The file must hold exactly dims product x type size bytes, x fastest.
+Volume read_raw(const std::string& path, const RawFormat& format);
+
+// "uint8|int8|uint16|int16|uint32|int32|float32|float64"; anything else is an
+// InputError(where, ...) that lists the accepted names.
+VoxelType parse_voxel_type(const std::string& s, const std::string& where);
+
+// "little" -> false, "big" -> true.
+bool parse_endian(const std::string& s, const std::string& where);
+
+// Bytes per voxel of `type` on disk.
+size_t voxel_type_size(VoxelType type);
+
+// Converts `out.size()` host-endian voxels of `type` at `data` to float.
+void convert_to_float(const void* data, VoxelType type, std::vector<float>& out);
+
+}  // namespace volren

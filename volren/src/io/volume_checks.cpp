@@ -1,0 +1,70 @@
+#include "io/volume_checks.h"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace volren {
+
+void check_finite(const Volume& v, const std::string& where) {
+  size_t bad = 0, first = 0;
+  for (size_t i = 0; i < v.values.size(); ++i) {
+    if (std::isfinite(v.values[i])) continue;
+    if (bad++ == 0) first = i;
+  }
+  if (bad == 0) return;
+  const int64_t nx = v.dims[0], ny = v.dims[1];
+  const int64_t x = static_cast<int64_t>(first) % nx;
+  const int64_t y = static_cast<int64_t>(first) / nx % ny;
+  const int64_t z = static_cast<int64_t>(first) / (nx * ny);
+  throw InputError(where, std::to_string(bad) +
+                              " voxel(s) are NaN or infinite, the first at x=" + std::to_string(x) +
+                              " y=" + std::to_string(y) + " z=" + std::to_string(z));
+}
+
+std::string dims_text(const Index3& dims) {
+  return std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]);
+}
+
+void check_dims(const Index3& dims, const std::string& where) {
+  int64_t product = 1;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (dims[axis] < 1)
+      throw InputError(where, "size " + std::to_string(dims[axis]) + " along axis " +
+                                  std::to_string(axis) + " (sizes must be at least 1)");
+    // Divide rather than multiply so that the test itself cannot overflow.
+    if (dims[axis] > kMaxVoxels / product)
+      throw InputError(where, "sizes " + dims_text(dims) + " exceed the limit of " +
+                                  std::to_string(kMaxVoxels) + " voxels");
+    product *= dims[axis];
+  }
+}
+
+void check_spacing(const std::array<double, 3>& spacing, const std::string& where) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (std::isfinite(spacing[axis]) && spacing[axis] > 0) continue;
+    std::ostringstream text;
+    text << "spacing " << spacing[axis] << " along axis " << axis << " must be positive and finite";
+    throw InputError(where, text.str());
+  }
+}
+
+uint64_t check_input_file(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0)
+    throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  // Checked before fopen, which would block on a FIFO.
+  if (!S_ISREG(st.st_mode)) throw InputError(path, "not a regular file");
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  std::fclose(file);
+  return static_cast<uint64_t>(st.st_size);
+}
+
+}  // namespace volren

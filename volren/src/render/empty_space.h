@@ -1,0 +1,36 @@
+// empty_space.h - which blocks of a brick can contribute to the image.
+//
+// A block is skipped when the transfer function is exactly zero over the
+// value range of every voxel its samples can touch (its support), so skipping
+// changes no pixel. Model only what a scene requires.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "core/bricks.h"
+
+namespace volren {
+
+struct Block {
+  Index3 lo{}, hi{};  // voxels of the whole volume
+  Box box;            // world box
+};
+
+struct BlockSelection {
+  std::vector<Block> visible;
+  size_t total = 0;         // blocks in the brick
+  int64_t visible_voxels = 0, total_voxels = 0;
+};
+
+// `voxels` holds the brick's texture region [brick.tex_lo, brick.tex_hi).
+// `support` is how many voxels beyond a block its samples read (1 for
+// trilinear interpolation, more for gradients and pre-integration).
+// `visible(lo, hi)` gets the normalized value range and says whether the
+// transfer function can be non-zero on it. block_size <= 0 means one block.
+BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const Volume& voxels,
+                             int block_size, int support,
+                             const std::function<bool(double, double)>& visible,
+                             const ValueRange& range);
+
+}  // namespace volren

@@ -1,0 +1,61 @@
+#include "render/gl_context.h"
+
+#include <GL/glew.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "glcontext.h"
+
+namespace volren {
+
+ContextPlatform parse_context_platform(const std::string& s) {
+  if (s == "osmesa") return ContextPlatform::osmesa;
+  if (s == "egl" || s == "egl-surfaceless") return ContextPlatform::egl_surfaceless;
+  if (s == "egl-device") return ContextPlatform::egl_device;
+  throw InputError("--context", "unknown context '" + s + "' (expected osmesa, egl, egl-device)");
+}
+
+const char* context_platform_name(ContextPlatform p) {
+  switch (p) {
+    case ContextPlatform::osmesa: return "osmesa";
+    case ContextPlatform::egl_surfaceless: return "egl";
+    case ContextPlatform::egl_device: return "egl-device";
+  }
+  return "unknown";
+}
+
+GlContext::GlContext(ContextPlatform p) : platform_(p) {
+  glctx_options o;
+  glctx_default_options(&o);
+  o.platform = p == ContextPlatform::osmesa ? GLCTX_PLATFORM_OSMESA : GLCTX_PLATFORM_EGL;
+  o.display = p == ContextPlatform::egl_device ? "device" : "surfaceless";
+  o.major = 3;
+  o.minor = 3;
+  o.profile = GLCTX_PROFILE_CORE;
+  char err[256] = "";
+  ctx_ = glctx_create(&o, err, sizeof err);
+  if (!ctx_) throw std::runtime_error(std::string("cannot create a GL 3.3 core context: ") + err);
+  const GLenum status = glewInit();
+  if (status != GLEW_OK) {
+    glctx_destroy(ctx_);
+    throw std::runtime_error(std::string("glewInit: ") +
+                             reinterpret_cast<const char*>(glewGetErrorString(status)));
+  }
+  if (!GLEW_VERSION_3_3) {
+    glctx_destroy(ctx_);
+    throw std::runtime_error("the driver does not offer OpenGL 3.3");
+  }
+  renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d_);
+  GLint rb = 0, tex = 0, vp[2] = {0, 0};
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &rb);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &tex);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, vp);
+  max_image_ = std::min({rb, tex, vp[0], vp[1]});
+}
+
+GlContext::~GlContext() { glctx_destroy(ctx_); }
+
+}  // namespace volren

@@ -1,0 +1,40 @@
+// settings.h - how a frame is rendered (the knobs of the speed/accuracy study).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace volren {
+
+// pre: classify voxels, then interpolate (cheap, wrong: seed thesis §2.4).
+// post: interpolate, then classify with a 1D table in the shader (default).
+// preintegrated: classify each slab between two planes with a 2D table.
+enum class Classification { pre, post, preintegrated };
+enum class Target { rgba8, rgba16f, rgba32f };
+
+Classification parse_classification(const std::string& s);  // throws InputError
+Target parse_target(const std::string& s);
+const char* classification_name(Classification c);
+const char* target_name(Target t);
+
+struct RenderSettings {
+  Classification classification = Classification::post;
+  Target target = Target::rgba16f;
+  double slices_per_voxel = 1;   // planes per smallest voxel spacing
+  bool lighting = false;
+  bool skip_empty = true;        // empty-space skipping
+  int block_size = 16;           // voxels per empty-space block edge
+  int64_t texture_budget_mb = 0; // 0 = only GL_MAX_3D_TEXTURE_SIZE limits bricks
+  int table_size = 4096;         // post-classification table entries
+  int preintegrated_size = 256;  // pre-integrated table is size x size
+  // rgba8 cannot hold per-sample opacities below 1/510: they round to zero
+  // and the image fades to black. When every sample is that faint the
+  // renderer switches to rgba16f and warns; false keeps rgba8 (and warns).
+  bool promote_faint_target = true;
+
+  // Voxels beyond a brick that its samples read: interpolation, gradients,
+  // and the back sample of pre-integration.
+  int ghost_voxels() const;
+};
+
+}  // namespace volren

@@ -1,0 +1,14 @@
+// shaders.h - the slicing shaders, specialized per classification mode.
+#pragma once
+
+#include <string>
+
+#include "render/settings.h"
+
+namespace volren {
+
+const char* slice_vertex_shader();
+// The fragment shader source with the #defines for this mode.
+std::string slice_fragment_shader(Classification c, bool lighting);
+
+}  // namespace volren

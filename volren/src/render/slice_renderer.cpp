@@ -1,0 +1,384 @@
+#include "render/slice_renderer.h"
+
+#include <GL/glew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "classify/tables.h"
+#include "core/error.h"
+#include "render/gl_objects.h"
+#include "render/shaders.h"
+#include "render/slicing.h"
+#include "render/visibility.h"
+
+namespace volren {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// Per-sample opacities below this vanish in an 8-bit target: a product
+// rounds to zero when it is under half an LSB.
+constexpr double kFaintAlpha = 1.0 / 510.0;
+
+GLenum internal_format(Target t) {
+  switch (t) {
+    case Target::rgba8: return GL_RGBA8;
+    case Target::rgba16f: return GL_RGBA16F;
+    case Target::rgba32f: return GL_RGBA32F;
+  }
+  return GL_RGBA8;
+}
+
+// A table of n nodes interpolates linearly between them, so on [lo, hi] it
+// can only be non-zero where the TF is non-zero on the enclosing nodes.
+bool table_can_be_visible(const TransferFunction& tf, int nodes, double lo, double hi) {
+  lo = std::clamp(lo, 0.0, 1.0);
+  hi = std::clamp(hi, 0.0, 1.0);
+  const double m = nodes - 1;
+  return tf.max_alpha(std::floor(lo * m) / m, std::ceil(hi * m) / m) > 0;
+}
+
+std::vector<float> normalized(const Volume& v, const ValueRange& range) {
+  std::vector<float> out(v.values.size());
+  for (size_t i = 0; i < out.size(); ++i)
+    out[i] = static_cast<float>(std::clamp(range.normalize(v.values[i]), 0.0, 1.0));
+  return out;
+}
+
+struct SubBrick {
+  Brick brick;
+  Volume voxels;  // its texture region
+  BlockSelection blocks;
+};
+
+}  // namespace
+
+struct SliceRenderer::Impl {
+  const RankScene scene;
+  RenderSettings settings;
+  int width, height;
+  double plane_spacing;
+  std::vector<SubBrick> subs;
+  GlProgram program;
+  GlTexture volume_tex{GL_TEXTURE_3D}, scalar_tex{GL_TEXTURE_3D};
+  GlTexture table_tex{GL_TEXTURE_1D}, table2d_tex{GL_TEXTURE_2D};
+  GlFramebuffer framebuffer;
+  GLuint vao = 0, vbo = 0, query = 0;
+  int resident = -1;  // which sub-brick is in the textures
+  std::vector<float> vertices;
+
+  Impl(const RankScene& s, const RenderSettings& rs, int w, int h)
+      : scene(s), settings(rs), width(w), height(h),
+        plane_spacing(s.whole.min_spacing() / rs.slices_per_voxel),
+        program(slice_vertex_shader(), slice_fragment_shader(rs.classification, rs.lighting)),
+        framebuffer(w, h, internal_format(rs.target)) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glGenQueries(1, &query);
+  }
+  ~Impl() {
+    glDeleteQueries(1, &query);
+    glDeleteBuffers(1, &vbo);
+    glDeleteVertexArrays(1, &vao);
+  }
+
+  void upload_tables();
+  void upload(size_t i);
+  int64_t append_slices(const Camera& cam, const SubBrick& sb);  // returns polygons
+  void set_uniforms(const Camera& cam, const SubBrick& sb);
+  ScreenRect screen_rect(const Camera& cam) const;
+};
+
+void SliceRenderer::Impl::upload_tables() {
+  const TransferFunction& tf = *scene.tf;
+  const double ratio = 1.0 / settings.slices_per_voxel;
+  if (settings.classification == Classification::post) {
+    const std::vector<float> t = post_table(tf, settings.table_size, ratio);
+    table_tex.set_linear_clamped();
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA32F, settings.table_size, 0, GL_RGBA, GL_FLOAT, t.data());
+  } else if (settings.classification == Classification::preintegrated) {
+    const int n = settings.preintegrated_size;
+    const std::vector<float> t = preintegrated_table(tf, n, ratio);
+    table2d_tex.set_linear_clamped();
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, n, n, 0, GL_RGBA, GL_FLOAT, t.data());
+  }
+  check_gl("uploading the transfer function");
+}
+
+void SliceRenderer::Impl::upload(size_t i) {
+  if (resident == static_cast<int>(i)) return;
+  const SubBrick& sb = subs[i];
+  const Index3& d = sb.voxels.dims;
+  const bool pre = settings.classification == Classification::pre;
+  volume_tex.set_linear_clamped();
+  if (pre) {
+    const std::vector<float> rgba =
+        classify_voxels(sb.voxels, scene.range, *scene.tf, 1.0 / settings.slices_per_voxel);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA16F, GLsizei(d[0]), GLsizei(d[1]), GLsizei(d[2]), 0,
+                 GL_RGBA, GL_FLOAT, rgba.data());
+  }
+  if (!pre || settings.lighting) {
+    GlTexture& tex = pre ? scalar_tex : volume_tex;
+    tex.set_linear_clamped();
+    const std::vector<float> v = normalized(sb.voxels, scene.range);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R32F, GLsizei(d[0]), GLsizei(d[1]), GLsizei(d[2]), 0, GL_RED,
+                 GL_FLOAT, v.data());
+  }
+  check_gl("uploading the volume");
+  resident = static_cast<int>(i);
+}
+
+// Slices of every visible block, farthest plane first. Within one plane the
+// blocks do not overlap, so their order does not matter.
+int64_t SliceRenderer::Impl::append_slices(const Camera& cam, const SubBrick& sb) {
+  // Polygons are a little larger than their block: the shader's exact
+  // half-open test decides coverage, so rounding at polygon edges never drops
+  // or doubles a sample.
+  double far_depth = 0;
+  for (int c = 0; c < 8; ++c) far_depth = std::max(far_depth, std::abs(cam.depth(sb.brick.box.corner(c))));
+  const double pixel = length(cam.pixel_dx()) * (cam.perspective() ? far_depth : 1.0);
+  const double margin = 0.02 * (scene.whole.min_spacing() + pixel);
+
+  struct Slice {
+    int64_t k;
+    size_t block;
+  };
+  std::vector<Slice> slices;
+  std::vector<Box> grown(sb.blocks.visible.size());
+  for (size_t b = 0; b < grown.size(); ++b) {
+    const Box& box = sb.blocks.visible[b].box;
+    grown[b] = {box.lo - Vec3{margin, margin, margin}, box.hi + Vec3{margin, margin, margin}};
+    const PlaneRange r = planes_cutting(cam, grown[b], plane_spacing);
+    for (int64_t k = r.first; k <= r.last; ++k) slices.push_back({k, b});
+  }
+  std::stable_sort(slices.begin(), slices.end(), [](const Slice& a, const Slice& b) { return a.k > b.k; });
+  vertices.clear();
+  int64_t polygons = 0;
+  Vec3 poly[6];
+  for (const Slice& s : slices) {
+    const double depth = s.k * plane_spacing;
+    const int n = slice_polygon(cam, grown[s.block], depth, poly);
+    polygons += n > 0;
+    const Box& box = sb.blocks.visible[s.block].box;
+    for (int i = 1; i + 1 < n; ++i)
+      for (const Vec3& p : {poly[0], poly[i], poly[i + 1]}) {
+        const double v[10] = {p.x, p.y, p.z, depth, box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z};
+        vertices.insert(vertices.end(), v, v + 10);
+      }
+  }
+  return polygons;
+}
+
+void SliceRenderer::Impl::set_uniforms(const Camera& cam, const SubBrick& sb) {
+  const GLuint p = program.id();
+  auto vec3 = [&](const char* name, Vec3 v) {
+    glUniform3f(program.uniform(name), float(v.x), float(v.y), float(v.z));
+  };
+  glUseProgram(p);
+  float m[16];
+  for (int i = 0; i < 16; ++i) m[i] = static_cast<float>(cam.view_projection().m[i]);
+  glUniformMatrix4fv(program.uniform("view_projection"), 1, GL_FALSE, m);
+  glUniform1i(program.uniform("perspective"), cam.perspective() ? 1 : 0);
+  if (cam.perspective()) {
+    Vec3 origin, direction;
+    cam.pixel_ray(0, 0, origin, direction);
+    vec3("ray_base", origin);
+    vec3("ray_forward", direction);
+  } else {
+    vec3("ray_base", cam.point_on_plane(0, 0, 0));
+    vec3("ray_forward", cam.forward());
+  }
+  vec3("forward", cam.forward());
+  vec3("pixel_dx", cam.pixel_dx());
+  vec3("pixel_dy", cam.pixel_dy());
+  glUniform1f(program.uniform("plane_spacing"), static_cast<float>(plane_spacing));
+  const Box tex_box = scene.whole.box_of(sb.brick.tex_lo, sb.brick.tex_hi);
+  vec3("tex_origin", tex_box.lo);
+  const Vec3 extent = tex_box.hi - tex_box.lo;
+  vec3("tex_scale", {1 / extent.x, 1 / extent.y, 1 / extent.z});
+  vec3("voxel", {scene.whole.spacing[0], scene.whole.spacing[1], scene.whole.spacing[2]});
+  const int n = settings.classification == Classification::preintegrated ? settings.preintegrated_size
+                                                                         : settings.table_size;
+  glUniform2f(program.uniform("table_map"), float(double(n - 1) / n), float(0.5 / n));
+  const struct {
+    const char* name;
+    const GlTexture& tex;
+  } units[] = {{"volume", volume_tex}, {"scalars", scalar_tex}, {"table", table_tex}, {"table2d", table2d_tex}};
+  for (int u = 0; u < 4; ++u) {
+    glActiveTexture(GL_TEXTURE0 + u);
+    glBindTexture(units[u].tex.target(), units[u].tex.id());
+    glUniform1i(program.uniform(units[u].name), u);
+  }
+}
+
+// The pixels the rank's brick can cover: its projected corners, or the whole
+// image when a corner is behind the eye.
+ScreenRect SliceRenderer::Impl::screen_rect(const Camera& cam) const {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  const Mat4& vp = cam.view_projection();
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p = scene.brick.box.corner(c);
+    double clip[4];
+    for (int r = 0; r < 4; ++r) clip[r] = vp.at(r, 0) * p.x + vp.at(r, 1) * p.y + vp.at(r, 2) * p.z + vp.at(r, 3);
+    if (clip[3] <= 0) return {0, 0, width, height};
+    const double sx = (clip[0] / clip[3] * 0.5 + 0.5) * width, sy = (clip[1] / clip[3] * 0.5 + 0.5) * height;
+    x0 = std::min(x0, sx), x1 = std::max(x1, sx), y0 = std::min(y0, sy), y1 = std::max(y1, sy);
+  }
+  ScreenRect r;
+  r.x0 = static_cast<int>(std::clamp(std::floor(x0) - 1, 0.0, double(width)));
+  r.y0 = static_cast<int>(std::clamp(std::floor(y0) - 1, 0.0, double(height)));
+  r.x1 = static_cast<int>(std::clamp(std::ceil(x1) + 1, 0.0, double(width)));
+  r.y1 = static_cast<int>(std::clamp(std::ceil(y1) + 1, 0.0, double(height)));
+  return r;
+}
+
+SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requested,
+                             const RankScene& scene, int width, int height)
+    : settings_(requested) {
+  const auto start = Clock::now();
+  if (width < 1 || height < 1 || width > gl.max_image_size() || height > gl.max_image_size())
+    throw InputError("--size", "image " + std::to_string(width) + "x" + std::to_string(height) +
+                                   " is outside 1.." + std::to_string(gl.max_image_size()) +
+                                   " per side (this driver's limit)");
+  if (settings_.target == Target::rgba8) {
+    const std::vector<float> t = post_table(*scene.tf, settings_.table_size, 1.0 / settings_.slices_per_voxel);
+    double max_alpha = 0;
+    for (size_t i = 3; i < t.size(); i += 4) max_alpha = std::max<double>(max_alpha, t[i]);
+    if (max_alpha > 0 && max_alpha < kFaintAlpha) {
+      char msg[256];
+      snprintf(msg, sizeof msg,
+               "--target rgba8: every sample's opacity is below 1/510 (at most %.3g) and rounds to "
+               "zero in 8 bits, so the image would fade to black; %s",
+               max_alpha, settings_.promote_faint_target ? "rendering to rgba16f instead" : "kept as asked");
+      warnings_.push_back(msg);
+      if (settings_.promote_faint_target) settings_.target = Target::rgba16f;
+    }
+  }
+  impl_ = std::make_unique<Impl>(scene, settings_, width, height);
+
+  // Sub-bricks: what fits the 3D texture limit and the texture budget.
+  const bool pre = settings_.classification == Classification::pre;
+  const int64_t bytes_per_voxel = pre ? 8 + (settings_.lighting ? 4 : 0) : 4;
+  const int64_t max_voxels = settings_.texture_budget_mb > 0
+                                 ? settings_.texture_budget_mb * (int64_t(1) << 20) / bytes_per_voxel
+                                 : INT64_MAX;
+  const int ghost = settings_.ghost_voxels();
+  Index3 owned;
+  for (int a = 0; a < 3; ++a) owned[a] = scene.brick.hi[a] - scene.brick.lo[a];
+  const Index3 counts = brick_counts_for_budget(owned, max_voxels, gl.max_3d_texture_size(), ghost);
+  for (const Brick& b : split_brick(scene.whole, scene.brick, counts, ghost)) {
+    int64_t voxels = 1;
+    for (int a = 0; a < 3; ++a) voxels *= b.tex_hi[a] - b.tex_lo[a];
+    if (voxels > max_voxels)
+      throw InputError("--texture-budget", "too small: even a brick of single voxels does not fit");
+    Index3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = b.tex_lo[a] - scene.brick.tex_lo[a];
+      hi[a] = b.tex_hi[a] - scene.brick.tex_lo[a];
+    }
+    SubBrick sb{b, extract_region(*scene.voxels, lo, hi), {}};
+    const int nodes = settings_.classification == Classification::preintegrated ? settings_.preintegrated_size
+                                                                               : settings_.table_size;
+    auto visible = [&](double vlo, double vhi) { return table_can_be_visible(*scene.tf, nodes, vlo, vhi); };
+    sb.blocks = select_blocks(scene.whole, b, sb.voxels, settings_.skip_empty ? settings_.block_size : 0,
+                              ghost, visible, scene.range);
+    impl_->subs.push_back(std::move(sb));
+  }
+  impl_->upload_tables();
+  if (impl_->subs.size() == 1) impl_->upload(0);
+  glFinish();
+  setup_ms_ = ms_since(start);
+}
+
+SliceRenderer::~SliceRenderer() = default;
+
+size_t SliceRenderer::sub_brick_count() const { return impl_->subs.size(); }
+size_t SliceRenderer::blocks_total() const {
+  size_t n = 0;
+  for (const auto& s : impl_->subs) n += s.blocks.total;
+  return n;
+}
+size_t SliceRenderer::blocks_visible() const {
+  size_t n = 0;
+  for (const auto& s : impl_->subs) n += s.blocks.visible.size();
+  return n;
+}
+int64_t SliceRenderer::voxels_visible() const {
+  int64_t n = 0;
+  for (const auto& s : impl_->subs) n += s.blocks.visible_voxels;
+  return n;
+}
+
+ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stats) {
+  Impl& im = *impl_;
+  stats = {};
+  im.framebuffer.bind();
+  glViewport(0, 0, im.width, im.height);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glBindVertexArray(im.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, im.vbo);
+  const GLsizei stride = 10 * sizeof(float);
+  const GLint sizes[4] = {3, 1, 3, 3};
+  for (GLuint a = 0, offset = 0; a < 4; offset += sizes[a], ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offset * sizeof(float)));
+  }
+  if (count_samples_) glBeginQuery(GL_SAMPLES_PASSED, im.query);
+
+  // Back to front: the farthest sub-brick first.
+  const std::vector<size_t> order = front_to_back([&] {
+    std::vector<Brick> b;
+    for (const auto& s : im.subs) b.push_back(s.brick);
+    return b;
+  }(), cam);
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const SubBrick& sb = im.subs[*it];
+    if (sb.blocks.visible.empty()) continue;
+    auto t = Clock::now();
+    im.upload(*it);
+    glFinish();
+    stats.upload_ms += ms_since(t);
+    t = Clock::now();
+    stats.polygons += im.append_slices(cam, sb);
+    stats.geometry_ms += ms_since(t);
+    t = Clock::now();
+    im.set_uniforms(cam, sb);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(im.vertices.size() * sizeof(float)), im.vertices.data(),
+                 GL_STREAM_DRAW);
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(im.vertices.size() / 10));
+    glFinish();
+    stats.draw_ms += ms_since(t);
+  }
+  if (count_samples_) {
+    glEndQuery(GL_SAMPLES_PASSED);
+    GLuint64 n = 0;
+    glGetQueryObjectui64v(im.query, GL_QUERY_RESULT, &n);
+    stats.samples = static_cast<int64_t>(n);
+  }
+  check_gl("drawing the slices");
+
+  auto t = Clock::now();
+  const ScreenRect r = im.screen_rect(cam);
+  if (!r.empty()) {
+    std::vector<float> pixels(static_cast<size_t>(r.pixels()) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RGBA, GL_FLOAT, pixels.data());
+    for (int y = r.y0; y < r.y1; ++y)
+      std::copy_n(&pixels[size_t(y - r.y0) * (r.x1 - r.x0) * 4], size_t(r.x1 - r.x0) * 4, out.pixel(r.x0, y));
+  }
+  check_gl("reading the image back");
+  stats.readback_ms = ms_since(t);
+  return r;
+}
+
+}  // namespace volren

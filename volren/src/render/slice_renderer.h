@@ -1,0 +1,78 @@
+// slice_renderer.h - renders one rank's brick by 3D-texture slicing.
+//
+// The rank's brick may itself be split into sub-bricks (GL's 3D texture limit
+// or --texture-budget); those are drawn back to front in visibility order,
+// each as view-aligned slices of its visible empty-space blocks, blended with
+// GL_ONE, GL_ONE_MINUS_SRC_ALPHA (premultiplied over). The renderer knows
+// nothing of other ranks: it renders into the full viewport and reads back
+// the screen rectangle its brick covers.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "classify/transfer_function.h"
+#include "core/bricks.h"
+#include "core/image.h"
+#include "render/camera.h"
+#include "render/empty_space.h"
+#include "render/gl_context.h"
+#include "render/settings.h"
+
+namespace volren {
+
+// What one rank renders.
+struct RankScene {
+  VolumeGeometry whole;   // the whole volume: it defines the camera's bounds
+  Brick brick;            // this rank's voxels, and its texture region
+  const Volume* voxels;   // the voxels [brick.tex_lo, brick.tex_hi)
+  ValueRange range;       // the one global value range
+  const TransferFunction* tf;
+};
+
+struct ScreenRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  int64_t pixels() const { return empty() ? 0 : int64_t(x1 - x0) * (y1 - y0); }
+};
+
+struct FrameStats {
+  double geometry_ms = 0, upload_ms = 0, draw_ms = 0, readback_ms = 0;
+  int64_t polygons = 0, samples = 0;  // samples: fragments that passed (with count_samples)
+};
+
+class SliceRenderer {
+ public:
+  // Throws InputError for settings the scene or driver cannot honour.
+  SliceRenderer(const GlContext& gl, const RenderSettings& settings, const RankScene& scene,
+                int width, int height);
+  ~SliceRenderer();
+
+  // Renders a frame into `out` (width x height, premultiplied, no background):
+  // only the returned rectangle is written.
+  ScreenRect render(const Camera& cam, Image& out, FrameStats& stats);
+
+  // The settings in effect (the target may have been promoted).
+  const RenderSettings& settings() const { return settings_; }
+  // Warnings for the user, e.g. a promoted target.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  size_t sub_brick_count() const;
+  // Empty-space blocks over all sub-bricks.
+  size_t blocks_total() const;
+  size_t blocks_visible() const;
+  int64_t voxels_visible() const;
+  double setup_ms() const { return setup_ms_; }  // tables, classification, first upload
+
+  void set_count_samples(bool on) { count_samples_ = on; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  RenderSettings settings_;
+  std::vector<std::string> warnings_;
+  double setup_ms_ = 0;
+  bool count_samples_ = false;
+};
+
+}  // namespace volren
