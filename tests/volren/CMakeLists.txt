@@ -17,3 +17,8 @@ volren_test(volren_synthetic_test synthetic_test.cpp)
 volren_test(volren_analytic_test analytic_test.cpp)
 volren_test(volren_extremes_test extremes_test.cpp)
 volren_test(volren_io_test io_test.cpp)
+volren_test(volren_bricking_test bricking_test.cpp)
+volren_test(volren_geometry_test geometry_test.cpp)
+
+add_test(NAME volren.cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:volren>)
+set_tests_properties(volren.cli PROPERTIES LABELS unit)

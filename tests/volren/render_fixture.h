@@ -15,7 +15,7 @@
 namespace volren::testing {
 
 class RenderTest : public ::testing::Test {
- protected:
+ public:
   static void SetUpTestSuite() { gl_ = std::make_unique<GlContext>(ContextPlatform::osmesa); }
   static void TearDownTestSuite() { gl_.reset(); }
   static GlContext& gl() { return *gl_; }

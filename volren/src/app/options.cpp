@@ -13,18 +13,22 @@ namespace {
 
 std::array<double, 3> triple(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
-// CLI11's messages name the option first ("--size: ..."); keep them as one
-// line and give the others a place.
+// CLI11's messages usually start with the option ("--size: ..."); otherwise
+// the first option they mention is the place ("Could not convert: --view =
+// abc"). Either way the message stays on one line.
 InputError from_cli11(const CLI::ParseError& e) {
   std::string what = e.what();
   for (char& c : what)
     if (c == '\n') c = ' ';
-  if (!what.empty() && what[0] == '-') {
-    const size_t colon = what.find(':');
-    if (colon != std::string::npos)
-      return InputError(what.substr(0, colon), what.substr(colon + 2 <= what.size() ? colon + 2 : colon + 1));
+  const size_t colon = what.find(": ");
+  if (!what.empty() && what[0] == '-' && colon != std::string::npos)
+    return InputError(what.substr(0, colon), what.substr(colon + 2));
+  const size_t dash = what.find("--");
+  if (dash != std::string::npos && what.find("not expected") == std::string::npos) {
+    const size_t end = what.find_first_of(" =,", dash);
+    return InputError(what.substr(dash, end - dash), what);
   }
-  return InputError("command line", what);
+  return InputError("arguments", what);
 }
 
 }  // namespace
@@ -123,7 +127,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
     o.scene.range = std::array<double, 2>{range[0], range[1]};
   }
   if (o.scene.input.empty() && o.scene.synthetic.empty() && !o.scene.demo)
-    throw InputError("command line", "no volume: give --input FILE, --synthetic NAME or --demo (see --help)");
+    throw InputError("arguments", "no volume: give --input FILE, --synthetic NAME or --demo (see --help)");
   o.render.classification = parse_classification(classify);
   o.render.target = parse_target(target);
   o.context = parse_context_platform(context);

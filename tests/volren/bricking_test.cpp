@@ -1,0 +1,115 @@
+// Bricking inside one rank and empty-space skipping (acceptance 3): neither
+// may change the image.
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "io/nrrd_reader.h"
+#include "render_fixture.h"
+#include "scene/synthetic.h"
+
+namespace volren::testing {
+namespace {
+
+struct Variant {
+  const char* name;
+  Classification classification;
+  bool lighting;
+  double fov;
+};
+
+class BrickingTest : public RenderTest, public ::testing::WithParamInterface<Variant> {};
+
+float max_difference(const Image& a, const Image& b) {
+  float d = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) d = std::max(d, std::abs(a.rgba[i] - b.rgba[i]));
+  return d;
+}
+
+TEST_P(BrickingTest, SubBricksWithinATextureBudgetGiveTheUnbrickedImage) {
+  const Variant p = GetParam();
+  const Volume v = marschner_lobb(80);  // 80^3 float = 2 MB of texture
+  const TransferFunction tf({{0.0, {0, 0, 0, 0}}, {0.4, {0.2, 0.3, 0.9, 0.0}}, {0.6, {1, 0.6, 0.2, 0.3}},
+                             {1.0, {1, 1, 1, 0.6}}});
+  for (Target t : {Target::rgba8, Target::rgba32f})
+    for (const ViewParams& view : {view_of(30, 20, 96, 96, p.fov), view_of(90, 0, 96, 96, p.fov),
+                                   view_of(0, 90, 96, 96, p.fov), view_of(200, -35, 96, 96, p.fov)}) {
+      RenderSettings rs;
+      rs.classification = p.classification;
+      rs.lighting = p.lighting;
+      rs.target = t;
+      rs.slices_per_voxel = 1.5;
+      const Image whole = render(v, tf, rs, view);
+      rs.texture_budget_mb = 1;
+      SliceRenderer bricked(gl(), rs, RenderTest::whole(v, {0, 1}, tf), 96, 96);
+      ASSERT_GE(bricked.sub_brick_count(), 2u);
+      Image img(96, 96);
+      FrameStats st;
+      bricked.render(Camera(view, VolumeGeometry::of(v).bounds()), img, st);
+      // Float targets: 1e-5, except with lighting, where the pow() of the
+      // highlight magnifies the last-bit differences of texture coordinates
+      // measured from another brick origin (seen: 1.1e-4, 0.03 LSB).
+      const float limit = t == Target::rgba8 ? 1.0f / 255 + 1e-6f : (p.lighting ? 5e-4f : 1e-5f);
+      EXPECT_LE(max_difference(img, whole), limit)
+          << target_name(t) << " view " << view.azimuth_deg << "," << view.elevation_deg << " with "
+          << bricked.sub_brick_count() << " bricks";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, BrickingTest,
+                         ::testing::Values(Variant{"post", Classification::post, false, 0},
+                                           Variant{"post_perspective", Classification::post, false, 40},
+                                           Variant{"post_lighting", Classification::post, true, 0},
+                                           Variant{"pre", Classification::pre, false, 0},
+                                           Variant{"preintegrated", Classification::preintegrated, false, 25}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// Skipping happens on every scene; it must never change a pixel.
+void expect_skipping_changes_no_pixel(const Volume& v, const TransferFunction& tf, const ValueRange& range,
+                                      RenderSettings rs, const ViewParams& view, double* drawn_fraction) {
+  FrameStats with, without;
+  rs.skip_empty = true;
+  const Image skipped = RenderTest::render(v, tf, rs, view, range, &with);
+  rs.skip_empty = false;
+  const Image full = RenderTest::render(v, tf, rs, view, range, &without);
+  ASSERT_EQ(skipped.rgba.size(), full.rgba.size());
+  EXPECT_EQ(std::memcmp(skipped.rgba.data(), full.rgba.data(), full.rgba.size() * sizeof(float)), 0)
+      << "max difference " << max_difference(skipped, full);
+  EXPECT_LT(with.samples, without.samples);
+  *drawn_fraction = double(with.samples) / without.samples;
+}
+
+TEST_F(RenderTest, EmptySpaceSkippingChangesNoPixelOnASyntheticField) {
+  const Volume v = turbulence(64, 7);
+  const ValueRange range = value_range_of(v);
+  const TransferFunction tf({{0.0, {0, 0, 0, 0}}, {0.6, {1, 0.5, 0.2, 0}}, {1.0, {1, 1, 0.8, 0.5}}});
+  for (Classification c : {Classification::post, Classification::pre, Classification::preintegrated})
+    for (bool lighting : {false, true}) {
+      RenderSettings rs;
+      rs.classification = c;
+      rs.lighting = lighting;
+      rs.block_size = 8;
+      double fraction = 0;
+      expect_skipping_changes_no_pixel(v, tf, range, rs, view_of(30, 20, 128, 128), &fraction);
+      expect_skipping_changes_no_pixel(v, tf, range, rs, view_of(120, -40, 128, 128, 35), &fraction);
+    }
+}
+
+TEST_F(RenderTest, EmptySpaceSkippingOnTheStentDrawsLessAndChangesNoPixel) {
+  const char* env = std::getenv("VOLREN_STENT");
+  const std::string path = env ? env : VOLREN_SOURCE_DIR "/../shared/data/stent.nrrd";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "stent volume not found at " << path;
+  const Volume v = read_nrrd(path);
+  const TransferFunction tf = TransferFunction::preset("ct-bone");
+  for (Target t : {Target::rgba8, Target::rgba32f}) {
+    RenderSettings rs;
+    rs.target = t;
+    double fraction = 0;
+    expect_skipping_changes_no_pixel(v, tf, value_range_of(v), rs, view_of(30, 20, 256, 256), &fraction);
+    std::printf("stent, ct-bone, %s: skipping draws %.1f%% of the samples\n", target_name(t), 100 * fraction);
+    RecordProperty("drawn_percent", std::to_string(100 * fraction));
+  }
+}
+
+}  // namespace
+}  // namespace volren::testing

@@ -1,0 +1,145 @@
+"""volren's command line: malformed inputs get one clean error line and a
+non-zero exit (acceptance 4); --help lists every option; the demo runs.
+
+Usage: cli_test.py VOLREN  (run by ctest)
+"""
+import gzip
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+VOLREN = None
+
+
+def run(*args):
+    return subprocess.run([VOLREN, *args], capture_output=True, text=True, timeout=120)
+
+
+class MalformedInputTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory(prefix="volren-cli-")
+        cls.dir = cls.tmp.name
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def path(self, name, data):
+        p = os.path.join(self.dir, name)
+        with open(p, "wb") as f:
+            f.write(data)
+        return p
+
+    def expect_error(self, args, fragment):
+        r = run(*args)
+        self.assertGreater(r.returncode, 0, f"exit status {r.returncode}; stderr: {r.stderr!r}")
+        lines = r.stderr.splitlines()
+        self.assertEqual(len(lines), 1, f"one line expected, got {r.stderr!r}")
+        self.assertRegex(lines[0], r"^volren: error: \S[^ ]*: .+")
+        self.assertIn(fragment, lines[0])
+        return lines[0]
+
+    def nrrd(self, header, payload):
+        return b"NRRD0004\n" + header.encode() + b"\n" + payload
+
+    def test_truncated_gzip_nrrd(self):
+        data = gzip.compress(bytes(range(256)) * 256)
+        p = self.path("truncated.nrrd", self.nrrd(
+            "type: uchar\ndimension: 3\nsizes: 64 32 32\nencoding: gzip\n", data[: len(data) // 2]))
+        self.expect_error(["--input", p, "-o", os.path.join(self.dir, "x.png")], "truncated.nrrd")
+
+    def test_nrrd_header_with_wrong_sizes(self):
+        p = self.path("sizes.nrrd", self.nrrd(
+            "type: uchar\ndimension: 3\nsizes: 64 64 64\nencoding: raw\n", bytes(1000)))
+        self.expect_error(["--input", p], "truncated")
+
+    def test_nrrd_with_unknown_type(self):
+        p = self.path("type.nrrd", self.nrrd(
+            "type: int24\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n", bytes(24)))
+        self.expect_error(["--input", p], "type.nrrd")
+
+    def test_raw_size_mismatch(self):
+        p = self.path("short.raw", bytes(1000))
+        line = self.expect_error(["--input", p, "--dims", "16,16,16", "--type", "uint8"], "1000")
+        self.assertIn("4096", line)
+
+    def test_raw_unknown_type(self):
+        p = self.path("any.raw", bytes(8))
+        self.expect_error(["--input", p, "--dims", "2,2,2", "--type", "int24"], "--type")
+
+    def test_nan_in_a_float_volume(self):
+        values = [0.5] * 27
+        values[13] = float("nan")
+        p = self.path("nan.raw", struct.pack("<27f", *values))
+        line = self.expect_error(["--input", p, "--dims", "3,3,3", "--type", "float32"], "NaN")
+        self.assertIn("1", line)
+
+    def test_transfer_function_with_a_bad_line(self):
+        tf = self.path("bad.tf", b"0 0 0 0 0\n0.5 1 1 oops 0.3\n1 1 1 1 1\n")
+        self.expect_error(["--demo", "--tf", tf], "bad.tf:2")
+
+    def test_unknown_preset(self):
+        self.expect_error(["--demo", "--tf", "ct-lung"], "--tf")
+
+    def test_out_of_range_options(self):
+        for args, where in [(["--slices-per-voxel", "0"], "--slices-per-voxel"),
+                            (["--size", "0x10"], "--size"),
+                            (["--size", "100000x2"], "--size"),
+                            (["--fov", "180"], "--fov"),
+                            (["--zoom", "-1"], "--zoom"),
+                            (["--view", "abc,1"], "--view"),
+                            (["--target", "rgba4"], "--target"),
+                            (["--classify", "best"], "--classify"),
+                            (["--background", "2,0,0"], "--background"),
+                            (["--range", "5,1"], "--range"),
+                            (["--context", "vulkan"], "--context")]:
+            with self.subTest(args=args):
+                self.expect_error(["--demo", *args], where)
+
+    def test_missing_input_and_no_input(self):
+        self.expect_error(["--input", os.path.join(self.dir, "absent.nrrd")], "absent.nrrd")
+        self.expect_error([], "no volume")
+
+    def test_unwritable_output(self):
+        self.expect_error(["--demo", "--synthetic-size", "8", "--size", "8x8", "-o",
+                           os.path.join(self.dir, "no-such-dir", "x.png")], "x.png")
+
+
+class CommandLineTest(unittest.TestCase):
+    def test_help_lists_every_option(self):
+        r = run("--help")
+        self.assertEqual(r.returncode, 0)
+        for option in ["--input", "--dims", "--type", "--endian", "--spacing", "--synthetic", "--demo",
+                       "--range", "--tf", "--classify", "--target", "--slices-per-voxel", "--lighting",
+                       "--no-skip-empty", "--texture-budget", "--size", "--view", "--zoom", "--fov",
+                       "--background", "--context", "--output", "--png-bits", "--nrrd", "--stats",
+                       "--frames", "--reference", "--keep-target"]:
+            self.assertIn(option, r.stdout)
+
+    def test_demo_writes_a_png_and_stats(self):
+        with tempfile.TemporaryDirectory(prefix="volren-demo-") as d:
+            out = os.path.join(d, "demo.png")
+            r = run("--demo", "--size", "64x64", "--stats", "--frames", "2", "-o", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(out, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            self.assertRegex(r.stdout, r"frame 1: geometry [0-9.]+ ms, upload [0-9.]+ ms, draw [0-9.]+ ms")
+            self.assertIn("median frame after the first", r.stdout)
+
+    def test_faint_rgba8_warns_and_promotes(self):
+        with tempfile.TemporaryDirectory(prefix="volren-faint-") as d:
+            tf = os.path.join(d, "faint.tf")
+            with open(tf, "w") as f:
+                f.write("0 1 1 1 0.001\n1 1 1 1 0.001\n")
+            r = run("--demo", "--synthetic-size", "8", "--size", "8x8", "--target", "rgba8", "--tf", tf)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertRegex(r.stderr, r"^volren: warning: --target rgba8: .*rendering to rgba16f instead\n$")
+
+
+if __name__ == "__main__":
+    VOLREN = sys.argv.pop(1)
+    unittest.main(verbosity=2)
