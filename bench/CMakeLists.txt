@@ -3,3 +3,4 @@
 add_custom_target(bench)
 add_subdirectory(glewinit)
 add_subdirectory(trace_overhead)
+add_subdirectory(volren_peer)

@@ -57,6 +57,7 @@ add_library(volren_app STATIC
   src/app/scene_setup.cpp
   src/app/progress.cpp
   src/app/frame_loop.cpp
+  src/app/study.cpp
 )
 target_link_libraries(volren_app PUBLIC volren_gl CLI11::CLI11)
 target_compile_options(volren_app PRIVATE ${PROJECT_WARNINGS})
@@ -64,3 +65,7 @@ target_compile_options(volren_app PRIVATE ${PROJECT_WARNINGS})
 add_executable(volren src/app/main.cpp)
 target_link_libraries(volren PRIVATE volren_app)
 target_compile_options(volren PRIVATE ${PROJECT_WARNINGS})
+
+add_executable(volren-study src/app/study_main.cpp)
+target_link_libraries(volren-study PRIVATE volren_app)
+target_compile_options(volren-study PRIVATE ${PROJECT_WARNINGS})

@@ -160,3 +160,30 @@ TEST_F(RenderTest, OddImageSizesMatchTheReference) {
 
 }  // namespace
 }  // namespace volren::testing
+
+namespace volren::testing {
+namespace {
+
+// Pre-integration assumes the value varies linearly between two planes; on
+// a field that does, it is exact at any rate, where post-classification's
+// point samples are not.
+TEST_F(RenderTest, PreintegrationIsExactOnAFieldLinearAlongTheRays) {
+  Volume v = constant_volume({32, 32, 32}, 0);
+  for (int64_t z = 0; z < 32; ++z)
+    for (int64_t y = 0; y < 32; ++y)
+      for (int64_t x = 0; x < 32; ++x) v.values[v.index(x, y, z)] = (y + 0.5f) / 32;
+  const TransferFunction tf = TransferFunction::preset("ct-bone");
+  const ViewParams view = view_of(0, 0, 48, 48);  // along +y, the ramp's axis
+  const Image truth = reference(v, tf, view, 64);
+  RenderSettings rs;
+  rs.slices_per_voxel = 0.25;
+  rs.classification = Classification::preintegrated;
+  const ImageError pre = compare_images(render(v, tf, rs, view), truth);
+  rs.classification = Classification::post;
+  const ImageError post = compare_images(render(v, tf, rs, view), truth);
+  EXPECT_LE(pre.rms_lsb, 0.01);
+  EXPECT_GE(post.rms_lsb, 0.5) << "point samples 4 voxels apart miss the ramp's detail";
+}
+
+}  // namespace
+}  // namespace volren::testing

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   } catch (const volren::InputError& e) {
     std::fprintf(stderr, "volren: error: %s: %s\n", e.where().c_str(), e.what());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "volren: error: %s\n", e.what());
+    std::fprintf(stderr, "volren: error: OpenGL: %s\n", e.what());
   }
   return 1;
 }

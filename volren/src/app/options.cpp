@@ -45,7 +45,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   Options o;
   CLI::App app{"volren: texture-slicing volume renderer (one rank; see mpirun for several)", "volren"};
   app.set_version_flag("--version", "volren 0.1.0");
-  std::string size = "512x512", classify = "post", target = "rgba16f", context = "osmesa";
+  std::string size = "512x512", classify = "post", target = "rgba32f", context = "osmesa";
   std::vector<double> view, background, range, spacing;
   std::vector<int64_t> dims;
   std::string type = "uint8", endian = "little";

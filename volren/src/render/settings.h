@@ -19,7 +19,7 @@ const char* target_name(Target t);
 
 struct RenderSettings {
   Classification classification = Classification::post;
-  Target target = Target::rgba16f;
+  Target target = Target::rgba32f;  // the study: no slower than rgba16f on llvmpipe, most accurate
   double slices_per_voxel = 1;   // planes per smallest voxel spacing
   bool lighting = false;
   bool skip_empty = true;        // empty-space skipping

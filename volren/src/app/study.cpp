@@ -1,0 +1,147 @@
+#include "app/study.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "app/progress.h"
+#include "app/scene_setup.h"
+#include "core/error.h"
+#include "core/image_metrics.h"
+#include "io/nrrd_reader.h"
+#include "reference/ray_caster.h"
+#include "render/slice_renderer.h"
+#include "scene/analytic.h"
+#include "scene/synthetic.h"
+
+namespace volren {
+
+namespace {
+
+struct StudyScene {
+  std::string name;
+  Volume volume;
+  ValueRange range;
+  TransferFunction tf;
+  ViewParams view;
+  Image truth;
+};
+
+StudyScene make_scene(const std::string& name, const StudyOptions& o) {
+  ViewParams view;
+  view.azimuth_deg = 30;
+  view.elevation_deg = 20;
+  view.width = o.width;
+  view.height = o.height;
+  if (name == "sphere") {
+    constexpr int n = 64;
+    StudyScene s{name, sphere_field(n), {0, 1}, TransferFunction::step(0.5, kAnalyticInside), view, {}};
+    s.truth = render_analytic({AnalyticShape::sphere, n, kAnalyticInside},
+                              Camera(view, VolumeGeometry::of(s.volume).bounds()));
+    return s;
+  }
+  SceneOptions so;
+  if (name == "stent") {
+    so.input = o.stent_path;
+    so.tf = "ct-bone";
+  } else {
+    so.synthetic = name;
+    so.synthetic_size = 64;
+  }
+  LoadedScene loaded = load_scene(so);
+  StudyScene s{name, std::move(loaded.volume), loaded.range, std::move(loaded.tf), view, {}};
+  ReferenceSettings rs;
+  rs.samples_per_voxel = o.truth_rate;
+  const FieldSampler field(s.volume, s.range);
+  s.truth = render_reference(field, s.tf, Camera(view, field.geometry().bounds()), rs);
+  return s;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings& rs, int frames) {
+  RankScene rank;
+  rank.whole = VolumeGeometry::of(s.volume);
+  rank.brick.hi = rank.brick.tex_hi = s.volume.dims;
+  rank.brick.box = rank.whole.bounds();
+  rank.voxels = &s.volume;
+  rank.range = s.range;
+  rank.tf = &s.tf;
+  SliceRenderer r(gl, rs, rank, s.view.width, s.view.height);
+  const Camera cam(s.view, rank.whole.bounds());
+  Image img(s.view.width, s.view.height);
+  FrameStats st;
+  r.render(cam, img, st);  // warm-up: shader compile and first upload
+  std::vector<double> ms;
+  for (int f = 0; f < frames; ++f) {
+    Image frame(s.view.width, s.view.height);
+    const auto t = std::chrono::steady_clock::now();
+    r.render(cam, frame, st);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+  }
+  const ImageError e = compare_images(img, s.truth);
+  return {s.name, rs.classification, rs.target, rs.slices_per_voxel, median(ms), e.rms_lsb, e.max_lsb, e.psnr_db, false};
+}
+
+}  // namespace
+
+void mark_pareto_front(std::vector<StudyRow>& rows) {
+  for (StudyRow& a : rows) {
+    a.pareto = std::none_of(rows.begin(), rows.end(), [&](const StudyRow& b) {
+      return b.scene == a.scene && b.ms_per_frame <= a.ms_per_frame && b.rms_lsb <= a.rms_lsb &&
+             (b.ms_per_frame < a.ms_per_frame || b.rms_lsb < a.rms_lsb);
+    });
+  }
+}
+
+std::vector<StudyRow> run_study(const StudyOptions& o) {
+  const GlContext gl(ContextPlatform::osmesa);
+  const Classification modes[] = {Classification::pre, Classification::post, Classification::preintegrated};
+  const Target targets[] = {Target::rgba8, Target::rgba16f, Target::rgba32f};
+  std::vector<StudyRow> rows;
+  for (const std::string& name : o.scenes) {
+    if (name == "stent" && !std::filesystem::exists(o.stent_path)) {
+      std::fprintf(stderr, "volren-study: warning: stent: %s not found, scene skipped\n", o.stent_path.c_str());
+      continue;
+    }
+    const StudyScene scene = make_scene(name, o);
+    const int total = static_cast<int>(std::size(modes) * std::size(targets) * o.slices_per_voxel.size());
+    ProgressBar progress(name, total);
+    int done = 0;
+    for (Classification c : modes)
+      for (Target t : targets)
+        for (double spv : o.slices_per_voxel) {
+          RenderSettings rs;
+          rs.classification = c;
+          rs.target = t;
+          rs.slices_per_voxel = spv;
+          rs.promote_faint_target = false;  // measure the target as asked
+          rows.push_back(measure(gl, scene, rs, o.frames));
+          progress.update(++done);
+        }
+  }
+  mark_pareto_front(rows);
+  return rows;
+}
+
+void write_study_csv(const std::string& path, const std::vector<StudyRow>& rows) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path, "cannot write the CSV");
+  out << "scene,classification,target,slices_per_voxel,ms_per_frame,rms_lsb,max_lsb,psnr_db,pareto\n";
+  for (const StudyRow& r : rows) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%s,%s,%s,%g,%.3f,%.4f,%.4f,%.2f,%d\n", r.scene.c_str(),
+                  classification_name(r.classification), target_name(r.target), r.slices_per_voxel,
+                  r.ms_per_frame, r.rms_lsb, r.max_lsb, r.psnr_db, r.pareto ? 1 : 0);
+    out << line;
+  }
+  if (!out) throw InputError(path, "write failed");
+}
+
+}  // namespace volren
