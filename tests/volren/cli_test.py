@@ -130,6 +130,27 @@ class CommandLineTest(unittest.TestCase):
             self.assertRegex(r.stdout, r"frame 1: geometry [0-9.]+ ms, upload [0-9.]+ ms, draw [0-9.]+ ms")
             self.assertIn("median frame after the first", r.stdout)
 
+    def test_egl_context_renders_what_osmesa_renders(self):
+        def floats(path):
+            with open(path, "rb") as f:
+                data = f.read()
+            body = data[data.index(b"\n\n") + 2:]
+            return struct.unpack(f"<{len(body) // 4}f", body)
+
+        with tempfile.TemporaryDirectory(prefix="volren-egl-") as d:
+            images = {}
+            for context in ("osmesa", "egl"):
+                out = os.path.join(d, context + ".nrrd")
+                r = run("--demo", "--size", "96x64", "--context", context, "--nrrd", out)
+                if context == "egl" and r.returncode != 0 and "context" in r.stderr:
+                    self.skipTest(f"no EGL here: {r.stderr.strip()}")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                images[context] = floats(out)
+            worst = max(abs(a - b) for a, b in zip(images["osmesa"], images["egl"]))
+            self.assertEqual(len(images["osmesa"]), 96 * 64 * 4)
+            self.assertLessEqual(worst * 255, 1.0)
+            self.assertGreater(max(images["egl"]), 0.1, "the demo is not empty")
+
     def test_faint_rgba8_warns_and_promotes(self):
         with tempfile.TemporaryDirectory(prefix="volren-faint-") as d:
             tf = os.path.join(d, "faint.tf")

@@ -63,7 +63,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
                     ->check(CLI::IsMember({"sphere", "slab", "marschner-lobb", "turbulence"}))->excludes(in);
   app.add_option("--synthetic-size", o.scene.synthetic_size, "voxels per side of the built-in field")
       ->check(CLI::Range(1, 1024))->capture_default_str();
-  app.add_flag("--demo", o.scene.demo, "render the built-in demo scene (no file needed)")->excludes(in)->excludes(synth);
+  app.add_flag("--demo", o.scene.demo, "render the built-in demo: Marschner-Lobb, lit, view 30,25 (no file needed)")->excludes(in)->excludes(synth);
   app.add_option("--range", range, "data values mapped to 0 and 1 (default: the volume's min,max)")
       ->delimiter(',')->expected(2);
   app.add_option("--tf", o.scene.tf, "transfer function: ct-bone|ct-soft|grey-ramp or a file of 'value r g b a' lines "
@@ -137,7 +137,11 @@ std::optional<Options> parse_options(int argc, char** argv) {
   if (!view.empty()) {
     o.view.azimuth_deg = view[0];
     o.view.elevation_deg = view[1];
+  } else if (o.scene.demo) {
+    o.view.azimuth_deg = 30;
+    o.view.elevation_deg = 25;
   }
+  if (o.scene.demo) o.render.lighting = true;
   if (!background.empty()) o.output.background = triple(background);
   return o;
 }

@@ -30,9 +30,9 @@ bool is_preset(const std::string& name) {
 TransferFunction default_tf(const SceneOptions& o) {
   const std::string field = o.demo ? kDemoSynthetic : o.synthetic;
   if (field == "sphere" || field == "slab") return TransferFunction::step(0.5, kAnalyticInside);
-  if (field == "marschner-lobb")
-    return TransferFunction({{0.0, {0, 0, 0, 0}}, {0.45, {0.1, 0.2, 0.8, 0}}, {0.6, {0.9, 0.6, 0.2, 0.08}},
-                             {1.0, {1, 1, 0.9, 0.4}}});
+  if (field == "marschner-lobb")  // shells around the 0.55 level: the signal's rings
+    return TransferFunction({{0.0, {0, 0, 0, 0}}, {0.45, {0.2, 0.3, 0.9, 0}}, {0.5, {0.3, 0.5, 1, 0.3}},
+                             {0.55, {1, 0.7, 0.3, 0.6}}, {0.6, {1, 0.7, 0.3, 0}}, {1.0, {1, 1, 1, 0}}});
   return TransferFunction::preset("grey-ramp");
 }
 

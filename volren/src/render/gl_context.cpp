@@ -2,6 +2,12 @@
 
 #include <GL/glew.h>
 
+// Only the project's generated header defines this; a system GLEW found
+// first on the include path would fail here, not at run time.
+#ifndef GLEW_ERROR_NO_CONTEXT
+#error "volren must be built against the project's generated GL/glew.h (volren_glew)"
+#endif
+
 #include <algorithm>
 #include <stdexcept>
 

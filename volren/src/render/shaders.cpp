@@ -83,21 +83,25 @@ void shade(vec3 p, out float factor, out float highlight) {
 void main() {
   vec3 p = point_at(v_depth);
   if (any(lessThan(p, v_lo)) || any(greaterThanEqual(p, v_hi))) discard;
+#if CLASSIFY_PREINTEGRATED
+  float front = texture(volume, tex_coord(p)).r;
+  float back = texture(volume, tex_coord(point_at(v_depth + plane_spacing))).r;
+  vec4 c = texture(table2d, vec2(front, back) * table_map.x + table_map.y);  // premultiplied
+#elif CLASSIFY_PRE
+  vec4 c = texture(volume, tex_coord(p));
+#else
+  vec4 c = texture(table, texture(volume, tex_coord(p)).r * table_map.x + table_map.y);
+#endif
+  // A transparent sample would blend as dst = dst exactly; skipping the
+  // blend (and the gradient) saves most of the work in air.
+  if (c.a == 0.0) discard;
   float factor = 1.0, highlight = 0.0;
 #if LIGHTING
   shade(p, factor, highlight);
 #endif
 #if CLASSIFY_PREINTEGRATED
-  float front = texture(volume, tex_coord(p)).r;
-  float back = texture(volume, tex_coord(point_at(v_depth + plane_spacing))).r;
-  vec4 seg = texture(table2d, vec2(front, back) * table_map.x + table_map.y);
-  colour = vec4(seg.rgb * factor + highlight * seg.a, seg.a);
+  colour = vec4(c.rgb * factor + highlight * c.a, c.a);
 #else
-#if CLASSIFY_PRE
-  vec4 c = texture(volume, tex_coord(p));
-#else
-  vec4 c = texture(table, texture(volume, tex_coord(p)).r * table_map.x + table_map.y);
-#endif
   // Premultiply after classification (seed thesis §4.4.1).
   colour = vec4((c.rgb * factor + highlight) * c.a, c.a);
 #endif
