@@ -14,17 +14,18 @@ set(GLEW_RUNTIME_SOURCES
   ${PROJECT_SOURCE_DIR}/glew/src/init.c
   ${PROJECT_SOURCE_DIR}/glew/src/query.c)
 
-# glgen_generate(<name> EMIT <what> OUT_DIR <dir> OUTPUTS <files...> [ARGS <args...>])
+# glgen_generate(<name> EMIT <what> OUT_DIR <dir> OUTPUTS <files...> [ARGS <args...>]
+#                [DEPENDS <files...>])
 # runs the generator at build time; <name>_generate is the target to depend on.
 function(glgen_generate name)
-  cmake_parse_arguments(arg "" "EMIT;OUT_DIR" "OUTPUTS;ARGS" ${ARGN})
+  cmake_parse_arguments(arg "" "EMIT;OUT_DIR" "OUTPUTS;ARGS;DEPENDS" ${ARGN})
   add_custom_command(
     OUTPUT "${arg_OUT_DIR}/generated.stamp"
     BYPRODUCTS ${arg_OUTPUTS}
     COMMAND Python3::Interpreter "${GLGEN}" --registry ${GLGEN_REGISTRY_FILES}
             ${arg_ARGS} --emit ${arg_EMIT} --out-dir "${arg_OUT_DIR}"
     COMMAND ${CMAKE_COMMAND} -E touch "${arg_OUT_DIR}/generated.stamp"
-    DEPENDS ${GLGEN_SOURCES} ${GLGEN_REGISTRY_FILES}
+    DEPENDS ${GLGEN_SOURCES} ${GLGEN_REGISTRY_FILES} ${arg_DEPENDS}
     COMMENT "glgen: generating ${arg_EMIT} ${name}"
     VERBATIM)
   add_custom_target(${name}_generate DEPENDS "${arg_OUT_DIR}/generated.stamp")
@@ -41,9 +42,12 @@ function(glgen_add_loader name)
     list(APPEND select_args --profile ${arg_PROFILE})
   endif()
   if(DEFINED arg_EXTENSIONS)
-    # An empty list still means "only these", so pass it through a file.
-    file(WRITE "${out}.extensions" "${arg_EXTENSIONS}\n")
+    # An empty list still means "only these", so pass it through a file;
+    # copied only when it changes, so that a new list regenerates the loader.
+    file(WRITE "${out}.extensions.in" "${arg_EXTENSIONS}\n")
+    configure_file("${out}.extensions.in" "${out}.extensions" COPYONLY)
     list(APPEND select_args "--extensions=@${out}.extensions")
+    set(extensions_file "${out}.extensions")
   endif()
   if(arg_LOAD_ALL_GL)
     list(APPEND select_args --load-all-gl)
@@ -52,7 +56,7 @@ function(glgen_add_loader name)
     "${out}/include/GL/glew.h" "${out}/include/GL/glxew.h" "${out}/include/GL/eglew.h"
     "${out}/src/glew_tables.c")
   glgen_generate(${name} EMIT loader OUT_DIR "${out}" OUTPUTS ${generated}
-                 ARGS --api gl --api glx --api egl ${select_args})
+                 ARGS --api gl --api glx --api egl ${select_args} DEPENDS ${extensions_file})
 
   if(arg_STATIC)
     add_library(${name} STATIC ${GLEW_RUNTIME_SOURCES} "${out}/src/glew_tables.c")

@@ -13,7 +13,7 @@ find_package(CLI11 REQUIRED CONFIG)
 # LOAD_ALL_GL: the context is OSMesa or EGL, chosen at run time, so even GL
 # 1.1 must come from that context, never from a linked libGL.
 glgen_add_loader(volren_glew STATIC LOAD_ALL_GL VERSION 3.3 PROFILE core
-  EXTENSIONS GL_KHR_debug OUTPUT_NAME volren_glew)
+  EXTENSIONS "GL_KHR_debug GL_ARB_pipeline_statistics_query" OUTPUT_NAME volren_glew)
 
 # Everything without GL: volume, classification, geometry, reference.
 add_library(volren_core STATIC

@@ -75,8 +75,10 @@ void expect_skipping_changes_no_pixel(const Volume& v, const TransferFunction& t
   ASSERT_EQ(skipped.rgba.size(), full.rgba.size());
   EXPECT_EQ(std::memcmp(skipped.rgba.data(), full.rgba.data(), full.rgba.size() * sizeof(float)), 0)
       << "max difference " << max_difference(skipped, full);
-  EXPECT_LT(with.samples, without.samples);
-  *drawn_fraction = double(with.samples) / without.samples;
+  EXPECT_EQ(with.samples, without.samples) << "the same samples reach the framebuffer";
+  // Fragments shaded; with many small visible blocks this can exceed the
+  // unskipped count (partly covered pixel quads), so only the stent asserts it.
+  *drawn_fraction = without.fragments > 0 ? double(with.fragments) / without.fragments : -1;
 }
 
 TEST_F(RenderTest, EmptySpaceSkippingChangesNoPixelOnASyntheticField) {
@@ -106,7 +108,9 @@ TEST_F(RenderTest, EmptySpaceSkippingOnTheStentDrawsLessAndChangesNoPixel) {
     rs.target = t;
     double fraction = 0;
     expect_skipping_changes_no_pixel(v, tf, value_range_of(v), rs, view_of(30, 20, 256, 256), &fraction);
-    std::printf("stent, ct-bone, %s: skipping draws %.1f%% of the samples\n", target_name(t), 100 * fraction);
+    ASSERT_GT(fraction, 0) << "needs GL_ARB_pipeline_statistics_query";
+    EXPECT_LT(fraction, 1.0);
+    std::printf("stent, ct-bone, %s: skipping shades %.1f%% of the fragments\n", target_name(t), 100 * fraction);
     RecordProperty("drawn_percent", std::to_string(100 * fraction));
   }
 }

@@ -97,9 +97,10 @@ int run_frames(const Options& o) {
     frame_ms.push_back(ms_since(t));
     if (o.output.stats)
       std::printf("frame %d: geometry %.2f ms, upload %.2f ms, draw %.2f ms, readback %.2f ms, "
-                  "total %.2f ms; %lld polygons, %lld samples\n",
+                  "total %.2f ms; %lld polygons, %lld fragments shaded, %lld samples blended\n",
                   f, st.geometry_ms, st.upload_ms, st.draw_ms, st.readback_ms, frame_ms.back(),
-                  static_cast<long long>(st.polygons), static_cast<long long>(st.samples));
+                  static_cast<long long>(st.polygons), static_cast<long long>(st.fragments),
+                  static_cast<long long>(st.samples));
     progress.update(f + 1, std::to_string(static_cast<int>(frame_ms.back())) + " ms");
     if (f == 0) write_outputs(o, std::move(img));
   }

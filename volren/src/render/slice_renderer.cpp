@@ -70,7 +70,7 @@ struct SliceRenderer::Impl {
   GlTexture volume_tex{GL_TEXTURE_3D}, scalar_tex{GL_TEXTURE_3D};
   GlTexture table_tex{GL_TEXTURE_1D}, table2d_tex{GL_TEXTURE_2D};
   GlFramebuffer framebuffer;
-  GLuint vao = 0, vbo = 0, query = 0;
+  GLuint vao = 0, vbo = 0, query = 0, fragment_query = 0;
   int resident = -1;  // which sub-brick is in the textures
   std::vector<float> vertices;
 
@@ -82,8 +82,10 @@ struct SliceRenderer::Impl {
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
     glGenQueries(1, &query);
+    glGenQueries(1, &fragment_query);
   }
   ~Impl() {
+    glDeleteQueries(1, &fragment_query);
     glDeleteQueries(1, &query);
     glDeleteBuffers(1, &vbo);
     glDeleteVertexArrays(1, &vao);
@@ -333,7 +335,9 @@ ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stat
     glEnableVertexAttribArray(a);
     glVertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offset * sizeof(float)));
   }
+  const bool count_fragments = count_samples_ && GLEW_ARB_pipeline_statistics_query;
   if (count_samples_) glBeginQuery(GL_SAMPLES_PASSED, im.query);
+  if (count_fragments) glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, im.fragment_query);
 
   // Back to front: the farthest sub-brick first.
   const std::vector<size_t> order = front_to_back([&] {
@@ -364,6 +368,13 @@ ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stat
     GLuint64 n = 0;
     glGetQueryObjectui64v(im.query, GL_QUERY_RESULT, &n);
     stats.samples = static_cast<int64_t>(n);
+    stats.fragments = -1;
+  }
+  if (count_fragments) {
+    glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
+    GLuint64 n = 0;
+    glGetQueryObjectui64v(im.fragment_query, GL_QUERY_RESULT, &n);
+    stats.fragments = static_cast<int64_t>(n);
   }
   check_gl("drawing the slices");
 

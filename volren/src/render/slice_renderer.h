@@ -39,7 +39,10 @@ struct ScreenRect {
 
 struct FrameStats {
   double geometry_ms = 0, upload_ms = 0, draw_ms = 0, readback_ms = 0;
-  int64_t polygons = 0, samples = 0;  // samples: fragments that passed (with count_samples)
+  // With count_samples: fragments shaded (when the driver has
+  // GL_ARB_pipeline_statistics_query, else -1) and samples that reached the
+  // framebuffer (the others were outside their block or transparent).
+  int64_t polygons = 0, fragments = 0, samples = 0;
 };
 
 class SliceRenderer {
