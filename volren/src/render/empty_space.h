@@ -18,8 +18,9 @@ struct Block {
 };
 
 struct BlockSelection {
-  std::vector<Block> visible;
-  size_t total = 0;         // blocks in the brick
+  std::vector<Block> visible;  // runs of visible blocks along x, merged
+  size_t total = 0;            // blocks in the brick
+  size_t visible_blocks = 0;   // of them, those drawn
   int64_t visible_voxels = 0, total_voxels = 0;
 };
 

@@ -23,7 +23,7 @@ struct RenderSettings {
   double slices_per_voxel = 1;   // planes per smallest voxel spacing
   bool lighting = false;
   bool skip_empty = true;        // empty-space skipping
-  int block_size = 8;            // voxels per empty-space block edge (8: fastest on the stent)
+  int block_size = 4;            // voxels per empty-space block edge (4: fastest on the stent)
   int64_t texture_budget_mb = 0; // 0 = only GL_MAX_3D_TEXTURE_SIZE limits bricks
   int table_size = 4096;         // post-classification table entries
   int preintegrated_size = 256;  // pre-integrated table is size x size

@@ -309,7 +309,7 @@ size_t SliceRenderer::blocks_total() const {
 }
 size_t SliceRenderer::blocks_visible() const {
   size_t n = 0;
-  for (const auto& s : impl_->subs) n += s.blocks.visible.size();
+  for (const auto& s : impl_->subs) n += s.blocks.visible_blocks;
   return n;
 }
 int64_t SliceRenderer::voxels_visible() const {
