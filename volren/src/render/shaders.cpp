@@ -84,8 +84,11 @@ void main() {
   vec3 p = point_at(v_depth);
   if (any(lessThan(p, v_lo)) || any(greaterThanEqual(p, v_hi))) discard;
 #if CLASSIFY_PREINTEGRATED
-  float front = texture(volume, tex_coord(p)).r;
-  float back = texture(volume, tex_coord(point_at(v_depth + plane_spacing))).r;
+  // The slab of this sample is centred on its plane, as a post-classified
+  // sample's is, so the slabs tile each ray from the first plane to the last
+  // without the half-slab shift that a slab from this plane to the next has.
+  float front = texture(volume, tex_coord(point_at(v_depth - 0.5 * plane_spacing))).r;
+  float back = texture(volume, tex_coord(point_at(v_depth + 0.5 * plane_spacing))).r;
   vec4 c = texture(table2d, vec2(front, back) * table_map.x + table_map.y);  // premultiplied
 #elif CLASSIFY_PRE
   vec4 c = texture(volume, tex_coord(p));
