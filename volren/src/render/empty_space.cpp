@@ -1,6 +1,7 @@
 #include "render/empty_space.h"
 
 #include <algorithm>
+#include <array>
 
 namespace volren {
 
@@ -23,6 +24,31 @@ MinMax range_over(const Volume& voxels, const Index3& lo, const Index3& hi) {
   return r;
 }
 
+// Merges boxes that touch along `axis` and match in the other two axes,
+// so that visible space is drawn as few, large boxes: fewer polygons and
+// fewer partly covered pixel quads, the same samples.
+void merge_along(std::vector<Block>& boxes, int axis, const VolumeGeometry& g) {
+  const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+  auto key = [&](const Block& b) {
+    return std::array<int64_t, 5>{b.lo[u], b.hi[u], b.lo[w], b.hi[w], b.lo[axis]};
+  };
+  std::sort(boxes.begin(), boxes.end(), [&](const Block& a, const Block& b) { return key(a) < key(b); });
+  std::vector<Block> merged;
+  for (const Block& b : boxes) {
+    if (!merged.empty()) {
+      Block& m = merged.back();
+      if (m.lo[u] == b.lo[u] && m.hi[u] == b.hi[u] && m.lo[w] == b.lo[w] && m.hi[w] == b.hi[w] &&
+          m.hi[axis] == b.lo[axis]) {
+        m.hi[axis] = b.hi[axis];
+        m.box = g.box_of(m.lo, m.hi);
+        continue;
+      }
+    }
+    merged.push_back(b);
+  }
+  boxes = std::move(merged);
+}
+
 }  // namespace
 
 BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const Volume& voxels,
@@ -35,7 +61,6 @@ BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const 
   BlockSelection sel;
   for (int64_t z = brick.lo[2]; z < brick.hi[2]; z += step[2])
     for (int64_t y = brick.lo[1]; y < brick.hi[1]; y += step[1]) {
-      bool extending = false;  // the last visible block of this row can grow
       for (int64_t x = brick.lo[0]; x < brick.hi[0]; x += step[0]) {
         Block b;
         b.lo = {x, y, z};
@@ -49,24 +74,14 @@ BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const 
         ++sel.total;
         sel.total_voxels += n;
         const MinMax mm = range_over(voxels, s_lo, s_hi);
-        if (!visible(range.normalize(mm.lo), range.normalize(mm.hi))) {
-          extending = false;
-          continue;
-        }
+        if (!visible(range.normalize(mm.lo), range.normalize(mm.hi))) continue;
         sel.visible_voxels += n;
         ++sel.visible_blocks;
-        // Runs of visible blocks along x become one box: fewer polygons,
-        // the same samples (the shader's half-open test uses the box).
-        if (extending) {
-          sel.visible.back().hi[0] = b.hi[0];
-          sel.visible.back().box = g.box_of(sel.visible.back().lo, sel.visible.back().hi);
-          continue;
-        }
         b.box = g.box_of(b.lo, b.hi);
         sel.visible.push_back(b);
-        extending = true;
       }
     }
+  for (int axis = 0; axis < 3; ++axis) merge_along(sel.visible, axis, g);
   return sel;
 }
 

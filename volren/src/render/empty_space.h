@@ -18,7 +18,7 @@ struct Block {
 };
 
 struct BlockSelection {
-  std::vector<Block> visible;  // runs of visible blocks along x, merged
+  std::vector<Block> visible;  // visible blocks, merged into larger boxes
   size_t total = 0;            // blocks in the brick
   size_t visible_blocks = 0;   // of them, those drawn
   int64_t visible_voxels = 0, total_voxels = 0;

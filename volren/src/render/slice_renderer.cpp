@@ -148,32 +148,49 @@ int64_t SliceRenderer::Impl::append_slices(const Camera& cam, const SubBrick& sb
   const double pixel = length(cam.pixel_dx()) * (cam.perspective() ? far_depth : 1.0);
   const double margin = 0.02 * (scene.whole.min_spacing() + pixel);
 
-  struct Slice {
-    int64_t k;
-    size_t block;
-  };
-  std::vector<Slice> slices;
-  std::vector<Box> grown(sb.blocks.visible.size());
+  // Bucket the (plane, block) pairs by plane, farthest first.
+  std::vector<PlaneRange> ranges(sb.blocks.visible.size());
+  std::vector<Box> grown(ranges.size());
+  int64_t k_min = INT64_MAX, k_max = INT64_MIN;
   for (size_t b = 0; b < grown.size(); ++b) {
     const Box& box = sb.blocks.visible[b].box;
     grown[b] = {box.lo - Vec3{margin, margin, margin}, box.hi + Vec3{margin, margin, margin}};
-    const PlaneRange r = planes_cutting(cam, grown[b], plane_spacing);
-    for (int64_t k = r.first; k <= r.last; ++k) slices.push_back({k, b});
+    ranges[b] = planes_cutting(cam, grown[b], plane_spacing);
+    if (ranges[b].empty()) continue;
+    k_min = std::min(k_min, ranges[b].first);
+    k_max = std::max(k_max, ranges[b].last);
   }
-  std::stable_sort(slices.begin(), slices.end(), [](const Slice& a, const Slice& b) { return a.k > b.k; });
+  if (k_max < k_min) {
+    vertices.clear();
+    return 0;
+  }
+  std::vector<size_t> start(static_cast<size_t>(k_max - k_min + 2), 0);
+  for (const PlaneRange& r : ranges)
+    for (int64_t k = r.first; k <= r.last; ++k) ++start[k_max - k + 1];
+  for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<size_t> slices(start.back());  // block index per slice, bucketed
+  for (size_t b = 0; b < ranges.size(); ++b)
+    for (int64_t k = ranges[b].first; k <= ranges[b].last; ++k) slices[start[k_max - k]++] = b;
   vertices.clear();
+  vertices.reserve(slices.size() * 4 * 3 * 10);
   int64_t polygons = 0;
   Vec3 poly[6];
-  for (const Slice& s : slices) {
-    const double depth = s.k * plane_spacing;
-    const int n = slice_polygon(cam, grown[s.block], depth, poly);
-    polygons += n > 0;
-    const Box& box = sb.blocks.visible[s.block].box;
-    for (int i = 1; i + 1 < n; ++i)
-      for (const Vec3& p : {poly[0], poly[i], poly[i + 1]}) {
-        const double v[10] = {p.x, p.y, p.z, depth, box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z};
-        vertices.insert(vertices.end(), v, v + 10);
-      }
+  // After the bucketing, start[i] is where bucket i + 1 begins.
+  size_t next = 0;
+  for (int64_t k = k_max; k >= k_min; --k) {
+    const double depth = k * plane_spacing;
+    const size_t end = start[k_max - k];
+    for (; next < end; ++next) {
+      const size_t block = slices[next];
+      const int n = slice_polygon(cam, grown[block], depth, poly);
+      polygons += n > 0;
+      const Box& box = sb.blocks.visible[block].box;
+      for (int i = 1; i + 1 < n; ++i)
+        for (const Vec3& p : {poly[0], poly[i], poly[i + 1]}) {
+          const double v[10] = {p.x, p.y, p.z, depth, box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z};
+          vertices.insert(vertices.end(), v, v + 10);
+        }
+    }
   }
   return polygons;
 }
@@ -349,9 +366,11 @@ ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stat
     const SubBrick& sb = im.subs[*it];
     if (sb.blocks.visible.empty()) continue;
     auto t = Clock::now();
-    im.upload(*it);
-    glFinish();
-    stats.upload_ms += ms_since(t);
+    if (im.resident != static_cast<int>(*it)) {
+      im.upload(*it);
+      glFinish();
+      stats.upload_ms += ms_since(t);
+    }
     t = Clock::now();
     stats.polygons += im.append_slices(cam, sb);
     stats.geometry_ms += ms_since(t);

@@ -12,6 +12,13 @@ namespace {
 constexpr int kEdges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
                                {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
 
+// Increases with the angle of (x, y) like atan2, without the trigonometry:
+// a polygon's vertices only need sorting, not their angles.
+double pseudo_angle(double x, double y) {
+  const double p = y / (std::abs(x) + std::abs(y));  // in [-1, 1]
+  return x < 0 ? 2 - p : (y < 0 ? 4 + p : p);
+}
+
 }  // namespace
 
 PlaneRange planes_cutting(const Camera& cam, const Box& box, double spacing) {
@@ -53,7 +60,7 @@ int slice_polygon(const Camera& cam, const Box& box, double depth, Vec3 out[6]) 
   double angle[6];
   for (int i = 0; i < n; ++i) {
     const Vec3 d = out[i] - c;
-    angle[i] = std::atan2(dot(d, cam.up()), dot(d, cam.right()));
+    angle[i] = pseudo_angle(dot(d, cam.right()), dot(d, cam.up()));
   }
   int order[6] = {0, 1, 2, 3, 4, 5};
   std::sort(order, order + n, [&](int a, int b) { return angle[a] < angle[b]; });
