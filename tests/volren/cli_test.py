@@ -89,6 +89,7 @@ class MalformedInputTest(unittest.TestCase):
         for args, where in [(["--slices-per-voxel", "0"], "--slices-per-voxel"),
                             (["--size", "0x10"], "--size"),
                             (["--size", "100000x2"], "--size"),
+                            (["--size", "10000x10000"], "--size"),
                             (["--fov", "180"], "--fov"),
                             (["--zoom", "-1"], "--zoom"),
                             (["--view", "abc,1"], "--view"),

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "app/frame_loop.h"
 #include "app/options.h"
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
     return volren::run_frames(*options);
   } catch (const volren::InputError& e) {
     std::fprintf(stderr, "volren: error: %s: %s\n", e.where().c_str(), e.what());
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "volren: error: memory: out of memory (a smaller volume, --size or --texture-budget may fit)\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "volren: error: OpenGL: %s\n", e.what());
   }

@@ -38,6 +38,11 @@ std::array<int, 2> parse_size(const std::string& s, const std::string& where) {
   char extra = 0;
   if (std::sscanf(s.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 || h < 1 || w > 32768 || h > 32768)
     throw InputError(where, "expected WIDTHxHEIGHT with sides in 1..32768, got '" + s + "'");
+  // A float target and its read-back take 32 bytes a pixel: stop at 2 GiB.
+  constexpr int64_t kMaxPixels = int64_t(1) << 26;
+  if (int64_t(w) * h > kMaxPixels)
+    throw InputError(where, s + " is " + std::to_string(int64_t(w) * h) + " pixels; at most " +
+                                std::to_string(kMaxPixels) + " (8192x8192) are supported");
   return {w, h};
 }
 
