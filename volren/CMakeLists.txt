@@ -37,7 +37,9 @@ add_library(volren_core STATIC
   src/render/settings.cpp
   src/reference/field_sampler.cpp
   src/reference/ray_caster.cpp
+  src/composite/over_kernels.cpp
 )
+set_source_files_properties(src/composite/over_kernels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(volren_core PUBLIC src ${TEEM_INCLUDE_DIR})
 target_link_libraries(volren_core PUBLIC ${TEEM_LIBRARY} PNG::PNG Threads::Threads)
 target_compile_options(volren_core PRIVATE ${PROJECT_WARNINGS})

@@ -22,3 +22,4 @@ volren_test(volren_geometry_test geometry_test.cpp)
 
 add_test(NAME volren.cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:volren>)
 set_tests_properties(volren.cli PROPERTIES LABELS unit)
+volren_test(volren_over_kernels_test over_kernels_test.cpp)

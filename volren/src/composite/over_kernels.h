@@ -1,0 +1,38 @@
+// over_kernels.h - the premultiplied over operator on whole rows of pixels.
+//
+//   out = front + (1 - front.alpha) * back
+//
+// on RGBA8 (with exact x/255 rounding) and on float32, in scalar, SSE2, AVX2
+// and AVX-512 versions that give bit-identical results; the best one the CPU
+// supports is chosen at run time. Kernels know nothing of ranks or MPI.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace volren {
+
+enum class KernelIsa { scalar, sse2, avx2, avx512 };
+
+const char* kernel_isa_name(KernelIsa isa);
+
+// Round-to-nearest x / 255 for x = a * b with a, b in 0..255, without a
+// division: (x + ((x + 128) >> 8) + 128) >> 8.
+constexpr uint32_t div255(uint32_t x) { return (x + ((x + 128) >> 8) + 128) >> 8; }
+
+struct OverKernels {
+  // `pixels` RGBA pixels; out may alias front or back.
+  void (*rgba8)(const uint8_t* front, const uint8_t* back, uint8_t* out, size_t pixels);
+  void (*rgba32f)(const float* front, const float* back, float* out, size_t pixels);
+};
+
+bool cpu_supports(KernelIsa isa);
+// The kernels of one instruction set (which the CPU must support).
+const OverKernels& over_kernels(KernelIsa isa);
+// The widest instruction set this CPU supports.
+KernelIsa best_kernel_isa();
+// Every instruction set this CPU supports, scalar first.
+std::vector<KernelIsa> supported_kernel_isas();
+
+}  // namespace volren
