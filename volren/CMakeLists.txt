@@ -20,6 +20,7 @@ add_library(volren_core STATIC
   src/core/volume.cpp
   src/core/image.cpp
   src/core/bricks.cpp
+  src/core/input_file.cpp
   src/core/image_metrics.cpp
   src/io/nrrd_reader.cpp
   src/io/raw_reader.cpp

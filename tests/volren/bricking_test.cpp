@@ -41,6 +41,7 @@ TEST_P(BrickingTest, SubBricksWithinATextureBudgetGiveTheUnbrickedImage) {
       rs.slices_per_voxel = 1.5;
       const Image whole = render(v, tf, rs, view);
       rs.texture_budget_mb = 1;
+      rs.max_ray_stretch = Camera(view, VolumeGeometry::of(v).bounds()).max_ray_stretch();
       SliceRenderer bricked(gl(), rs, RenderTest::whole(v, {0, 1}, tf), 96, 96);
       ASSERT_GE(bricked.sub_brick_count(), 2u);
       Image img(96, 96);
@@ -94,6 +95,9 @@ TEST_F(RenderTest, EmptySpaceSkippingChangesNoPixelOnASyntheticField) {
       double fraction = 0;
       expect_skipping_changes_no_pixel(v, tf, range, rs, view_of(30, 20, 128, 128), &fraction);
       expect_skipping_changes_no_pixel(v, tf, range, rs, view_of(120, -40, 128, 128, 35), &fraction);
+      // A wide field of view stretches corner rays 2.5x: pre-integration's
+      // samples then reach further, and so must the blocks' support.
+      expect_skipping_changes_no_pixel(v, tf, range, rs, view_of(30, 20, 96, 96, 150), &fraction);
     }
 }
 

@@ -1,5 +1,6 @@
 // Transfer function parsing and evaluation, opacity correction, tables.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <chrono>
 #include <cmath>
@@ -117,7 +118,13 @@ TEST(TransferFunctionLoad, ReadsAFileAndNamesItInErrors) {
 TEST(TransferFunctionLoad, MissingFileIsAnInputError) {
   const std::string path = ::testing::TempDir() + "no_such_dir/none.tf";
   expect_input_error([&] { TransferFunction::load(path); }, path, "cannot open");
-  expect_input_error([&] { TransferFunction::load(::testing::TempDir()); }, ::testing::TempDir(), "directory");
+  expect_input_error([&] { TransferFunction::load(::testing::TempDir()); }, ::testing::TempDir(), "not a regular file");
+  // A FIFO would block a plain open for ever.
+  const std::string fifo = ::testing::TempDir() + "volren_tf_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  expect_input_error([&] { TransferFunction::load(fifo); }, fifo, "not a regular file");
+  std::remove(fifo.c_str());
 }
 
 // ---- presets and construction ----

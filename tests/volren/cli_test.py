@@ -97,9 +97,27 @@ class MalformedInputTest(unittest.TestCase):
                             (["--classify", "best"], "--classify"),
                             (["--background", "2,0,0"], "--background"),
                             (["--range", "5,1"], "--range"),
-                            (["--context", "vulkan"], "--context")]:
+                            (["--context", "vulkan"], "--context"),
+                            (["--zoom", "nan"], "--zoom"),
+                            (["--view", "nan,0"], "--view"),
+                            (["--view", "0,inf"], "--view"),
+                            (["--fov", "nan"], "--fov"),
+                            (["--slices-per-voxel", "nan"], "--slices-per-voxel"),
+                            (["--range", "0,inf"], "--range"),
+                            (["--background", "nan,0,0"], "--background"),
+                            (["--texture-budget", "1", "--synthetic-size", "128", "--classify", "preintegrated",
+                              "--slices-per-voxel", "0.015625"], "--texture-budget")]:
             with self.subTest(args=args):
                 self.expect_error(["--demo", *args], where)
+
+    def test_a_fifo_is_refused_not_waited_on(self):
+        fifo = os.path.join(self.dir, "tf.fifo")
+        os.mkfifo(fifo)
+        self.expect_error(["--demo", "--tf", fifo], "not a regular file")
+        self.expect_error(["--input", fifo], "tf.fifo")
+
+    def test_control_characters_in_a_path_stay_on_one_line(self):
+        self.expect_error(["--input", os.path.join(self.dir, "bad\nname.nrrd")], "name.nrrd")
 
     def test_missing_input_and_no_input(self):
         self.expect_error(["--input", os.path.join(self.dir, "absent.nrrd")], "absent.nrrd")

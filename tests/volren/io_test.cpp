@@ -1,6 +1,7 @@
 // io_test.cpp - the volren readers and writers against files made by Teem,
 // by hand and by libpng.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <png.h>
 #include <teem/nrrd.h>
 #include <unistd.h>
@@ -381,6 +382,15 @@ TEST_F(IoTest, NrrdDataFromStandardInputOrDevicesIsRejected) {
             std::string::npos);
   EXPECT_NE(nrrd_error(write_file("z.nhdr", head + "/dev/zero\n")).find("not a regular file"),
             std::string::npos);
+  // A FIFO named as the data file, alone, in a LIST or through a format:
+  // Teem would block opening it while it parses the header.
+  const std::string fifo = path("data.fifo");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& field : {std::string("data.fifo\n"), std::string("LIST\ndata.fifo\n"),
+                                   std::string("data.fif%c 111 111 1\n")})
+    EXPECT_NE(nrrd_error(write_file("f.nhdr", head + field)).find("not a regular file"), std::string::npos) << field;
+  std::remove(fifo.c_str());
 }
 
 TEST(IoBiff, CondensesToTheMostSpecificLine) {

@@ -20,21 +20,15 @@ class RenderTest : public ::testing::Test {
   static void TearDownTestSuite() { gl_.reset(); }
   static GlContext& gl() { return *gl_; }
 
-  // The whole volume as one rank's brick.
   static RankScene whole(const Volume& v, const ValueRange& r, const TransferFunction& tf) {
-    RankScene s;
-    s.whole = VolumeGeometry::of(v);
-    s.brick.hi = s.brick.tex_hi = v.dims;
-    s.brick.box = s.whole.bounds();
-    s.voxels = &v;
-    s.range = r;
-    s.tf = &tf;
-    return s;
+    return whole_volume_scene(v, r, tf);
   }
 
   static Image render(const Volume& v, const TransferFunction& tf, const RenderSettings& rs,
                       const ViewParams& view, ValueRange r = {0, 1}, FrameStats* stats = nullptr) {
-    SliceRenderer renderer(gl(), rs, whole(v, r, tf), view.width, view.height);
+    RenderSettings settings = rs;
+    settings.max_ray_stretch = Camera(view, VolumeGeometry::of(v).bounds()).max_ray_stretch();
+    SliceRenderer renderer(gl(), settings, whole(v, r, tf), view.width, view.height);
     renderer.set_count_samples(stats != nullptr);
     Image img(view.width, view.height);
     FrameStats st;

@@ -146,10 +146,10 @@ std::string error_where(F f) {
 TEST(SyntheticSizes, OneVoxelWorksAndBadSizesAreInputErrors) {
   expect_cube(sphere_field(1), 1);
   expect_cube(turbulence(1, 0), 1);
-  EXPECT_EQ(error_where([] { sphere_field(0); }), "--demo-size");
-  EXPECT_EQ(error_where([] { slab_field(-3); }), "--demo-size");
+  EXPECT_EQ(error_where([] { sphere_field(0); }), "--synthetic-size");
+  EXPECT_EQ(error_where([] { slab_field(-3); }), "--synthetic-size");
   EXPECT_EQ(error_where([] { marschner_lobb(0, "--size"); }), "--size");
-  EXPECT_EQ(error_where([] { turbulence(kMaxFieldSize + 1, 1); }), "--demo-size");
+  EXPECT_EQ(error_where([] { turbulence(kMaxFieldSize + 1, 1); }), "--synthetic-size");
   EXPECT_EQ(error_where([] { turbulence(8, 1, std::nan("")); }), "turbulence time");
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/progress.h"
+#include "core/timing.h"
 #include "app/scene_setup.h"
 #include "io/image_writer.h"
 #include "reference/ray_caster.h"
@@ -14,16 +15,6 @@
 namespace volren {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
 
 // Frame f of an orbit starts at the requested azimuth.
 ViewParams orbit_view(const Options& o, int frame) {
@@ -61,14 +52,10 @@ int run_frames(const Options& o) {
   if (o.output.reference) return run_reference(o, scene);
 
   const GlContext gl(o.context);
-  RankScene rank;
-  rank.whole = VolumeGeometry::of(scene.volume);
-  rank.brick.hi = rank.brick.tex_hi = scene.volume.dims;
-  rank.brick.box = rank.whole.bounds();
-  rank.voxels = &scene.volume;
-  rank.range = scene.range;
-  rank.tf = &scene.tf;
-  SliceRenderer renderer(gl, o.render, rank, o.view.width, o.view.height);
+  const RankScene rank = whole_volume_scene(scene.volume, scene.range, scene.tf);
+  RenderSettings settings = o.render;
+  settings.max_ray_stretch = Camera(o.view, rank.whole.bounds()).max_ray_stretch();
+  SliceRenderer renderer(gl, settings, rank, o.view.width, o.view.height);
   renderer.set_count_samples(o.output.stats);
   for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
 

@@ -4,10 +4,22 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
 
 #include "app/frame_loop.h"
 #include "app/options.h"
 #include "core/error.h"
+
+namespace {
+
+// One line, whatever a path or message holds.
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+  return s;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   try {
@@ -15,11 +27,12 @@ int main(int argc, char** argv) {
     if (!options) return 0;
     return volren::run_frames(*options);
   } catch (const volren::InputError& e) {
-    std::fprintf(stderr, "volren: error: %s: %s\n", e.where().c_str(), e.what());
+    std::fprintf(stderr, "volren: error: %s: %s\n", one_line(e.where()).c_str(), one_line(e.what()).c_str());
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "volren: error: memory: out of memory (a smaller volume, --size or --texture-budget may fit)\n");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "volren: error: OpenGL: %s\n", e.what());
+    // GL setup and drawing throw runtime_error with their own context first.
+    std::fprintf(stderr, "volren: error: rendering: %s\n", one_line(e.what()).c_str());
   }
   return 1;
 }

@@ -2,9 +2,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "app/cli_checks.h"
 #include "core/error.h"
 
 namespace volren {
@@ -12,6 +14,8 @@ namespace volren {
 namespace {
 
 std::array<double, 3> triple(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+
 
 // CLI11's messages usually start with the option ("--size: ..."); otherwise
 // the first option they mention is the place ("Could not convert: --view =
@@ -57,20 +61,21 @@ std::optional<Options> parse_options(int argc, char** argv) {
 
   auto* in = app.add_option("-i,--input", o.scene.input, "volume file: NRRD (.nrrd/.nhdr), or raw with --dims")
                  ->check(CLI::ExistingFile);
-  app.add_option("--dims", dims, "raw input: voxels X,Y,Z")->delimiter(',')->expected(3)->needs(in)
+  auto* raw_dims = app.add_option("--dims", dims, "raw input: voxels X,Y,Z")->delimiter(',')->expected(3)->needs(in)
       ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
   app.add_option("--type", type, "raw input: uint8|int8|uint16|int16|uint32|int32|float32|float64")
-      ->capture_default_str();
-  app.add_option("--endian", endian, "raw input: little|big")->capture_default_str();
+      ->capture_default_str()->needs(raw_dims);
+  app.add_option("--endian", endian, "raw input: little|big")->capture_default_str()->needs(raw_dims);
   app.add_option("--spacing", spacing, "raw input: voxel spacing X,Y,Z")->delimiter(',')->expected(3)
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive)->needs(raw_dims);
   auto* synth = app.add_option("--synthetic", o.scene.synthetic, "built-in field instead of a file")
                     ->check(CLI::IsMember({"sphere", "slab", "marschner-lobb", "turbulence"}))->excludes(in);
   app.add_option("--synthetic-size", o.scene.synthetic_size, "voxels per side of the built-in field")
       ->check(CLI::Range(1, 1024))->capture_default_str();
   app.add_flag("--demo", o.scene.demo, "render the built-in demo: Marschner-Lobb, lit, view 30,25 (no file needed)")->excludes(in)->excludes(synth);
-  app.add_option("--range", range, "data values mapped to 0 and 1 (default: the volume's min,max)")
-      ->delimiter(',')->expected(2);
+  app.add_option("--range", range,
+                 "data values mapped to 0 and 1 (default: the volume's min,max; 0,1 for built-in fields)")
+      ->delimiter(',')->expected(2)->check(kFinite);
   app.add_option("--tf", o.scene.tf, "transfer function: ct-bone|ct-soft|grey-ramp or a file of 'value r g b a' lines "
                  "(default: grey-ramp for files, a matching one for built-in fields)");
 
@@ -79,7 +84,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   app.add_flag("!--keep-target", o.render.promote_faint_target,
                "keep rgba8 even when every sample is too faint for it (default: switch to rgba16f)");
   app.add_option("--slices-per-voxel", o.render.slices_per_voxel, "slice planes per voxel")
-      ->check(CLI::Range(1.0 / 64, 64.0))->capture_default_str();
+      ->check(kFinite & CLI::Range(1.0 / 64, 64.0))->capture_default_str();
   app.add_flag("--lighting", o.render.lighting, "shade with gradients (central differences)");
   app.add_flag("!--no-skip-empty", o.render.skip_empty, "draw blocks the transfer function makes invisible too");
   app.add_option("--block-size", o.render.block_size, "voxels per empty-space block edge")
@@ -88,12 +93,15 @@ std::optional<Options> parse_options(int argc, char** argv) {
       ->check(CLI::Range(int64_t(0), int64_t(1) << 20))->capture_default_str();
 
   app.add_option("--size", size, "image WIDTHxHEIGHT")->capture_default_str();
-  app.add_option("--view", view, "camera azimuth,elevation in degrees")->delimiter(',')->expected(2);
-  app.add_option("--zoom", o.view.zoom, "magnification")->check(CLI::Range(1e-3, 1e3))->capture_default_str();
+  app.add_option("--view", view, "camera azimuth,elevation in degrees")->delimiter(',')->expected(2)
+      ->check(kFinite);
+  app.add_option("--zoom", o.view.zoom,
+                 "magnification (perspective: the eye moves in, and may enter the volume)")
+      ->check(kFinite & CLI::Range(1e-3, 1e3))->capture_default_str();
   app.add_option("--fov", o.view.fov_deg, "perspective vertical field of view in degrees (0 = orthographic)")
-      ->check(CLI::Range(0.0, 170.0))->capture_default_str();
+      ->check(kFinite & CLI::Range(0.0, 170.0))->capture_default_str();
   app.add_option("--background", background, "background r,g,b in [0,1], added once at the end")
-      ->delimiter(',')->expected(3)->check(CLI::Range(0.0, 1.0));
+      ->delimiter(',')->expected(3)->check(kFinite & CLI::Range(0.0, 1.0));
   app.add_option("--context", context, "GL context: osmesa|egl|egl-device")->capture_default_str();
 
   app.add_option("-o,--output", o.output.png, "write the image as PNG");
@@ -103,9 +111,11 @@ std::optional<Options> parse_options(int argc, char** argv) {
   app.add_flag("--stats", o.output.stats, "print the time breakdown per frame");
   app.add_option("--frames", o.output.frames, "render an orbit of N frames (benchmarks)")
       ->check(CLI::Range(1, 1000000))->capture_default_str();
-  app.add_flag("--reference", o.output.reference, "render with the CPU double-precision ray caster");
+  app.add_flag("--reference", o.output.reference,
+               "render one frame with the CPU double-precision ray caster (post-classification, "
+               "exact TF; --classify, --target and --frames do not apply)");
   app.add_option("--reference-rate", o.output.reference_rate, "reference samples per voxel (0 = --slices-per-voxel)")
-      ->check(CLI::Range(0.0, 1024.0));
+      ->check(kFinite & CLI::Range(0.0, 1024.0));
 
   try {
     app.parse(argc, argv);

@@ -41,7 +41,8 @@ TransferFunction default_tf(const SceneOptions& o) {
 TransferFunction transfer_function_for(const SceneOptions& o) {
   if (o.tf.empty()) return default_tf(o);
   if (is_preset(o.tf)) return TransferFunction::preset(o.tf);
-  if (std::filesystem::exists(o.tf)) return TransferFunction::load(o.tf);
+  std::error_code ec;
+  if (std::filesystem::exists(o.tf, ec)) return TransferFunction::load(o.tf);
   return TransferFunction::preset(o.tf);  // reports the unknown name
 }
 
@@ -61,7 +62,11 @@ LoadedScene load_scene(const SceneOptions& o) {
     s.description = o.input;
   }
   s.description += " " + dims_text(s.volume.dims) + " " + voxel_type_name(s.volume.source_type);
-  s.range = o.range ? ValueRange{(*o.range)[0], (*o.range)[1]} : value_range_of(s.volume);
+  // Built-in fields are defined on [0,1] (the sphere's surface is the value
+  // 0.5), so their range is fixed rather than taken from the samples.
+  const bool built_in = o.demo || !o.synthetic.empty();
+  s.range = o.range ? ValueRange{(*o.range)[0], (*o.range)[1]}
+                    : (built_in ? ValueRange{0, 1} : value_range_of(s.volume));
   s.tf = transfer_function_for(o);
   return s;
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "app/progress.h"
+#include "core/timing.h"
 #include "app/scene_setup.h"
 #include "core/error.h"
 #include "core/image_metrics.h"
@@ -60,19 +61,8 @@ StudyScene make_scene(const std::string& name, const StudyOptions& o) {
   return s;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings& rs, int frames) {
-  RankScene rank;
-  rank.whole = VolumeGeometry::of(s.volume);
-  rank.brick.hi = rank.brick.tex_hi = s.volume.dims;
-  rank.brick.box = rank.whole.bounds();
-  rank.voxels = &s.volume;
-  rank.range = s.range;
-  rank.tf = &s.tf;
+  const RankScene rank = whole_volume_scene(s.volume, s.range, s.tf);
   SliceRenderer r(gl, rs, rank, s.view.width, s.view.height);
   const Camera cam(s.view, rank.whole.bounds());
   Image img(s.view.width, s.view.height);
@@ -81,9 +71,9 @@ StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings&
   std::vector<double> ms;
   for (int f = 0; f < frames; ++f) {
     Image frame(s.view.width, s.view.height);
-    const auto t = std::chrono::steady_clock::now();
+    const auto t = Clock::now();
     r.render(cam, frame, st);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+    ms.push_back(ms_since(t));
   }
   const ImageError e = compare_images(img, s.truth);
   return {s.name, rs.classification, rs.target, rs.slices_per_voxel, median(ms), e.rms_lsb, e.max_lsb, e.psnr_db, false};
@@ -107,7 +97,8 @@ std::vector<StudyRow> run_study(const StudyOptions& o) {
   std::vector<StudyRow> rows;
   for (const std::string& name : o.scenes) {
     if (name == "stent" && !std::filesystem::exists(o.stent_path)) {
-      std::fprintf(stderr, "volren-study: warning: stent: %s not found, scene skipped\n", o.stent_path.c_str());
+      std::fprintf(stderr, "volren-study: warning: stent: %s, scene skipped\n",
+                   o.stent_path.empty() ? "no --stent given" : (o.stent_path + " not found").c_str());
       continue;
     }
     const StudyScene scene = make_scene(name, o);

@@ -6,23 +6,24 @@
 
 #include <cstdio>
 
+#include "app/cli_checks.h"
 #include "app/study.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
   volren::StudyOptions o;
   CLI::App app{"volren-study: the speed-for-accuracy study of volren's settings", "volren-study"};
-  app.add_option("--scenes", o.scenes, "scenes: sphere, marschner-lobb, turbulence, stent")
+  app.add_option("--scenes", o.scenes, "scenes: sphere, slab, marschner-lobb, turbulence, stent")
       ->delimiter(',')->check(CLI::IsMember({"sphere", "slab", "marschner-lobb", "turbulence", "stent"}))
       ->capture_default_str();
   app.add_option("--stent", o.stent_path, "the stent NRRD (the scene is skipped when absent)");
   app.add_option("--slices-per-voxel", o.slices_per_voxel, "rates to sweep")->delimiter(',')
-      ->check(CLI::Range(1.0 / 64, 64.0))->capture_default_str();
+      ->check(volren::kFinite & CLI::Range(1.0 / 64, 64.0))->capture_default_str();
   app.add_option("--width", o.width, "image width")->check(CLI::Range(1, 4096))->capture_default_str();
   app.add_option("--height", o.height, "image height")->check(CLI::Range(1, 4096))->capture_default_str();
   app.add_option("--frames", o.frames, "timed frames per setting")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--truth-rate", o.truth_rate, "reference samples per voxel for the ground truth")
-      ->check(CLI::Range(1.0, 256.0))->capture_default_str();
+      ->check(volren::kFinite & CLI::Range(1.0, 256.0))->capture_default_str();
   app.add_option("-o,--csv", o.csv, "where to write the CSV")->capture_default_str();
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace volren {
 namespace {
@@ -169,8 +170,7 @@ TransferFunction TransferFunction::parse(std::istream& in, const std::string& wh
 }
 
 TransferFunction TransferFunction::load(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a transfer function file");
+  check_input_file(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
   return parse(in, path);

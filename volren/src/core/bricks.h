@@ -49,7 +49,7 @@ std::vector<Brick> split_brick(const VolumeGeometry& g, const Brick& parent, con
 // split first.
 Index3 brick_counts_for_budget(const Index3& dims, int64_t max_voxels, int64_t max_edge, int ghost);
 
-// Copies the voxels [tex_lo, tex_hi) of `v` into a new volume.
+// Copies the voxels [lo, hi) of `v` (e.g. a brick's texture region) into a new volume.
 Volume extract_region(const Volume& v, const Index3& lo, const Index3& hi);
 
 }  // namespace volren

@@ -137,11 +137,22 @@ void write_nrrd_float(const std::string& path, const Image& img) {
   if (!failed) {
     nrrd->axis[0].kind = nrrdKindRGBAColor;
     nrrdCommentAdd(nrrd, "premultiplied RGBA; the first row is the top of the image");
-    failed = nrrdSave(path.c_str(), nrrd, nio);
   }
+  // nrrdSave ignores failed writes and fclose (a full disk passes), so the
+  // file is ours: Teem writes into it, and we check what the OS says.
+  std::FILE* file = failed ? nullptr : std::fopen(path.c_str(), "wb");
+  const int open_errno = errno;
+  if (file) failed = nrrdWrite(file, nrrd, nio);
   nrrdIoStateNix(nio);
   nrrdNix(nrrd);  // the data belongs to `flipped`
-  if (failed) throw InputError(path, "cannot write NRRD: " + take_nrrd_error());
+  if (failed) {
+    if (file) std::fclose(file);
+    throw InputError(path, "cannot write NRRD: " + take_nrrd_error());
+  }
+  if (!file) throw InputError(path, std::string("cannot write NRRD: ") + std::strerror(open_errno));
+  const bool write_failed = std::ferror(file) != 0;
+  if (std::fclose(file) != 0 || write_failed)
+    throw InputError(path, std::string("cannot write NRRD: ") + std::strerror(errno));
 }
 
 }  // namespace volren

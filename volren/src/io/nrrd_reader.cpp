@@ -82,12 +82,7 @@ Volume describe(const Nrrd* nrrd, const std::string& path) {
   return v;
 }
 
-// "-" makes Teem read standard input, which could block forever.
-void reject_stdin_data(const NrrdIoState* nio, const std::string& path) {
-  for (unsigned i = 0; i < nio->dataFNArr->len; ++i)
-    if (std::strcmp(nio->dataFN[i], "-") == 0)
-      throw InputError(path, "data file '-' (standard input) is not supported");
-}
+std::string printable(std::string line);
 
 // With a single data file Teem leaves it open after the header, positioned at
 // the data: it must be a regular file and, for raw data, hold enough bytes.
@@ -125,14 +120,65 @@ void load(TeemLoad& teem, const std::string& path, bool with_data) {
   throw InputError(path, context + take_nrrd_error());
 }
 
+// The detached data files a header names: one name, "LIST" and then one
+// name a line, or "FORMAT min max step [subdim]". Teem opens them while it
+// parses the header, before any check of ours could run.
+std::vector<std::string> detached_file_names(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> names;
+  while (std::getline(in, line) && !line.empty()) {
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos || (line.compare(0, colon, "data file") != 0 && line.compare(0, colon, "datafile") != 0))
+      continue;
+    std::istringstream value(line.substr(colon + 1));
+    std::string first;
+    value >> first;
+    if (first == "LIST") {
+      while (std::getline(in, line))
+        if (!line.empty()) names.push_back(line);
+    } else if (first.find('%') != std::string::npos) {
+      long lo = 0, hi = -1, step = 1;
+      value >> lo >> hi >> step;
+      constexpr long kMaxFiles = 1 << 20;
+      if (step == 0 || (hi - lo) / step >= kMaxFiles || (hi - lo) / step < 0)
+        throw InputError(path, "data file: bad range in '" + printable(line) + "'");
+      for (long i = lo; step > 0 ? i <= hi : i >= hi; i += step) {
+        char name[4096];
+        std::snprintf(name, sizeof name, first.c_str(), static_cast<int>(i));
+        names.push_back(name);
+      }
+    } else if (!first.empty()) {
+      names.push_back(first);
+    }
+    break;
+  }
+  return names;
+}
+
+// Every detached data file must be a regular file: fopen blocks on a FIFO.
+// Names are relative to the header's folder.
+void check_detached_files(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
+  for (const std::string& name : detached_file_names(path)) {
+    // "-" would make Teem read standard input, which could block for ever.
+    if (name == "-") throw InputError(path, "data file '-' (standard input) is not supported");
+    const std::string full = name[0] == '/' ? name : folder + "/" + name;
+    struct stat st {};
+    if (stat(full.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+      throw InputError(path, "data file '" + printable(name) + "' is missing or not a regular file");
+  }
+}
+
 // Reads the header only, so that nothing is allocated before the checks.
 Volume read_header(const std::string& path) {
+  check_detached_files(path);
   TeemLoad header;
   nrrdIoStateSet(header.nio, nrrdIoStateSkipData, AIR_TRUE);
   nrrdIoStateSet(header.nio, nrrdIoStateKeepNrrdDataFileOpen, AIR_TRUE);
   load(header, path, false);
   Volume v = describe(header.nrrd, path);
-  reject_stdin_data(header.nio, path);
   check_data_file(header, path);
   return v;
 }

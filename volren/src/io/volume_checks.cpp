@@ -55,16 +55,4 @@ void check_spacing(const std::array<double, 3>& spacing, const std::string& wher
   }
 }
 
-uint64_t check_input_file(const std::string& path) {
-  struct stat st {};
-  if (stat(path.c_str(), &st) != 0)
-    throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
-  // Checked before fopen, which would block on a FIFO.
-  if (!S_ISREG(st.st_mode)) throw InputError(path, "not a regular file");
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
-  std::fclose(file);
-  return static_cast<uint64_t>(st.st_size);
-}
-
 }  // namespace volren

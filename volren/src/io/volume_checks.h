@@ -3,6 +3,8 @@
 // Each failure is an InputError(where, what) with a one-line `what`.
 #pragma once
 
+#include "core/input_file.h"  // check_input_file, shared with the TF reader
+
 #include <cstdint>
 #include <string>
 
@@ -23,9 +25,6 @@ void check_dims(const Index3& dims, const std::string& where);
 // Every spacing finite and positive.
 void check_spacing(const std::array<double, 3>& spacing, const std::string& where);
 
-// The path names an existing regular file we may read; returns its size in
-// bytes. Rejecting directories and FIFOs up front keeps readers from hanging.
-uint64_t check_input_file(const std::string& path);
 
 // "64x64x64", for messages.
 std::string dims_text(const Index3& dims);

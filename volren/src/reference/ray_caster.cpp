@@ -48,7 +48,8 @@ void cast_pixel(const FieldSampler& field, const TransferFunction& tf, const Cam
     if (!bounds.contains(p)) continue;
     const Rgba c = tf.at(field.at(p));
     if (c.a <= 0) continue;
-    const double alpha = correct_opacity(c.a, ratio);
+    // |direction| is the ray length per unit of depth (1 when orthographic).
+    const double alpha = correct_opacity(c.a, ratio * length(direction));
     double factor = 1, highlight = 0;
     if (s.lighting) headlight(field.gradient(p), cam.forward(), factor, highlight);
     const double w = transmittance * alpha;

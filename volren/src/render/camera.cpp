@@ -30,7 +30,9 @@ Camera::Camera(const ViewParams& p, const Box& bounds)
     const double half_h = tan_half;  // at depth 1
     pixel_dy_ = up_ * (2.0 * half_h / height_);
     pixel_dx_ = right_ * (2.0 * half_h * aspect / width_);
-    near_d = std::max(1e-3 * radius, length(eye_ - target_) - radius * 1.01);
+    // No depth buffer is used, so the near plane can sit very close: slice
+    // planes just in front of an eye inside the volume must not be clipped.
+    near_d = std::max(1e-6 * radius, length(eye_ - target_) - radius * 1.01);
     far_d = length(eye_ - target_) + radius * 1.01;
   } else {
     const double half_h = fit / p.zoom;
@@ -72,6 +74,13 @@ Vec3 Camera::point_on_plane(double fx, double fy, double depth) const {
   pixel_ray(fx, fy, origin, direction);
   if (perspective_) return origin + direction * depth;
   return origin + forward_ * (depth - this->depth(origin));
+}
+
+double Camera::max_ray_stretch() const {
+  if (!perspective_) return 1;
+  Vec3 origin, direction;
+  pixel_ray(0, 0, origin, direction);
+  return length(direction);
 }
 
 void Camera::pixel_ray(double fx, double fy, Vec3& origin, Vec3& direction) const {

@@ -49,6 +49,10 @@ class Camera {
   // dot(direction, forward) == 1.
   void pixel_ray(double fx, double fy, Vec3& origin, Vec3& direction) const;
 
+  // The longest ray per unit of depth, at the image's corners: 1 when
+  // orthographic, 1/cos of the corner's angle off the axis in perspective.
+  double max_ray_stretch() const;
+
   // World to clip space (GL convention), with near/far planes around bounds.
   const Mat4& view_projection() const { return view_projection_; }
 

@@ -2,7 +2,7 @@
 //
 // A block is skipped when the transfer function is exactly zero over the
 // value range of every voxel its samples can touch (its support), so skipping
-// changes no pixel. Model only what a scene requires.
+// changes no pixel.
 #pragma once
 
 #include <functional>

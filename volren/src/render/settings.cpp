@@ -40,10 +40,10 @@ const char* target_name(Target t) {
 
 int RenderSettings::ghost_voxels() const {
   int g = 1 + (lighting ? 1 : 0);
-  // The back sample lies one plane spacing (1/slices_per_voxel of the
-  // smallest voxel spacing, so at most that many voxels) further.
+  // The front and back samples lie half a plane spacing along the ray: at
+  // most stretch / (2 * slices_per_voxel) voxels of the smallest spacing.
   if (classification == Classification::preintegrated)
-    g += static_cast<int>(std::ceil(1.0 / slices_per_voxel));
+    g += static_cast<int>(std::ceil(0.5 * max_ray_stretch / slices_per_voxel));
   return g;
 }
 

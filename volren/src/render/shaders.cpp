@@ -58,6 +58,16 @@ vec3 point_at(float depth) {
 
 vec3 tex_coord(vec3 p) { return (p - tex_origin) * tex_scale; }
 
+// Perspective rays cross the planes obliquely: a sample covers
+// plane_spacing * stretch of its ray, so its opacity becomes
+// 1 - (1 - a)^stretch = -expm1(stretch * log1p(-a)), with series where
+// log() and exp() would cancel.
+float stretch_opacity(float a, float stretch) {
+  float l = a < 1e-3 ? -a * (1.0 + a * (0.5 + a / 3.0)) : log(1.0 - a);
+  float x = stretch * l;
+  return x > -1e-3 ? -x * (1.0 + x * (0.5 + x / 6.0)) : 1.0 - exp(x);
+}
+
 #if LIGHTING
 #if CLASSIFY_PRE
 float scalar_at(vec3 p) { return texture(scalars, tex_coord(p)).r; }
@@ -98,6 +108,14 @@ void main() {
   // A transparent sample would blend as dst = dst exactly; skipping the
   // blend (and the gradient) saves most of the work in air.
   if (c.a == 0.0) discard;
+  if (perspective) {
+    vec3 offset = gl_FragCoord.x * pixel_dx + gl_FragCoord.y * pixel_dy;
+    float a = stretch_opacity(c.a, length(ray_forward + offset));
+#if CLASSIFY_PREINTEGRATED
+    c.rgb *= a / c.a;  // the slab's colour is premultiplied
+#endif
+    c.a = a;
+  }
   float factor = 1.0, highlight = 0.0;
 #if LIGHTING
   shade(p, factor, highlight);

@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "classify/tables.h"
+#include "core/timing.h"
 #include "core/error.h"
 #include "render/gl_objects.h"
 #include "render/shaders.h"
@@ -17,11 +19,6 @@
 namespace volren {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 // Per-sample opacities below this vanish in an 8-bit target: a product
 // rounds to zero when it is under half an LSB.
@@ -258,6 +255,17 @@ ScreenRect SliceRenderer::Impl::screen_rect(const Camera& cam) const {
   return r;
 }
 
+RankScene whole_volume_scene(const Volume& v, const ValueRange& range, const TransferFunction& tf) {
+  RankScene s;
+  s.whole = VolumeGeometry::of(v);
+  s.brick.hi = s.brick.tex_hi = v.dims;
+  s.brick.box = s.whole.bounds();
+  s.voxels = &v;
+  s.range = range;
+  s.tf = &tf;
+  return s;
+}
+
 SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requested,
                              const RankScene& scene, int width, int height)
     : settings_(requested) {
@@ -291,6 +299,12 @@ SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requeste
   const int ghost = settings_.ghost_voxels();
   Index3 owned;
   for (int a = 0; a < 3; ++a) owned[a] = scene.brick.hi[a] - scene.brick.lo[a];
+  // The smallest possible sub-brick is one voxel plus its ghost layers.
+  const int64_t smallest = (1 + 2 * int64_t(ghost)) * (1 + 2 * int64_t(ghost)) * (1 + 2 * int64_t(ghost));
+  if (smallest > max_voxels || 1 + 2 * ghost > gl.max_3d_texture_size())
+    throw InputError("--texture-budget", "too small for a brick of " + std::to_string(1 + 2 * ghost) +
+                                             "^3 voxels (one voxel and a ghost layer of " + std::to_string(ghost) +
+                                             "; more slices per voxel need less ghost)");
   const Index3 counts = brick_counts_for_budget(owned, max_voxels, gl.max_3d_texture_size(), ghost);
   for (const Brick& b : split_brick(scene.whole, scene.brick, counts, ghost)) {
     int64_t voxels = 1;
@@ -338,6 +352,8 @@ int64_t SliceRenderer::voxels_visible() const {
 ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stats) {
   Impl& im = *impl_;
   stats = {};
+  if (cam.max_ray_stretch() > settings_.max_ray_stretch * (1 + 1e-9))
+    throw std::logic_error("SliceRenderer: the camera's field of view is wider than RenderSettings::max_ray_stretch");
   im.framebuffer.bind();
   glViewport(0, 0, im.width, im.height);
   glClearColor(0, 0, 0, 0);

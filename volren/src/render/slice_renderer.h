@@ -31,6 +31,9 @@ struct RankScene {
   const TransferFunction* tf;
 };
 
+// The whole volume as the one brick of a single rank.
+RankScene whole_volume_scene(const Volume& v, const ValueRange& range, const TransferFunction& tf);
+
 struct ScreenRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
   bool empty() const { return x1 <= x0 || y1 <= y0; }

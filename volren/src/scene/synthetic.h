@@ -23,22 +23,22 @@ struct SphereGeometry {
 };
 SphereGeometry sphere_geometry(int n);  // centre n/2, radius 0.35 n
 double sphere_value(const SphereGeometry& g, double x, double y, double z);
-Volume sphere_field(int n, const std::string& where = "--demo-size");
+Volume sphere_field(int n, const std::string& where = "--synthetic-size");
 
 struct SlabGeometry {
   double centre, thickness;  // along z, voxel units; constant in x and y
 };
 SlabGeometry slab_geometry(int n);  // centre n/2, thickness 0.4 n
 double slab_value(const SlabGeometry& g, double z);
-Volume slab_field(int n, const std::string& where = "--demo-size");
+Volume slab_field(int n, const std::string& where = "--synthetic-size");
 
 // The Marschner-Lobb signal (fM = 6, alpha = 0.25) at (x,y,z) in [-1,1]^3;
 // its values lie in [0,1].
 double marschner_lobb_value(double x, double y, double z);
-Volume marschner_lobb(int n, const std::string& where = "--demo-size");
+Volume marschner_lobb(int n, const std::string& where = "--synthetic-size");
 
 // Fractal value noise in [0,1], smooth in space and in time (|time| <= 1e6);
 // the same (n, seed, time) gives identical values.
-Volume turbulence(int n, uint32_t seed, double time = 0, const std::string& where = "--demo-size");
+Volume turbulence(int n, uint32_t seed, double time = 0, const std::string& where = "--synthetic-size");
 
 }  // namespace volren
