@@ -4,7 +4,8 @@
 // slice planes) with post-classification evaluated exactly: no table, no
 // texture precision, no framebuffer rounding. With samples_per_voxel a
 // multiple of the renderer's, its samples include the renderer's planes; a high
-// rate converges to the continuous volume-rendering integral.
+// rate converges to the continuous volume-rendering integral: each sample's
+// opacity is corrected for its length along its ray, in perspective too.
 #pragma once
 
 #include "classify/transfer_function.h"
