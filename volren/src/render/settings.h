@@ -32,9 +32,10 @@ struct RenderSettings {
   // renderer switches to rgba16f and warns; false keeps rgba8 (and warns).
   bool promote_faint_target = true;
 
-  // The camera's Camera::max_ray_stretch(): pre-integration's samples reach
-  // this much further along a perspective ray. The renderer refuses wider
-  // cameras than it was built for.
+  // The camera's Camera::max_ray_stretch(). Above 1 (perspective) the shader
+  // corrects opacity per fragment for the ray's length, and pre-integration's
+  // samples reach this much further. The renderer refuses cameras wider than
+  // it was built for.
   double max_ray_stretch = 1;
 
   // Voxels beyond a brick that its samples read: interpolation, gradients,

@@ -108,6 +108,7 @@ void main() {
   // A transparent sample would blend as dst = dst exactly; skipping the
   // blend (and the gradient) saves most of the work in air.
   if (c.a == 0.0) discard;
+#if STRETCHED_RAYS
   if (perspective) {
     vec3 offset = gl_FragCoord.x * pixel_dx + gl_FragCoord.y * pixel_dy;
     float a = stretch_opacity(c.a, length(ray_forward + offset));
@@ -116,6 +117,7 @@ void main() {
 #endif
     c.a = a;
   }
+#endif
   float factor = 1.0, highlight = 0.0;
 #if LIGHTING
   shade(p, factor, highlight);
@@ -131,8 +133,9 @@ void main() {
 
 }  // namespace
 
-std::string slice_fragment_shader(Classification c, bool lighting) {
+std::string slice_fragment_shader(Classification c, bool lighting, bool stretched_rays) {
   std::string s = "#version 330 core\n";
+  s += "#define STRETCHED_RAYS " + std::string(stretched_rays ? "1" : "0") + "\n";
   s += "#define CLASSIFY_PRE " + std::string(c == Classification::pre ? "1" : "0") + "\n";
   s += "#define CLASSIFY_PREINTEGRATED " +
        std::string(c == Classification::preintegrated ? "1" : "0") + "\n";

@@ -8,7 +8,8 @@
 namespace volren {
 
 const char* slice_vertex_shader();
-// The fragment shader source with the #defines for this mode.
-std::string slice_fragment_shader(Classification c, bool lighting);
+// The fragment shader source with the #defines for this mode;
+// stretched_rays: perspective, with per-fragment opacity for the ray length.
+std::string slice_fragment_shader(Classification c, bool lighting, bool stretched_rays);
 
 }  // namespace volren

@@ -74,7 +74,8 @@ struct SliceRenderer::Impl {
   Impl(const RankScene& s, const RenderSettings& rs, int w, int h)
       : scene(s), settings(rs), width(w), height(h),
         plane_spacing(s.whole.min_spacing() / rs.slices_per_voxel),
-        program(slice_vertex_shader(), slice_fragment_shader(rs.classification, rs.lighting)),
+        program(slice_vertex_shader(),
+                slice_fragment_shader(rs.classification, rs.lighting, rs.max_ray_stretch > 1)),
         framebuffer(w, h, internal_format(rs.target)) {
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
