@@ -26,14 +26,6 @@ std::string number_text(double x) {
   return buf;
 }
 
-// Error messages quote user text; keep them on one short line.
-std::string printable(std::string_view s, size_t max_len = 60) {
-  std::string out;
-  for (char c : s.substr(0, max_len)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-  if (s.size() > max_len) out += "...";
-  return out;
-}
-
 std::string_view trim(std::string_view s) {
   const char* ws = " \t\r\n\f\v";
   const size_t b = s.find_first_not_of(ws);

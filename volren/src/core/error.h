@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace volren {
 
@@ -18,5 +19,14 @@ class InputError : public std::runtime_error {
  private:
   std::string where_;
 };
+
+// Input text quoted in a message: control characters become '?', and text
+// longer than max_len is cut and marked "...", so the message stays one line.
+inline std::string printable(std::string_view s, size_t max_len = 60) {
+  std::string out;
+  for (char c : s.substr(0, max_len)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  if (s.size() > max_len) out += "...";
+  return out;
+}
 
 }  // namespace volren

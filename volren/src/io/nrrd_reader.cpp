@@ -82,8 +82,6 @@ Volume describe(const Nrrd* nrrd, const std::string& path) {
   return v;
 }
 
-std::string printable(std::string line);
-
 // With a single data file Teem leaves it open after the header, positioned at
 // the data: it must be a regular file and, for raw data, hold enough bytes.
 void check_data_file(const TeemLoad& header, const std::string& path) {
@@ -199,14 +197,6 @@ std::string strip_prefixes(std::string line) {
   return line;
 }
 
-// Teem quotes file bytes in some messages; keep them short and on one line.
-std::string printable(std::string line) {
-  constexpr size_t kMaxLength = 300;
-  if (line.size() > kMaxLength) line.resize(kMaxLength);
-  for (char& c : line)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-  return line;
-}
 
 }  // namespace
 
@@ -219,7 +209,7 @@ std::string condense_biff(const std::string& text) {
     while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
     if (!line.empty()) best = line;
   }
-  return best.empty() ? "Teem reported an unknown error" : printable(best);
+  return best.empty() ? "Teem reported an unknown error" : printable(best, 300);
 }
 
 std::string take_nrrd_error() {

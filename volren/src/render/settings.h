@@ -38,6 +38,9 @@ struct RenderSettings {
   // it was built for.
   double max_ray_stretch = 1;
 
+  // Nodes of the table the classification looks up (post or pre-integrated).
+  int table_nodes() const { return classification == Classification::preintegrated ? preintegrated_size : table_size; }
+
   // Voxels beyond a brick that its samples read: interpolation, gradients,
   // and the front and back samples of pre-integration.
   int ghost_voxels() const;

@@ -221,8 +221,7 @@ void SliceRenderer::Impl::set_uniforms(const Camera& cam, const SubBrick& sb) {
   const Vec3 extent = tex_box.hi - tex_box.lo;
   vec3("tex_scale", {1 / extent.x, 1 / extent.y, 1 / extent.z});
   vec3("voxel", {scene.whole.spacing[0], scene.whole.spacing[1], scene.whole.spacing[2]});
-  const int n = settings.classification == Classification::preintegrated ? settings.preintegrated_size
-                                                                         : settings.table_size;
+  const int n = settings.table_nodes();
   glUniform2f(program.uniform("table_map"), float(double(n - 1) / n), float(0.5 / n));
   const struct {
     const char* name;
@@ -318,8 +317,7 @@ SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requeste
       hi[a] = b.tex_hi[a] - scene.brick.tex_lo[a];
     }
     SubBrick sb{b, extract_region(*scene.voxels, lo, hi), {}};
-    const int nodes = settings_.classification == Classification::preintegrated ? settings_.preintegrated_size
-                                                                               : settings_.table_size;
+    const int nodes = settings_.table_nodes();
     auto visible = [&](double vlo, double vhi) { return table_can_be_visible(*scene.tf, nodes, vlo, vhi); };
     sb.blocks = select_blocks(scene.whole, b, sb.voxels, settings_.skip_empty ? settings_.block_size : 0,
                               ghost, visible, scene.range);
