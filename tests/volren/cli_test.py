@@ -158,17 +158,20 @@ class CommandLineTest(unittest.TestCase):
 
         with tempfile.TemporaryDirectory(prefix="volren-egl-") as d:
             images = {}
-            for context in ("osmesa", "egl"):
+            for context in ("osmesa", "egl", "egl-device"):
                 out = os.path.join(d, context + ".nrrd")
                 r = run("--demo", "--size", "96x64", "--context", context, "--nrrd", out)
-                if context == "egl" and r.returncode != 0 and "context" in r.stderr:
-                    self.skipTest(f"no EGL here: {r.stderr.strip()}")
+                if context.startswith("egl") and r.returncode != 0 and "context" in r.stderr:
+                    if context == "egl":
+                        self.skipTest(f"no EGL here: {r.stderr.strip()}")
+                    continue  # no EGL device here (EGL_EXT_device_enumeration)
                 self.assertEqual(r.returncode, 0, r.stderr)
                 images[context] = floats(out)
-            worst = max(abs(a - b) for a, b in zip(images["osmesa"], images["egl"]))
             self.assertEqual(len(images["osmesa"]), 96 * 64 * 4)
-            self.assertLessEqual(worst * 255, 1.0)
-            self.assertGreater(max(images["egl"]), 0.1, "the demo is not empty")
+            for context in images:
+                worst = max(abs(a - b) for a, b in zip(images["osmesa"], images[context]))
+                self.assertLessEqual(worst * 255, 1.0, context)
+                self.assertGreater(max(images[context]), 0.1, f"{context}: the demo is not empty")
 
     def test_faint_rgba8_warns_and_promotes(self):
         with tempfile.TemporaryDirectory(prefix="volren-faint-") as d:

@@ -187,3 +187,44 @@ TEST_F(RenderTest, PreintegrationIsExactOnAFieldLinearAlongTheRays) {
 
 }  // namespace
 }  // namespace volren::testing
+
+namespace volren::testing {
+namespace {
+
+// Spacing is honoured: an anisotropic volume renders as the reference sees
+// it, orthographic and perspective, and the box has the spacing's shape.
+TEST_F(RenderTest, AnisotropicSpacingMatchesTheReference) {
+  Volume v = marschner_lobb(24);
+  v.spacing = {0.5, 1.0, 2.0};
+  const TransferFunction tf = TransferFunction::preset("grey-ramp");
+  const Box b = VolumeGeometry::of(v).bounds();
+  EXPECT_DOUBLE_EQ(b.hi.x - b.lo.x, 12.0);
+  EXPECT_DOUBLE_EQ(b.hi.z - b.lo.z, 48.0);
+  for (double fov : {0.0, 40.0}) {
+    const ViewParams view = view_of(35, 25, 64, 64, fov);
+    RenderSettings rs;
+    rs.slices_per_voxel = 2;  // of the smallest spacing, 0.5
+    const ImageError e = compare_images(render(v, tf, rs, view), reference(v, tf, view, 2));
+    EXPECT_LE(e.rms_lsb, 0.25) << "fov " << fov;
+    EXPECT_LE(e.max_lsb, 2.0) << "fov " << fov;
+  }
+}
+
+// Lighting: the shader's central differences and headlight agree with the
+// reference's, in every classification that shades.
+TEST_F(RenderTest, LightingMatchesTheReference) {
+  const Volume v = marschner_lobb(32);
+  const TransferFunction tf({{0.0, {0, 0, 0, 0}}, {0.5, {0.3, 0.5, 1, 0}}, {0.6, {1, 0.7, 0.3, 0.4}}, {1.0, {1, 1, 1, 0.4}}});
+  const ViewParams view = view_of(30, 25, 80, 80);
+  RenderSettings rs;
+  rs.lighting = true;
+  const ImageError e = compare_images(render(v, tf, rs, view), reference(v, tf, view, 1, true));
+  EXPECT_LE(e.rms_lsb, 0.5);
+  EXPECT_LE(e.max_lsb, 4.0);
+  // And the shading is visible: unlit differs.
+  rs.lighting = false;
+  EXPECT_GT(compare_images(render(v, tf, rs, view), reference(v, tf, view, 1, true)).rms_lsb, 2.0);
+}
+
+}  // namespace
+}  // namespace volren::testing
