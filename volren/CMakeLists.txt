@@ -39,6 +39,9 @@ add_library(volren_core STATIC
   src/reference/field_sampler.cpp
   src/reference/ray_caster.cpp
   src/composite/over_kernels.cpp
+  src/composite/transport.cpp
+  src/composite/layer.cpp
+  src/composite/strategies.cpp
 )
 set_source_files_properties(src/composite/over_kernels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(volren_core PUBLIC src ${TEEM_INCLUDE_DIR})

@@ -17,6 +17,27 @@ struct Image {
   const float* pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
 };
 
+// A rectangle of pixels, [x0, x1) x [y0, y1).
+struct ScreenRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  long long pixels() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
+};
+
+inline ScreenRect intersect(const ScreenRect& a, const ScreenRect& b) {
+  ScreenRect r{a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1,
+               a.y1 < b.y1 ? a.y1 : b.y1};
+  return r.empty() ? ScreenRect{} : r;
+}
+
+// The smallest rectangle holding both (an empty one adds nothing).
+inline ScreenRect bounding(const ScreenRect& a, const ScreenRect& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {a.x0 < b.x0 ? a.x0 : b.x0, a.y0 < b.y0 ? a.y0 : b.y0, a.x1 > b.x1 ? a.x1 : b.x1,
+          a.y1 > b.y1 ? a.y1 : b.y1};
+}
+
 // Adds the background once, behind everything: c += (1 - a) * bg, a = 1.
 void add_background(Image& img, const std::array<double, 3>& rgb);
 

@@ -34,12 +34,6 @@ struct RankScene {
 // The whole volume as the one brick of a single rank.
 RankScene whole_volume_scene(const Volume& v, const ValueRange& range, const TransferFunction& tf);
 
-struct ScreenRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  int64_t pixels() const { return empty() ? 0 : int64_t(x1 - x0) * (y1 - y0); }
-};
-
 struct FrameStats {
   double geometry_ms = 0, upload_ms = 0, draw_ms = 0, readback_ms = 0;
   // With count_samples: fragments shaded (when the driver has

@@ -1,0 +1,133 @@
+// The compositing strategies on in-process ranks (threads over
+// LocalTransportHub): every strategy, for 1 to 8 ranks, equals the serial
+// over-composite in visibility order, and empty ranks send no pixels.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <thread>
+
+#include "composite/strategies.h"
+
+namespace volren {
+namespace {
+
+struct RankImage {
+  Image image;
+  ScreenRect valid;
+};
+
+// Premultiplied noise inside a random rectangle (sometimes empty).
+RankImage random_rank_image(int w, int h, std::mt19937& rng, bool empty) {
+  RankImage r{Image(w, h), {}};
+  if (empty) return r;
+  std::uniform_int_distribution<int> x(0, w), y(0, h);
+  int x0 = x(rng), x1 = x(rng), y0 = y(rng), y1 = y(rng);
+  r.valid = {std::min(x0, x1), std::min(y0, y1), std::max(x0, x1) + 1, std::max(y0, y1) + 1};
+  r.valid = intersect(r.valid, {0, 0, w, h});
+  std::uniform_real_distribution<float> u(0, 1);
+  for (int yy = r.valid.y0; yy < r.valid.y1; ++yy)
+    for (int xx = r.valid.x0; xx < r.valid.x1; ++xx) {
+      float* p = r.image.pixel(xx, yy);
+      p[3] = u(rng) < 0.1f ? 1.0f : u(rng);
+      for (int c = 0; c < 3; ++c) p[c] = p[3] * u(rng);
+    }
+  return r;
+}
+
+Image serial_composite(const std::vector<RankImage>& ranks, const std::vector<int>& order) {
+  Image acc(ranks[0].image.width, ranks[0].image.height);
+  const OverKernels& k = over_kernels(KernelIsa::scalar);
+  for (int r : order) k.rgba32f(acc.rgba.data(), ranks[r].image.rgba.data(), acc.rgba.data(), acc.rgba.size() / 4);
+  return acc;
+}
+
+std::vector<Image> run_ranks(CompositeStrategy s, const std::vector<RankImage>& ranks, const std::vector<int>& order,
+                             std::vector<CompositeStats>& stats) {
+  const int n = static_cast<int>(ranks.size());
+  LocalTransportHub hub(n);
+  std::vector<Image> out(n);
+  stats.assign(n, {});
+  std::vector<std::thread> threads;
+  for (int r = 0; r < n; ++r)
+    threads.emplace_back([&, r] {
+      CompositeJob job{&ranks[r].image, ranks[r].valid, order};
+      out[r] = composite(s, hub.endpoint(r), job, over_kernels(best_kernel_isa()), &stats[r]);
+    });
+  for (auto& t : threads) t.join();
+  return out;
+}
+
+float max_difference(const Image& a, const Image& b) {
+  float d = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) d = std::max(d, std::abs(a.rgba[i] - b.rgba[i]));
+  return d;
+}
+
+class StrategyTest : public ::testing::TestWithParam<CompositeStrategy> {};
+
+TEST_P(StrategyTest, EqualsTheSerialCompositeForOneToEightRanks) {
+  std::mt19937 rng(5);
+  for (int n = 1; n <= 8; ++n)
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<RankImage> ranks;
+      for (int r = 0; r < n; ++r) ranks.push_back(random_rank_image(37, 29, rng, r == 1 && trial == 1));
+      std::vector<int> order(n);
+      std::iota(order.begin(), order.end(), 0);
+      std::shuffle(order.begin(), order.end(), rng);
+      std::vector<CompositeStats> stats;
+      const std::vector<Image> out = run_ranks(GetParam(), ranks, order, stats);
+      ASSERT_EQ(out[0].width, 37) << n;
+      EXPECT_LE(max_difference(out[0], serial_composite(ranks, order)), 2e-6f) << n << " ranks, trial " << trial;
+      for (int r = 1; r < n; ++r) EXPECT_TRUE(out[r].rgba.empty()) << "only rank 0 gets the image";
+
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, StrategyTest,
+                         ::testing::Values(CompositeStrategy::direct_send, CompositeStrategy::binary_swap),
+                         [](const auto& info) { return std::string(composite_strategy_name(info.param)); });
+
+// Only non-empty rectangles travel: with every rank empty, each message is a
+// 16-byte header and nothing else.
+TEST_P(StrategyTest, EmptyRanksSendNoPixels) {
+  std::mt19937 rng(2);
+  for (int n : {2, 3, 5, 8}) {
+    std::vector<RankImage> ranks;
+    for (int r = 0; r < n; ++r) ranks.push_back(random_rank_image(40, 30, rng, true));
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<CompositeStats> stats;
+    const Image out = run_ranks(GetParam(), ranks, order, stats)[0];
+    for (int r = 0; r < n; ++r) {
+      EXPECT_EQ(stats[r].bytes_sent, 16LL * stats[r].messages_sent) << n << " ranks, rank " << r;
+    }
+    EXPECT_EQ(*std::max_element(out.rgba.begin(), out.rgba.end()), 0.0f);
+  }
+}
+
+TEST(Strategies, AllStrategiesGiveTheSameImage) {
+  std::mt19937 rng(9);
+  std::vector<RankImage> ranks;
+  for (int r = 0; r < 6; ++r) ranks.push_back(random_rank_image(64, 48, rng, false));
+  const std::vector<int> order{3, 0, 5, 1, 4, 2};
+  std::vector<CompositeStats> stats;
+  const Image direct = run_ranks(CompositeStrategy::direct_send, ranks, order, stats)[0];
+  const Image bswap = run_ranks(CompositeStrategy::binary_swap, ranks, order, stats)[0];
+  EXPECT_LE(max_difference(direct, bswap), 2e-6f);
+}
+
+TEST(Strategies, NamesAndErrors) {
+  EXPECT_EQ(parse_composite_strategy("direct"), CompositeStrategy::direct_send);
+  EXPECT_EQ(parse_composite_strategy("bswap"), CompositeStrategy::binary_swap);
+  EXPECT_ANY_THROW(parse_composite_strategy("radix"));
+  LocalTransportHub hub(2);
+  Image img(4, 4);
+  CompositeJob job{&img, {0, 0, 4, 4}, {0, 0}};
+  EXPECT_THROW(composite(CompositeStrategy::direct_send, hub.endpoint(0), job, over_kernels(KernelIsa::scalar)),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace volren

@@ -1,0 +1,27 @@
+// layer.h - premultiplied pixels of one screen rectangle, and their messages.
+#pragma once
+
+#include "composite/over_kernels.h"
+#include "composite/transport.h"
+#include "core/image.h"
+
+namespace volren {
+
+struct Layer {
+  ScreenRect rect;          // empty: nothing to draw
+  std::vector<float> rgba;  // rect's pixels, rows bottom up
+};
+
+// The part of `img` inside `r` (an empty rect gives an empty layer).
+Layer crop(const Image& img, const ScreenRect& r);
+Message encode(const Layer& l);
+Layer decode(const Message& m);  // throws std::runtime_error on a malformed message
+
+// dst's pixels inside `back.rect` become dst over back (dst is in front).
+void composite_behind(Image& dst, const Layer& back, const OverKernels& k);
+// dst's pixels inside `front.rect` become front over dst.
+void composite_in_front(Image& dst, const Layer& front, const OverKernels& k);
+// Copies the layer into dst.
+void paste(Image& dst, const Layer& l);
+
+}  // namespace volren
