@@ -15,7 +15,7 @@ packages=(
   # command lines
   libcli11-dev
   # volren: NRRD volumes (Teem), PNG images, MPI, the study's plot
-  libteem-dev libpng-dev gnuplot-nox
+  libteem-dev libpng-dev openmpi-bin libopenmpi-dev gnuplot-nox
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev gdb
   # peers measured by the benchmarks (never linked into the product)

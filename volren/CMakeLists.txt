@@ -58,14 +58,24 @@ add_library(volren_gl STATIC
 target_link_libraries(volren_gl PUBLIC volren_core volren_glew glcontext ${CMAKE_DL_LIBS})
 target_compile_options(volren_gl PRIVATE ${PROJECT_WARNINGS})
 
+# Open MPI for `mpirun -np N volren` (libopenmpi-dev).
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(volren_parallel STATIC
+  src/parallel/partition.cpp
+  src/parallel/mpi_transport.cpp
+)
+target_link_libraries(volren_parallel PUBLIC volren_core MPI::MPI_CXX)
+target_compile_options(volren_parallel PRIVATE ${PROJECT_WARNINGS})
+
 add_library(volren_app STATIC
   src/app/options.cpp
+  src/app/parallel_frames.cpp
   src/app/scene_setup.cpp
   src/app/progress.cpp
   src/app/frame_loop.cpp
   src/app/study.cpp
 )
-target_link_libraries(volren_app PUBLIC volren_gl CLI11::CLI11)
+target_link_libraries(volren_app PUBLIC volren_gl volren_parallel CLI11::CLI11)
 target_compile_options(volren_app PRIVATE ${PROJECT_WARNINGS})
 
 add_executable(volren src/app/main.cpp)

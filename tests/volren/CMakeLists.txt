@@ -25,3 +25,9 @@ set_tests_properties(volren.cli PROPERTIES LABELS unit)
 volren_test(volren_over_kernels_test over_kernels_test.cpp)
 volren_test(volren_strategies_test strategies_test.cpp)
 volren_test(volren_sort_last_test sort_last_test.cpp)
+
+# mpirun: N ranks and each compositing strategy against one rank.
+add_test(NAME volren.mpi COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.py
+         ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren> ${PROJECT_SOURCE_DIR}/../shared/data/stent.nrrd)
+set_tests_properties(volren.mpi PROPERTIES LABELS mpi TIMEOUT 900)
+volren_test(volren_partition_test partition_test.cpp)

@@ -16,21 +16,6 @@ namespace volren {
 
 namespace {
 
-// Frame f of an orbit starts at the requested azimuth.
-ViewParams orbit_view(const Options& o, int frame) {
-  ViewParams v = o.view;
-  v.azimuth_deg += 360.0 * frame / o.output.frames;
-  return v;
-}
-
-void write_outputs(const Options& o, Image img) {
-  if (!o.output.nrrd.empty()) write_nrrd_float(o.output.nrrd, img);
-  if (!o.output.png.empty()) {
-    add_background(img, o.output.background);
-    write_png(o.output.png, img, o.output.png_bits);
-  }
-}
-
 int run_reference(const Options& o, const LoadedScene& scene) {
   const FieldSampler field(scene.volume, scene.range);
   ReferenceSettings rs;
@@ -46,6 +31,20 @@ int run_reference(const Options& o, const LoadedScene& scene) {
 }
 
 }  // namespace
+
+ViewParams orbit_view(const Options& o, int frame) {
+  ViewParams v = o.view;
+  v.azimuth_deg += 360.0 * frame / o.output.frames;
+  return v;
+}
+
+void write_outputs(const Options& o, Image img) {
+  if (!o.output.nrrd.empty()) write_nrrd_float(o.output.nrrd, img);
+  if (!o.output.png.empty()) {
+    add_background(img, o.output.background);
+    write_png(o.output.png, img, o.output.png_bits);
+  }
+}
 
 int run_frames(const Options& o) {
   const LoadedScene scene = load_scene(o.scene);

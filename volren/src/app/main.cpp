@@ -1,14 +1,18 @@
-// volren: renders a volume on one rank by 3D-texture slicing (or with the
-// reference ray caster), and writes PNG / NRRD images and timing statistics.
+// volren: renders a volume by 3D-texture slicing (or with the reference ray
+// caster) on one rank, or on N ranks under mpirun, and writes PNG / NRRD
+// images and timing statistics.
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <new>
 #include <string>
 
 #include "app/frame_loop.h"
 #include "app/options.h"
+#include "app/parallel_frames.h"
 #include "core/error.h"
+#include "parallel/mpi_transport.h"
 
 namespace {
 
@@ -19,20 +23,34 @@ std::string one_line(std::string s) {
   return s;
 }
 
+int run(int argc, char** argv, volren::MpiSession* mpi) {
+  const auto options = volren::parse_options(argc, argv);
+  if (!options) return 0;
+  if (mpi && mpi->transport().size() > 1) return volren::run_parallel_frames(*options, *mpi);
+  return volren::run_frames(*options);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::unique_ptr<volren::MpiSession> mpi;
+  if (volren::launched_by_mpirun()) mpi = std::make_unique<volren::MpiSession>(&argc, &argv);
+  // Every rank sees the same input errors: rank 0 alone reports them.
+  const bool reports = !mpi || mpi->transport().rank() == 0;
+  const std::string rank = mpi && mpi->transport().size() > 1 ? "rank " + std::to_string(mpi->transport().rank()) + ": " : "";
   try {
-    const auto options = volren::parse_options(argc, argv);
-    if (!options) return 0;
-    return volren::run_frames(*options);
+    return run(argc, argv, mpi.get());
   } catch (const volren::InputError& e) {
-    std::fprintf(stderr, "volren: error: %s: %s\n", one_line(e.where()).c_str(), one_line(e.what()).c_str());
+    if (reports)
+      std::fprintf(stderr, "volren: error: %s: %s\n", one_line(e.where()).c_str(), one_line(e.what()).c_str());
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "volren: error: memory: out of memory (a smaller volume, --size or --texture-budget may fit)\n");
+    std::fprintf(stderr, "volren: error: %smemory: out of memory (a smaller volume, --size or --texture-budget may fit)\n",
+                 rank.c_str());
   } catch (const std::exception& e) {
     // GL setup and drawing throw runtime_error with their own context first.
-    std::fprintf(stderr, "volren: error: rendering: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "volren: error: %srendering: %s\n", rank.c_str(), one_line(e.what()).c_str());
   }
+  // The other ranks may be waiting for this one in a collective.
+  if (mpi) mpi->abort(1);
   return 1;
 }

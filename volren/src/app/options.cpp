@@ -103,6 +103,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
   app.add_option("--background", background, "background r,g,b in [0,1], added once at the end")
       ->delimiter(',')->expected(3)->check(kFinite & CLI::Range(0.0, 1.0));
   app.add_option("--context", context, "GL context: osmesa|egl|egl-device")->capture_default_str();
+  std::string composite = "direct";
+  app.add_option("--composite", composite, "under mpirun: direct (direct send) or bswap (binary swap)")
+      ->capture_default_str();
 
   app.add_option("-o,--output", o.output.png, "write the image as PNG");
   app.add_option("--png-bits", o.output.png_bits, "PNG bits per channel: 8|16")
@@ -146,6 +149,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   o.render.classification = parse_classification(classify);
   o.render.target = parse_target(target);
   o.context = parse_context_platform(context);
+  o.composite = parse_composite_strategy(composite);
   const auto wh = parse_size(size, "--size");
   o.view.width = wh[0];
   o.view.height = wh[1];

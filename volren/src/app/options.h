@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "composite/strategies.h"
 #include "io/raw_reader.h"
 #include "render/camera.h"
 #include "render/gl_context.h"
@@ -39,6 +40,7 @@ struct Options {
   ViewParams view;
   OutputOptions output;
   ContextPlatform context = ContextPlatform::osmesa;
+  CompositeStrategy composite = CompositeStrategy::direct_send;  // under mpirun
 };
 
 // Parses argv. Returns nullopt after printing --help / --version (exit 0).

@@ -1,0 +1,89 @@
+"""volren under mpirun: N ranks, each strategy, give the single-rank image.
+
+Usage: mpi_test.py MPIRUN VOLREN [STENT]  (run by ctest, label mpi)
+
+rgba32f images are compared as floats (within 1e-5). Also: the TCP
+transport gives the same bytes as shared memory, and too many ranks for the
+volume is a clean error.
+"""
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+MPIRUN = VOLREN = STENT = None
+MPI_FLAGS = ["--allow-run-as-root", "--oversubscribe"]
+
+
+def floats(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    body = data[data.index(b"\n\n") + 2:]
+    return struct.unpack(f"<{len(body) // 4}f", body)
+
+
+class MpiTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory(prefix="volren-mpi-")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def render(self, ranks, args, name, mpi_extra=()):
+        out = os.path.join(self.tmp.name, name + ".nrrd")
+        cmd = [VOLREN, *args, "--nrrd", out]
+        if ranks:
+            cmd = [MPIRUN, *MPI_FLAGS, *mpi_extra, "-np", str(ranks), *cmd]
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return out
+
+    def expect_same_as_one_rank(self, scene, rank_counts, name):
+        single = floats(self.render(None, scene, name + "-single"))
+        for n in rank_counts:
+            for strategy in ("direct", "bswap"):
+                with self.subTest(ranks=n, strategy=strategy):
+                    image = floats(self.render(n, [*scene, "--composite", strategy], f"{name}-{n}-{strategy}"))
+                    worst = max(abs(a - b) for a, b in zip(image, single))
+                    self.assertLessEqual(worst, 1e-5, f"{n} ranks, {strategy}")
+
+    def test_synthetic_orthographic(self):
+        scene = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--view", "30,20"]
+        self.expect_same_as_one_rank(scene, (1, 2, 3, 4, 6, 8), "ml-ortho")
+
+    def test_synthetic_perspective_along_brick_faces(self):
+        scene = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--view", "0,0",
+                 "--fov", "40"]
+        self.expect_same_as_one_rank(scene, (2, 4, 8), "ml-persp")
+
+    def test_stent(self):
+        if not STENT or not os.path.exists(STENT):
+            self.skipTest(f"stent volume not found at {STENT}")
+        scene = ["--input", STENT, "--tf", "ct-bone", "--size", "96x96", "--view", "30,20"]
+        self.expect_same_as_one_rank(scene, (2, 4), "stent")
+
+    def test_tcp_transport_gives_the_same_bytes_as_shared_memory(self):
+        scene = ["--synthetic", "turbulence", "--synthetic-size", "32", "--size", "64x48", "--view", "40,10"]
+        shm = self.render(3, scene, "shm")
+        tcp = self.render(3, scene, "tcp", ("--mca", "btl", "self,tcp"))
+        with open(shm, "rb") as a, open(tcp, "rb") as b:
+            self.assertEqual(a.read(), b.read())
+
+    def test_too_many_ranks_is_a_clean_error(self):
+        r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, "--synthetic", "sphere", "--synthetic-size", "4",
+                            "--size", "8x8"], capture_output=True, text=True, timeout=120)
+        self.assertNotEqual(r.returncode, 0)
+        ours = [line for line in r.stderr.splitlines() if line.startswith("volren:")]
+        self.assertEqual(ours, ["volren: error: ranks: 3 ranks would cut this 4x4x4 volume into bricks thinner "
+                                "than 2 voxels; at most 2 ranks fit"])
+
+
+if __name__ == "__main__":
+    MPIRUN, VOLREN = sys.argv[1], sys.argv[2]
+    STENT = sys.argv[3] if len(sys.argv) > 3 else None
+    del sys.argv[1:4]
+    unittest.main(verbosity=2)

@@ -1,0 +1,35 @@
+// mpi_transport.h - the compositing Transport over MPI, and MPI's lifetime.
+//
+// volren starts MPI only when mpirun started it (OMPI_COMM_WORLD_SIZE or
+// PMI_SIZE is set), so a plain `volren` never pays for MPI's start-up.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "composite/transport.h"
+
+namespace volren {
+
+// True when this process was launched by mpirun.
+bool launched_by_mpirun();
+
+class MpiSession {
+ public:
+  MpiSession(int* argc, char*** argv);  // MPI_Init
+  ~MpiSession();                        // MPI_Finalize
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  Transport& transport();
+  // Gathers one value from every rank at rank 0 (empty elsewhere).
+  std::vector<double> gather(double value) const;
+  void barrier() const;
+  // Ends every rank with `code` (after an error on one of them).
+  [[noreturn]] void abort(int code) const;
+
+ private:
+  class World;
+  std::unique_ptr<World> world_;
+};
+
+}  // namespace volren
