@@ -44,7 +44,7 @@ Image serial_composite(const std::vector<RankImage>& ranks, const std::vector<in
 }
 
 std::vector<Image> run_ranks(CompositeStrategy s, const std::vector<RankImage>& ranks, const std::vector<int>& order,
-                             std::vector<CompositeStats>& stats) {
+                             std::vector<CompositeStats>& stats, int blend_threads = 1) {
   const int n = static_cast<int>(ranks.size());
   LocalTransportHub hub(n);
   std::vector<Image> out(n);
@@ -53,7 +53,7 @@ std::vector<Image> run_ranks(CompositeStrategy s, const std::vector<RankImage>& 
   for (int r = 0; r < n; ++r)
     threads.emplace_back([&, r] {
       CompositeJob job{&ranks[r].image, ranks[r].valid, order};
-      out[r] = composite(s, hub.endpoint(r), job, over_kernels(best_kernel_isa()), &stats[r]);
+      out[r] = composite(s, hub.endpoint(r), job, Blender{&over_kernels(best_kernel_isa()), blend_threads}, &stats[r]);
     });
   for (auto& t : threads) t.join();
   return out;
@@ -118,6 +118,18 @@ TEST(Strategies, AllStrategiesGiveTheSameImage) {
   EXPECT_LE(max_difference(direct, bswap), 2e-6f);
 }
 
+// --composite-threads splits rows, never pixels: any count gives the same bits.
+TEST_P(StrategyTest, BlendingThreadsChangeNoBit) {
+  std::mt19937 rng(13);
+  std::vector<RankImage> ranks;
+  for (int r = 0; r < 5; ++r) ranks.push_back(random_rank_image(640, 480, rng, false));  // bands of 61k pixels: 3 threads
+  const std::vector<int> order{2, 4, 0, 3, 1};
+  std::vector<CompositeStats> stats;
+  const Image one = run_ranks(GetParam(), ranks, order, stats, 1)[0];
+  const Image three = run_ranks(GetParam(), ranks, order, stats, 3)[0];
+  EXPECT_EQ(one.rgba, three.rgba);
+}
+
 TEST(Strategies, NamesAndErrors) {
   EXPECT_EQ(parse_composite_strategy("direct"), CompositeStrategy::direct_send);
   EXPECT_EQ(parse_composite_strategy("bswap"), CompositeStrategy::binary_swap);
@@ -125,7 +137,7 @@ TEST(Strategies, NamesAndErrors) {
   LocalTransportHub hub(2);
   Image img(4, 4);
   CompositeJob job{&img, {0, 0, 4, 4}, {0, 0}};
-  EXPECT_THROW(composite(CompositeStrategy::direct_send, hub.endpoint(0), job, over_kernels(KernelIsa::scalar)),
+  EXPECT_THROW(composite(CompositeStrategy::direct_send, hub.endpoint(0), job, Blender{&over_kernels(KernelIsa::scalar)}),
                std::invalid_argument);
 }
 

@@ -2,7 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <thread>
 #include <cstdio>
 #include <vector>
 
@@ -33,6 +36,13 @@ InputError from_cli11(const CLI::ParseError& e) {
     return InputError(what.substr(dash, end - dash), what);
   }
   return InputError("arguments", what);
+}
+
+// The cores of this node shared by the ranks mpirun put on it.
+int default_composite_threads() {
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  const int ranks = local ? std::max(1, std::atoi(local)) : 1;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / ranks);
 }
 
 }  // namespace
@@ -106,6 +116,10 @@ std::optional<Options> parse_options(int argc, char** argv) {
   std::string composite = "direct";
   app.add_option("--composite", composite, "under mpirun: direct (direct send) or bswap (binary swap)")
       ->capture_default_str();
+  o.composite_threads = default_composite_threads();
+  app.add_option("--composite-threads", o.composite_threads,
+                 "under mpirun: threads that blend on each rank (default: the cores per rank on this node)")
+      ->check(CLI::Range(1, 256))->capture_default_str();
 
   app.add_option("-o,--output", o.output.png, "write the image as PNG");
   app.add_option("--png-bits", o.output.png_bits, "PNG bits per channel: 8|16")

@@ -41,6 +41,7 @@ struct Options {
   OutputOptions output;
   ContextPlatform context = ContextPlatform::osmesa;
   CompositeStrategy composite = CompositeStrategy::direct_send;  // under mpirun
+  int composite_threads = 1;  // blending threads per rank (default: its share of the cores)
 };
 
 // Parses argv. Returns nullopt after printing --help / --version (exit 0).

@@ -47,12 +47,12 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
   if (root)
     for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
   if (root && o.output.stats)
-    std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels\n",
+    std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads\n",
                 scene.description.c_str(), t.size(), static_cast<long long>(grid[0]),
                 static_cast<long long>(grid[1]), static_cast<long long>(grid[2]),
-                composite_strategy_name(o.composite), kernel_isa_name(best_kernel_isa()));
+                composite_strategy_name(o.composite), kernel_isa_name(best_kernel_isa()), o.composite_threads);
 
-  const OverKernels& kernels = over_kernels(best_kernel_isa());
+  const Blender blend{&over_kernels(best_kernel_isa()), o.composite_threads};
   for (int f = 0; f < o.output.frames; ++f) {
     const Camera cam(orbit_view(o, f), whole.bounds());
     Image img(o.view.width, o.view.height);
@@ -63,7 +63,7 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
     const std::vector<size_t> order = front_to_back(bricks, cam);
     CompositeStats cs;
     t0 = Clock::now();
-    Image result = composite(o.composite, t, {&img, rect, std::vector<int>(order.begin(), order.end())}, kernels, &cs);
+    Image result = composite(o.composite, t, {&img, rect, std::vector<int>(order.begin(), order.end())}, blend, &cs);
     const double composite_ms = ms_since(t0);
     const auto renders = mpi.gather(render_ms), composites = mpi.gather(composite_ms);
     const auto bytes = mpi.gather(static_cast<double>(cs.bytes_sent));

@@ -1,6 +1,9 @@
 #include "composite/layer.h"
 
+#include <algorithm>
 #include <cstring>
+#include <functional>
+#include <thread>
 #include <stdexcept>
 
 namespace volren {
@@ -38,10 +41,9 @@ Layer decode(const Message& m) {
 namespace {
 
 template <bool kLayerInFront>
-void composite(Image& dst, const Layer& l, const OverKernels& k) {
-  const ScreenRect r = intersect(l.rect, {0, 0, dst.width, dst.height});
+void composite_rows(Image& dst, const Layer& l, const ScreenRect& r, const OverKernels& k, int y0, int y1) {
   const int w = l.rect.x1 - l.rect.x0, n = r.x1 - r.x0;
-  for (int y = r.y0; y < r.y1; ++y) {
+  for (int y = y0; y < y1; ++y) {
     float* d = dst.pixel(r.x0, y);
     const float* s = &l.rgba[(size_t(y - l.rect.y0) * w + (r.x0 - l.rect.x0)) * 4];
     if (kLayerInFront)
@@ -51,10 +53,25 @@ void composite(Image& dst, const Layer& l, const OverKernels& k) {
   }
 }
 
+template <bool kLayerInFront>
+void composite(Image& dst, const Layer& l, const Blender& b) {
+  const ScreenRect r = intersect(l.rect, {0, 0, dst.width, dst.height});
+  const int rows = r.y1 - r.y0;
+  // Threads only pay off for enough pixels; each takes a band of rows, so
+  // the result does not depend on the thread count.
+  const int threads = std::min(b.threads, static_cast<int>(r.pixels() / 16384) + 1);
+  if (threads <= 1 || rows < threads) return composite_rows<kLayerInFront>(dst, l, r, *b.kernels, r.y0, r.y1);
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i)
+    pool.emplace_back(composite_rows<kLayerInFront>, std::ref(dst), std::cref(l), r, std::cref(*b.kernels),
+                      r.y0 + rows * i / threads, r.y0 + rows * (i + 1) / threads);
+  for (auto& t : pool) t.join();
+}
+
 }  // namespace
 
-void composite_behind(Image& dst, const Layer& back, const OverKernels& k) { composite<false>(dst, back, k); }
-void composite_in_front(Image& dst, const Layer& front, const OverKernels& k) { composite<true>(dst, front, k); }
+void composite_behind(Image& dst, const Layer& back, const Blender& b) { composite<false>(dst, back, b); }
+void composite_in_front(Image& dst, const Layer& front, const Blender& b) { composite<true>(dst, front, b); }
 
 void paste(Image& dst, const Layer& l) {
   const int w = l.rect.x1 - l.rect.x0;

@@ -36,7 +36,7 @@ ScreenRect band(const Image& img, int b, int n) {
   return {0, static_cast<int>(int64_t(img.height) * b / n), img.width, static_cast<int>(int64_t(img.height) * (b + 1) / n)};
 }
 
-Image direct_send(Transport& t, const CompositeJob& job, const OverKernels& k, Sender& send) {
+Image direct_send(Transport& t, const CompositeJob& job, const Blender& k, Sender& send) {
   const int n = t.size(), me = t.rank();
   const Image& mine = *job.image;
   const ScreenRect valid = intersect(job.valid, whole(mine));
@@ -58,7 +58,7 @@ Image direct_send(Transport& t, const CompositeJob& job, const OverKernels& k, S
   return acc;
 }
 
-Image binary_swap(Transport& t, const CompositeJob& job, const OverKernels& k, Sender& send) {
+Image binary_swap(Transport& t, const CompositeJob& job, const Blender& k, Sender& send) {
   const int n = t.size(), me = t.rank();
   const auto& order = job.front_to_back;
   const int pos = static_cast<int>(std::find(order.begin(), order.end(), me) - order.begin());
@@ -123,7 +123,7 @@ const char* composite_strategy_name(CompositeStrategy s) {
   return s == CompositeStrategy::direct_send ? "direct" : "bswap";
 }
 
-Image composite(CompositeStrategy s, Transport& t, const CompositeJob& job, const OverKernels& k,
+Image composite(CompositeStrategy s, Transport& t, const CompositeJob& job, const Blender& k,
                 CompositeStats* stats) {
   std::vector<int> sorted = job.front_to_back;
   std::sort(sorted.begin(), sorted.end());

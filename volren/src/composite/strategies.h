@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "composite/layer.h"
 #include "composite/over_kernels.h"
 #include "composite/transport.h"
 #include "core/image.h"
@@ -38,7 +39,7 @@ struct CompositeStats {
 
 // Collective: every rank of `t` calls it with the same order. Returns the
 // image at rank 0 and an empty image elsewhere.
-Image composite(CompositeStrategy s, Transport& t, const CompositeJob& job, const OverKernels& k,
+Image composite(CompositeStrategy s, Transport& t, const CompositeJob& job, const Blender& blend,
                 CompositeStats* stats = nullptr);
 
 }  // namespace volren
