@@ -6,6 +6,7 @@ rgba32f images are compared as floats (within 1e-5). Also: the TCP
 transport gives the same bytes as shared memory, and too many ranks for the
 volume is a clean error.
 """
+import json
 import os
 import struct
 import subprocess
@@ -72,6 +73,24 @@ class MpiTest(unittest.TestCase):
         tcp = self.render(3, scene, "tcp", ("--mca", "btl", "self,tcp"))
         with open(shm, "rb") as a, open(tcp, "rb") as b:
             self.assertEqual(a.read(), b.read())
+
+    def test_stats_break_each_frame_down_per_rank(self):
+        out = os.path.join(self.tmp.name, "stats.json")
+        r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, "--synthetic", "turbulence", "--synthetic-size",
+                            "24", "--size", "48x40", "--frames", "2", "--stats", "--stats-json", out,
+                            "--composite", "bswap", "--composite-threads", "2"],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertRegex(r.stdout, r"frame 1 \(min/mean/max over ranks\): render_ms [0-9.]+/[0-9.]+/[0-9.]+, "
+                                   r"readback_ms .*sync_wait_ms .*transport_ms .*blend_ms .*collect_ms .*bytes_sent")
+        with open(out) as f:
+            stats = json.load(f)
+        self.assertEqual((stats["ranks"], stats["strategy"], stats["composite_threads"]), (3, "bswap", 2))
+        self.assertEqual(len(stats["frames"]), 2)
+        for column in ("render_ms", "readback_ms", "sync_wait_ms", "transport_ms", "blend_ms", "collect_ms",
+                       "bytes_sent"):
+            self.assertEqual(len(stats["frames"][0][column]), 3, column)
+        self.assertGreater(sum(stats["frames"][0]["bytes_sent"]), 0)
 
     def test_too_many_ranks_is_a_clean_error(self):
         r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, "--synthetic", "sphere", "--synthetic-size", "4",

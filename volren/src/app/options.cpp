@@ -120,6 +120,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
   app.add_option("--composite-threads", o.composite_threads,
                  "under mpirun: threads that blend on each rank (default: the cores per rank on this node)")
       ->check(CLI::Range(1, 256))->capture_default_str();
+  app.add_option("--stats-json", o.stats_json,
+                 "under mpirun: write each frame's render, readback, sync wait, transport, blend, collect "
+                 "times and bytes sent, per rank, as JSON");
 
   app.add_option("-o,--output", o.output.png, "write the image as PNG");
   app.add_option("--png-bits", o.output.png_bits, "PNG bits per channel: 8|16")

@@ -42,6 +42,7 @@ struct Options {
   ContextPlatform context = ContextPlatform::osmesa;
   CompositeStrategy composite = CompositeStrategy::direct_send;  // under mpirun
   int composite_threads = 1;  // blending threads per rank (default: its share of the cores)
+  std::string stats_json;     // under mpirun: the per-frame, per-rank breakdown as JSON
 };
 
 // Parses argv. Returns nullopt after printing --help / --version (exit 0).

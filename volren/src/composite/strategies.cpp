@@ -5,6 +5,7 @@
 
 #include "composite/layer.h"
 #include "core/error.h"
+#include "core/timing.h"
 
 namespace volren {
 
@@ -12,22 +13,42 @@ namespace {
 
 enum Tag { kPart = 1, kGather = 2, kFold = 3, kSwap = 16 };
 
-// Sends a layer and counts it.
-class Sender {
+// The strategies' one way to talk and blend: counts bytes, and times
+// transport, blending and the final collection separately.
+class Link {
  public:
-  Sender(Transport& t, CompositeStats* stats) : t_(t), stats_(stats) {}
-  void operator()(int to, int tag, const Layer& l) {
+  Link(Transport& t, const Blender& blend, CompositeStats* stats) : t_(t), blend_(blend), stats_(stats ? stats : &own_) {}
+  void send(int to, int tag, const Layer& l) {
+    const auto start = Clock::now();
     Message m = encode(l);
-    if (stats_) {
-      stats_->bytes_sent += static_cast<long long>(m.size());
-      ++stats_->messages_sent;
-    }
+    stats_->bytes_sent += static_cast<long long>(m.size());
+    ++stats_->messages_sent;
     t_.send(to, tag, std::move(m));
+    if (collecting_) stats_->collect_ms += ms_since(start);
   }
+  Layer receive(int from, int tag) {
+    const auto start = Clock::now();
+    Layer l = decode(t_.receive(from, tag));
+    (collecting_ ? stats_->collect_ms : stats_->transport_ms) += ms_since(start);
+    return l;
+  }
+  void behind(Image& acc, const Layer& back) { timed_blend([&] { composite_behind(acc, back, blend_); }); }
+  void in_front(Image& acc, const Layer& front) { timed_blend([&] { composite_in_front(acc, front, blend_); }); }
+  // From here on, messages are the gather at rank 0.
+  void start_collecting() { collecting_ = true; }
 
  private:
+  template <typename F>
+  void timed_blend(F f) {
+    const auto start = Clock::now();
+    f();
+    stats_->blend_ms += ms_since(start);
+  }
   Transport& t_;
+  Blender blend_;
+  CompositeStats own_;
   CompositeStats* stats_;
+  bool collecting_ = false;
 };
 
 ScreenRect whole(const Image& img) { return {0, 0, img.width, img.height}; }
@@ -36,29 +57,30 @@ ScreenRect band(const Image& img, int b, int n) {
   return {0, static_cast<int>(int64_t(img.height) * b / n), img.width, static_cast<int>(int64_t(img.height) * (b + 1) / n)};
 }
 
-Image direct_send(Transport& t, const CompositeJob& job, const Blender& k, Sender& send) {
+Image direct_send(Transport& t, const CompositeJob& job, Link& link) {
   const int n = t.size(), me = t.rank();
   const Image& mine = *job.image;
   const ScreenRect valid = intersect(job.valid, whole(mine));
   for (int b = 0; b < n; ++b)
-    if (b != me) send(b, kPart, crop(mine, intersect(valid, band(mine, b, n))));
+    if (b != me) link.send(b, kPart, crop(mine, intersect(valid, band(mine, b, n))));
 
   Image acc(mine.width, mine.height);
   ScreenRect filled;
   for (int r : job.front_to_back) {
-    const Layer l = r == me ? crop(mine, intersect(valid, band(mine, me, n))) : decode(t.receive(r, kPart));
-    composite_behind(acc, l, k);
+    const Layer l = r == me ? crop(mine, intersect(valid, band(mine, me, n))) : link.receive(r, kPart);
+    link.behind(acc, l);
     filled = bounding(filled, l.rect);
   }
+  link.start_collecting();
   if (me != 0) {
-    send(0, kGather, crop(acc, filled));
+    link.send(0, kGather, crop(acc, filled));
     return {};
   }
-  for (int b = 1; b < n; ++b) paste(acc, decode(t.receive(b, kGather)));
+  for (int b = 1; b < n; ++b) paste(acc, link.receive(b, kGather));
   return acc;
 }
 
-Image binary_swap(Transport& t, const CompositeJob& job, const Blender& k, Sender& send) {
+Image binary_swap(Transport& t, const CompositeJob& job, Link& link) {
   const int n = t.size(), me = t.rank();
   const auto& order = job.front_to_back;
   const int pos = static_cast<int>(std::find(order.begin(), order.end(), me) - order.begin());
@@ -74,11 +96,11 @@ Image binary_swap(Transport& t, const CompositeJob& job, const Blender& k, Sende
   int v = pos - extra;
   if (pos < 2 * extra) {
     if (pos % 2 == 1) {
-      send(order[pos - 1], kFold, crop(acc, valid));
+      link.send(order[pos - 1], kFold, crop(acc, valid));
       active = false;
     } else {
-      const Layer back = decode(t.receive(order[pos + 1], kFold));
-      composite_behind(acc, back, k);
+      const Layer back = link.receive(order[pos + 1], kFold);
+      link.behind(acc, back);
       valid = bounding(valid, back.rect);
       v = pos / 2;
     }
@@ -90,24 +112,25 @@ Image binary_swap(Transport& t, const CompositeJob& job, const Blender& k, Sende
     const int mid = (region.y0 + region.y1) / 2;
     const ScreenRect lower{region.x0, region.y0, region.x1, mid}, upper{region.x0, mid, region.x1, region.y1};
     const ScreenRect keep = (v & bit) ? upper : lower, give = (v & bit) ? lower : upper;
-    send(rank_of(partner), kSwap + stage, crop(acc, intersect(valid, give)));
-    const Layer other = decode(t.receive(rank_of(partner), kSwap + stage));
+    link.send(rank_of(partner), kSwap + stage, crop(acc, intersect(valid, give)));
+    const Layer other = link.receive(rank_of(partner), kSwap + stage);
     if (v < partner)
-      composite_behind(acc, other, k);
+      link.behind(acc, other);
     else
-      composite_in_front(acc, other, k);
+      link.in_front(acc, other);
     valid = bounding(intersect(valid, keep), other.rect);
     region = keep;
   }
 
+  link.start_collecting();
   if (me != 0) {
-    if (active) send(0, kGather, crop(acc, intersect(valid, region)));
+    if (active) link.send(0, kGather, crop(acc, intersect(valid, region)));
     return {};
   }
   Image out(acc.width, acc.height);
   if (active) paste(out, crop(acc, intersect(valid, region)));
   for (int u = 0; u < p; ++u)
-    if (rank_of(u) != 0) paste(out, decode(t.receive(rank_of(u), kGather)));
+    if (rank_of(u) != 0) paste(out, link.receive(rank_of(u), kGather));
   return out;
 }
 
@@ -130,8 +153,8 @@ Image composite(CompositeStrategy s, Transport& t, const CompositeJob& job, cons
   for (int r = 0; r < t.size(); ++r)
     if (static_cast<int>(sorted.size()) != t.size() || sorted[r] != r)
       throw std::invalid_argument("composite: the visibility order must name every rank once");
-  Sender send(t, stats);
-  return s == CompositeStrategy::direct_send ? direct_send(t, job, k, send) : binary_swap(t, job, k, send);
+  Link link(t, k, stats);
+  return s == CompositeStrategy::direct_send ? direct_send(t, job, link) : binary_swap(t, job, link);
 }
 
 }  // namespace volren

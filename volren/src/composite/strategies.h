@@ -32,9 +32,13 @@ struct CompositeJob {
   std::vector<int> front_to_back; // every rank once, nearest first
 };
 
+// One rank's share of one composite (the seed thesis's Table 9.1 columns).
 struct CompositeStats {
   long long bytes_sent = 0;
   int messages_sent = 0;
+  double transport_ms = 0;  // waiting for and receiving the exchanged pieces
+  double blend_ms = 0;      // the over kernels
+  double collect_ms = 0;    // the final gather at rank 0 (and the sends to it)
 };
 
 // Collective: every rank of `t` calls it with the same order. Returns the
