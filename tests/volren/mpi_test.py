@@ -7,6 +7,7 @@ transport gives the same bytes as shared memory, and too many ranks for the
 volume is a clean error.
 """
 import json
+import math
 import os
 import struct
 import subprocess
@@ -66,6 +67,34 @@ class MpiTest(unittest.TestCase):
             self.skipTest(f"stent volume not found at {STENT}")
         scene = ["--input", STENT, "--tf", "ct-bone", "--size", "96x96", "--view", "30,20"]
         self.expect_same_as_one_rank(scene, (2, 4), "stent")
+
+    def test_each_rank_reads_only_its_brick_of_raw_data(self):
+        # A smooth uint16 field as a big-endian raw file, an attached raw NRRD and a detached one.
+        nx, ny, nz = 30, 22, 36
+        values = [int(30000 + 20000 * math.sin(x / 4.0) * math.cos(y / 5.0) * math.sin(z / 6.0 + 1))
+                  for z in range(nz) for y in range(ny) for x in range(nx)]
+        big = struct.pack(f">{len(values)}H", *values)
+        little = struct.pack(f"<{len(values)}H", *values)
+        d = self.tmp.name
+        with open(os.path.join(d, "field.raw"), "wb") as f:
+            f.write(big)
+        header = f"NRRD0004\ntype: ushort\ndimension: 3\nsizes: {nx} {ny} {nz}\nspacings: 1 1.5 1\nendian: little\nencoding: raw\n"
+        with open(os.path.join(d, "field.nrrd"), "wb") as f:
+            f.write(header.encode() + b"\n" + little)
+        with open(os.path.join(d, "field.nhdr"), "w") as f:
+            f.write(header + "data file: field.le.raw\n")
+        with open(os.path.join(d, "field.le.raw"), "wb") as f:
+            f.write(little)
+        view = ["--size", "64x48", "--view", "25,15", "--tf", "grey-ramp"]
+        raw = ["--input", os.path.join(d, "field.raw"), "--dims", f"{nx},{ny},{nz}", "--type", "uint16",
+               "--endian", "big", "--spacing", "1,1.5,1", *view]
+        self.expect_same_as_one_rank(raw, (2, 3), "raw")
+        for name in ("field.nrrd", "field.nhdr"):
+            self.expect_same_as_one_rank(["--input", os.path.join(d, name), *view], (4,), name)
+        # All three describe the same volume: the same image.
+        images = [floats(self.render(None, args, "same-" + str(i)))
+                  for i, args in enumerate([raw, ["--input", os.path.join(d, "field.nrrd"), *view]])]
+        self.assertEqual(images[0], images[1])
 
     def test_tcp_transport_gives_the_same_bytes_as_shared_memory(self):
         scene = ["--synthetic", "turbulence", "--synthetic-size", "32", "--size", "64x48", "--view", "40,10"]

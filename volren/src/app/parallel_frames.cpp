@@ -6,11 +6,15 @@
 #include <string>
 #include <cstdio>
 #include <numeric>
+#include <optional>
 
 #include "app/frame_loop.h"
 #include "app/scene_setup.h"
 #include "composite/strategies.h"
 #include "core/error.h"
+#include "io/nrrd_reader.h"
+#include "io/raw_reader.h"
+#include "io/volume_checks.h"
 #include "core/timing.h"
 #include "parallel/partition.h"
 #include "render/slice_renderer.h"
@@ -62,20 +66,66 @@ void write_stats_json(const Options& o, int ranks, const std::vector<FrameBreakd
   if (std::fclose(f) != 0) throw InputError(o.stats_json, std::string("cannot write: ") + std::strerror(errno));
 }
 
+// This rank's view of the scene: the grid, its brick's voxels (with ghost),
+// and the one global value range.
+struct RankVolume {
+  LoadedScene scene;  // scene.volume stays empty when the brick was read alone
+  VolumeGeometry whole;
+  RenderSettings settings;
+  Index3 grid;
+  std::vector<Brick> bricks;
+  Volume region;
+  bool read_brick_only = false;  // raw data: this rank read its brick and nothing else
+};
+
+// Raw files and raw-encoded NRRDs: each rank reads only its brick and the
+// ranks agree on the range. Other inputs are read whole, then cut.
+RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
+  RankVolume rv{LoadedScene{Volume{}, ValueRange{}, transfer_function_for(o.scene), o.scene.input}, {}, o.render, {}, {}, {}};
+  std::optional<RawLayout> layout;
+  if (!o.scene.input.empty())
+    layout = o.scene.raw ? raw_file_layout(o.scene.input, *o.scene.raw) : nrrd_raw_layout(o.scene.input);
+  if (!layout) {
+    rv.scene = load_scene(o.scene);
+    rv.whole = VolumeGeometry::of(rv.scene.volume);
+  } else {
+    rv.whole = {layout->format.dims, layout->format.spacing};
+    rv.scene.description += " " + dims_text(rv.whole.dims) + " " + voxel_type_name(layout->format.type);
+  }
+  rv.settings.max_ray_stretch = Camera(o.view, rv.whole.bounds()).max_ray_stretch();
+  rv.grid = rank_grid(rv.whole.dims, mpi.transport().size());
+  rv.bricks = split_into_bricks(rv.whole, rv.grid, rv.settings.ghost_voxels());
+  const Brick& mine = rv.bricks[static_cast<size_t>(mpi.transport().rank())];
+  if (!layout) {
+    rv.region = extract_region(rv.scene.volume, mine.tex_lo, mine.tex_hi);
+    rv.scene.volume = Volume{};  // only the brick is kept
+    return rv;
+  }
+  rv.region = read_raw_region(*layout, mine.tex_lo, mine.tex_hi, o.scene.input);
+  rv.read_brick_only = true;
+  if (o.scene.range) {
+    rv.scene.range = {(*o.scene.range)[0], (*o.scene.range)[1]};
+  } else {
+    // Ghost voxels belong to a neighbour's brick too, so the union is exact.
+    const ValueRange local = value_range_of(rv.region);
+    rv.scene.range = {mpi.min_over_ranks(local.lo), mpi.max_over_ranks(local.hi)};
+  }
+  return rv;
+}
+
 }  // namespace
 
 int run_parallel_frames(const Options& o, MpiSession& mpi) {
   Transport& t = mpi.transport();
   const bool root = t.rank() == 0;
-  // Every rank reads the whole file for now, and keeps only its brick.
-  const LoadedScene scene = load_scene(o.scene);
-  const VolumeGeometry whole = VolumeGeometry::of(scene.volume);
-  RenderSettings settings = o.render;
-  settings.max_ray_stretch = Camera(o.view, whole.bounds()).max_ray_stretch();
-  const Index3 grid = rank_grid(scene.volume.dims, t.size());
-  const std::vector<Brick> bricks = split_into_bricks(whole, grid, settings.ghost_voxels());
+  const RankVolume rv = load_rank_volume(o, mpi);
+  const LoadedScene& scene = rv.scene;
+  const VolumeGeometry& whole = rv.whole;
+  const Index3& grid = rv.grid;
+  const std::vector<Brick>& bricks = rv.bricks;
   const Brick& mine = bricks[static_cast<size_t>(t.rank())];
-  const Volume region = extract_region(scene.volume, mine.tex_lo, mine.tex_hi);
+  const Volume& region = rv.region;
+  RenderSettings settings = rv.settings;
 
   const GlContext gl(o.context);
   const RankScene rank{whole, mine, &region, scene.range, &scene.tf};
@@ -87,6 +137,9 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
                 scene.description.c_str(), t.size(), static_cast<long long>(grid[0]),
                 static_cast<long long>(grid[1]), static_cast<long long>(grid[2]),
                 composite_strategy_name(o.composite), kernel_isa_name(best_kernel_isa()), o.composite_threads);
+  if (root && o.output.stats)
+    std::printf("input: %s\n", rv.read_brick_only ? "each rank read only its brick (raw data)"
+                                                  : "each rank read the whole volume and kept its brick (compressed, ascii or built-in)");
 
   const Blender blend{&over_kernels(best_kernel_isa()), o.composite_threads};
   std::vector<FrameBreakdown> frames;

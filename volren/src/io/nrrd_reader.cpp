@@ -219,6 +219,31 @@ std::string take_nrrd_error() {
   return message;
 }
 
+Volume read_nrrd_header(const std::string& path) {
+  check_input_file(path);
+  check_magic(path);
+  return read_header(path);
+}
+
+std::optional<RawLayout> nrrd_raw_layout(const std::string& path) {
+  const Volume v = read_nrrd_header(path);  // every check a full read makes of the header
+  TeemLoad header;
+  nrrdIoStateSet(header.nio, nrrdIoStateSkipData, AIR_TRUE);
+  nrrdIoStateSet(header.nio, nrrdIoStateKeepNrrdDataFileOpen, AIR_TRUE);
+  load(header, path, false);
+  std::FILE* data = header.nio->dataFile;
+  if (header.nio->encoding != nrrdEncodingRaw || !data || header.nio->dataFNArr->len > 1) return std::nullopt;
+  RawLayout layout;
+  layout.path = header.nio->dataFNArr->len == 1 ? std::string(header.nio->dataFN[0]) : path;
+  if (header.nio->dataFNArr->len == 1 && layout.path[0] != '/' && header.nio->path)
+    layout.path = std::string(header.nio->path) + "/" + layout.path;
+  layout.offset = static_cast<uint64_t>(std::ftell(data));
+  layout.format = {v.dims, v.source_type, header.nrrd->type != nrrdTypeChar && header.nrrd->type != nrrdTypeUChar &&
+                                              header.nio->endian == airEndianBig,
+                   v.spacing};
+  return layout;
+}
+
 Volume read_nrrd(const std::string& path) {
   check_input_file(path);
   check_magic(path);

@@ -1,9 +1,11 @@
 // nrrd_reader.h - NRRD volumes through Teem.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/volume.h"
+#include "io/raw_reader.h"
 
 namespace volren {
 
@@ -12,6 +14,14 @@ namespace volren {
 // comes from "spacings" or the norms of "space directions" (1 when absent).
 // Every problem is an InputError(path, one line).
 Volume read_nrrd(const std::string& path);
+
+// Shape, spacing and type from the header alone (data not read).
+Volume read_nrrd_header(const std::string& path);
+
+// Where the voxels lie when the data is raw-encoded in one file (attached or
+// detached), so a rank can read just its brick; nullopt for compressed,
+// ascii or multi-file data, which must be read whole.
+std::optional<RawLayout> nrrd_raw_layout(const std::string& path);
 
 // Takes and frees Teem's pending NRRD biff error, condensed to one line.
 std::string take_nrrd_error();

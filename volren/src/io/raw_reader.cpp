@@ -1,5 +1,11 @@
 #include "io/raw_reader.h"
 
+#include <cstring>
+
+#include <cstdio>
+
+#include <cerrno>
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -89,6 +95,48 @@ bool parse_endian(const std::string& s, const std::string& where) {
   if (s == "little") return false;
   if (s == "big") return true;
   throw InputError(where, "unknown endian '" + s + "' (use little|big)");
+}
+
+RawLayout raw_file_layout(const std::string& path, const RawFormat& format) {
+  check_dims(format.dims, path);
+  check_spacing(format.spacing, path);
+  const uint64_t needed = static_cast<uint64_t>(format.dims[0] * format.dims[1] * format.dims[2]) *
+                          voxel_type_size(format.type);
+  const uint64_t held = check_input_file(path);
+  if (held != needed)
+    throw InputError(path, "file holds " + std::to_string(held) + " bytes but " + dims_text(format.dims) + " " +
+                               voxel_type_name(format.type) + " needs " + std::to_string(needed));
+  return {path, 0, format};
+}
+
+Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& hi, const std::string& where) {
+  const RawFormat& f = layout.format;
+  const size_t element = voxel_type_size(f.type);
+  Volume v;
+  v.dims = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+  v.spacing = f.spacing;
+  v.source_type = f.type;
+  std::FILE* file = std::fopen(layout.path.c_str(), "rb");
+  if (!file) throw InputError(where, std::string("cannot open: ") + std::strerror(errno));
+  std::vector<char> row(static_cast<size_t>(v.dims[0]) * element);
+  std::vector<float> converted;
+  v.values.reserve(static_cast<size_t>(v.voxel_count()));
+  const bool swap = f.big_endian != (std::endian::native == std::endian::big);
+  for (int64_t z = lo[2]; z < hi[2]; ++z)
+    for (int64_t y = lo[1]; y < hi[1]; ++y) {
+      const uint64_t at = layout.offset + ((static_cast<uint64_t>(z) * f.dims[1] + y) * f.dims[0] + lo[0]) * element;
+      if (fseeko(file, static_cast<off_t>(at), SEEK_SET) != 0 || std::fread(row.data(), 1, row.size(), file) != row.size()) {
+        std::fclose(file);
+        throw InputError(where, "truncated: cannot read the voxels of row y=" + std::to_string(y) + " z=" + std::to_string(z));
+      }
+      if (swap) swap_bytes(row, element);
+      converted.resize(static_cast<size_t>(v.dims[0]));
+      convert_to_float(row.data(), f.type, converted);
+      v.values.insert(v.values.end(), converted.begin(), converted.end());
+    }
+  std::fclose(file);
+  check_finite(v, where);
+  return v;
 }
 
 Volume read_raw(const std::string& path, const RawFormat& format) {

@@ -20,6 +20,20 @@ struct RawFormat {
 // The file must hold exactly dims product x type size bytes, x fastest.
 Volume read_raw(const std::string& path, const RawFormat& format);
 
+// Where raw voxels lie: a file, the byte offset of voxel 0, their format.
+struct RawLayout {
+  std::string path;
+  uint64_t offset = 0;
+  RawFormat format;
+};
+
+// The layout of a headerless file (checking its size, as read_raw does).
+RawLayout raw_file_layout(const std::string& path, const RawFormat& format);
+
+// Reads only the voxels [lo, hi) of the volume `layout` describes, a row at
+// a time, so that a rank reads its brick and nothing else. Errors name `where`.
+Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& hi, const std::string& where);
+
 // "uint8|int8|uint16|int16|uint32|int32|float32|float64"; anything else is an
 // InputError(where, ...) that lists the accepted names.
 VoxelType parse_voxel_type(const std::string& s, const std::string& where);

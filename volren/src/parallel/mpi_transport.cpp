@@ -80,6 +80,18 @@ std::vector<double> MpiSession::gather(double value) const {
 
 void MpiSession::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }
 
+double MpiSession::min_over_ranks(double value) const {
+  double out = value;
+  MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  return out;
+}
+
+double MpiSession::max_over_ranks(double value) const {
+  double out = value;
+  MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return out;
+}
+
 void MpiSession::abort(int code) const {
   std::fflush(stderr);
   MPI_Abort(MPI_COMM_WORLD, code);

@@ -24,6 +24,9 @@ class MpiSession {
   // Gathers one value from every rank at rank 0 (empty elsewhere).
   std::vector<double> gather(double value) const;
   void barrier() const;
+  // The smallest and largest value over all ranks, at every rank.
+  double min_over_ranks(double value) const;
+  double max_over_ranks(double value) const;
   // Ends every rank with `code` (after an error on one of them).
   [[noreturn]] void abort(int code) const;
 
