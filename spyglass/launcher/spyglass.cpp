@@ -134,7 +134,7 @@ void define_options(CLI::App &app, Options &opts) {
     app.set_version_flag("--version", kVersion, "Print the version and exit");
     app.footer("Example:\n  spyglass --output trace.txt --exclude 'glUniform*' -- ./app");
 
-    app.add_option("-o,--output", opts.output, "Write the trace to FILE (default: stderr)")
+    app.add_option("-o,--output", opts.output, "Write the trace to FILE (default: stderr); %r in FILE becomes the MPI rank")
         ->type_name("FILE")
         ->check(kNonEmptyPath)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);

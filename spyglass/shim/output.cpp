@@ -51,10 +51,20 @@ void append_locked(const char *data, size_t n) {
   used += n;
 }
 
+// "%r" in FILE becomes the MPI rank (Open MPI's OMPI_COMM_WORLD_RANK or
+// PMI_RANK; 0 without mpirun), so `mpirun spyglass -o t.%r` gives a file per rank.
+std::string with_rank(std::string path) {
+  const size_t at = path.find("%r");
+  if (at == std::string::npos) return path;
+  const char *rank = std::getenv("OMPI_COMM_WORLD_RANK");
+  if (!rank) rank = std::getenv("PMI_RANK");
+  return path.replace(at, 2, rank && *rank ? rank : "0");
+}
+
 // The first traced process writes FILE; a forked or exec'd child of another
 // pid writes FILE.<pid>, so no two processes share a file.
 std::string path_for_this_process() {
-  const std::string &base = config().output;
+  const std::string base = with_rank(config().output);
   const char *owner = std::getenv("SPYGLASS_OWNER_PID");
   long pid = static_cast<long>(getpid());
   if (!owner || !*owner) {
@@ -72,7 +82,7 @@ void open_path(bool truncate) {
   std::string path = path_for_this_process();
   // An exec'd image with the owner's pid continues its file.
   const char *started = std::getenv("SPYGLASS_STARTED");
-  bool continuing = path == config().output && started && *started;
+  bool continuing = path == with_rank(config().output) && started && *started;
   int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (truncate && !continuing ? O_TRUNC : O_APPEND);
   fd = ::open(path.c_str(), flags, 0644);
   if (fd < 0) {

@@ -31,3 +31,15 @@ add_test(NAME volren.mpi COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DI
          ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren> ${PROJECT_SOURCE_DIR}/../shared/data/stent.nrrd)
 set_tests_properties(volren.mpi PROPERTIES LABELS mpi TIMEOUT 900)
 volren_test(volren_partition_test partition_test.cpp)
+
+# Golden GL traces of 1 and 2 ranks under spyglass; update-golden-traces
+# rewrites them after a deliberate change.
+set(volren_golden_args ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:spyglass_launcher> $<TARGET_FILE:volren>
+    ${PROJECT_SOURCE_DIR}/tests/golden ${CMAKE_CURRENT_BINARY_DIR}/golden-work)
+add_test(NAME volren.golden_traces COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden_trace_test.py
+         ${volren_golden_args})
+set_tests_properties(volren.golden_traces PROPERTIES LABELS "golden;mpi" TIMEOUT 600)
+add_custom_target(update-volren-golden-traces
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden_trace_test.py ${volren_golden_args} --update
+  DEPENDS volren spyglass_launcher spyglass_shim)
+add_dependencies(update-golden-traces update-volren-golden-traces)
