@@ -96,6 +96,40 @@ class MpiTest(unittest.TestCase):
                   for i, args in enumerate([raw, ["--input", os.path.join(d, "field.nrrd"), *view]])]
         self.assertEqual(images[0], images[1])
 
+    def render_frames(self, ranks, args, name, frames):
+        pattern = os.path.join(self.tmp.name, name + "_%d.nrrd")
+        cmd = [VOLREN, *args, "--frames", str(frames), "--nrrd", pattern]
+        if ranks:
+            cmd = [MPIRUN, *MPI_FLAGS, "-np", str(ranks), *cmd]
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return [floats(pattern % f) for f in range(frames)]
+
+    def test_time_series_play_one_step_per_frame_on_every_rank_count(self):
+        # Three raw NRRD files named by a printf pattern, and the evolving turbulence.
+        n = 20
+        for step in range(3):
+            values = [int(100 + 80 * math.sin((x + 3 * step) / 3.0) * math.cos(y / 4.0 + z / 5.0))
+                      for z in range(n) for y in range(n) for x in range(n)]
+            with open(os.path.join(self.tmp.name, f"jet_{step:03d}.nrrd"), "wb") as f:
+                f.write(f"NRRD0004\ntype: uchar\ndimension: 3\nsizes: {n} {n} {n}\nencoding: raw\n\n".encode()
+                        + bytes(values))
+        sequences = {
+            "files": ["--input", os.path.join(self.tmp.name, "jet_%03d.nrrd"), "--tf", "grey-ramp"],
+            "turbulence": ["--synthetic", "turbulence", "--synthetic-size", "24", "--time-steps", "3"],
+        }
+        for name, args in sequences.items():
+            args = [*args, "--size", "40x32", "--view", "20,30"]
+            single = self.render_frames(None, args, name + "-single", 4)
+            self.assertNotEqual(single[0], single[1], f"{name}: step 1 differs from step 0")
+            self.assertEqual(single[0], single[3], f"{name}: frame 3 shows step 0 again, from the same camera")
+            for ranks in (2, 3):
+                with self.subTest(sequence=name, ranks=ranks):
+                    frames = self.render_frames(ranks, args, f"{name}-{ranks}", 4)
+                    for f in range(4):
+                        worst = max(abs(a - b) for a, b in zip(frames[f], single[f]))
+                        self.assertLessEqual(worst, 1e-5, f"frame {f}")
+
     def test_tcp_transport_gives_the_same_bytes_as_shared_memory(self):
         scene = ["--synthetic", "turbulence", "--synthetic-size", "32", "--size", "64x48", "--view", "40,10"]
         shm = self.render(3, scene, "shm")
@@ -110,13 +144,13 @@ class MpiTest(unittest.TestCase):
                             "--composite", "bswap", "--composite-threads", "2"],
                            capture_output=True, text=True, timeout=120)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertRegex(r.stdout, r"frame 1 \(min/mean/max over ranks\): render_ms [0-9.]+/[0-9.]+/[0-9.]+, "
+        self.assertRegex(r.stdout, r"frame 1 \(min/mean/max over ranks\): step_upload_ms .*render_ms [0-9.]+/[0-9.]+/[0-9.]+, "
                                    r"readback_ms .*sync_wait_ms .*transport_ms .*blend_ms .*collect_ms .*bytes_sent")
         with open(out) as f:
             stats = json.load(f)
         self.assertEqual((stats["ranks"], stats["strategy"], stats["composite_threads"]), (3, "bswap", 2))
         self.assertEqual(len(stats["frames"]), 2)
-        for column in ("render_ms", "readback_ms", "sync_wait_ms", "transport_ms", "blend_ms", "collect_ms",
+        for column in ("step_upload_ms", "render_ms", "readback_ms", "sync_wait_ms", "transport_ms", "blend_ms", "collect_ms",
                        "bytes_sent"):
             self.assertEqual(len(stats["frames"][0][column]), 3, column)
         self.assertGreater(sum(stats["frames"][0]["bytes_sent"]), 0)

@@ -32,22 +32,39 @@ int run_reference(const Options& o, const LoadedScene& scene) {
 
 }  // namespace
 
-ViewParams orbit_view(const Options& o, int frame) {
+ViewParams frame_view(const Options& o, int frame, int steps) {
   ViewParams v = o.view;
-  v.azimuth_deg += 360.0 * frame / o.output.frames;
+  if (steps == 1) v.azimuth_deg += 360.0 * frame / o.output.frames;
   return v;
 }
 
-void write_outputs(const Options& o, Image img) {
-  if (!o.output.nrrd.empty()) write_nrrd_float(o.output.nrrd, img);
+namespace {
+
+// "frame_%03d.png" names one file per frame; a plain name is frame 0's.
+std::string frame_path(const std::string& path, int frame) {
+  if (path.find('%') == std::string::npos) return path;
+  char name[4096];
+  std::snprintf(name, sizeof name, path.c_str(), frame);
+  return name;
+}
+
+}  // namespace
+
+bool writes_every_frame(const Options& o) {
+  return o.output.png.find('%') != std::string::npos || o.output.nrrd.find('%') != std::string::npos;
+}
+
+void write_outputs(const Options& o, Image img, int frame) {
+  if (!o.output.nrrd.empty()) write_nrrd_float(frame_path(o.output.nrrd, frame), img);
   if (!o.output.png.empty()) {
     add_background(img, o.output.background);
-    write_png(o.output.png, img, o.output.png_bits);
+    write_png(frame_path(o.output.png, frame), img, o.output.png_bits);
   }
 }
 
 int run_frames(const Options& o) {
-  const LoadedScene scene = load_scene(o.scene);
+  const int steps = count_steps(o.scene);
+  const LoadedScene scene = load_scene(options_for_step(o.scene, 0));
   if (o.output.reference) return run_reference(o, scene);
 
   const GlContext gl(o.context);
@@ -66,6 +83,7 @@ int run_frames(const Options& o) {
     std::printf("settings: %dx%d, %s, %s, %g slices/voxel, lighting %s, empty-space skipping %s\n",
                 o.view.width, o.view.height, target_name(rs.target), classification_name(rs.classification),
                 rs.slices_per_voxel, rs.lighting ? "on" : "off", rs.skip_empty ? "on" : "off");
+    if (steps > 1) std::printf("time series: %d steps, one per frame; value range of step 0\n", steps);
     std::printf("bricks: %zu; blocks drawn: %zu of %zu (%.1f%% of the voxels); setup %.1f ms\n",
                 renderer.sub_brick_count(), renderer.blocks_visible(), renderer.blocks_total(),
                 100.0 * renderer.voxels_visible() / std::max<int64_t>(1, scene.volume.voxel_count()),
@@ -74,8 +92,16 @@ int run_frames(const Options& o) {
 
   ProgressBar progress("rendering", o.output.frames);
   std::vector<double> frame_ms;
+  int shown = 0;  // the time step in the textures
   for (int f = 0; f < o.output.frames; ++f) {
-    const Camera cam(orbit_view(o, f), rank.whole.bounds());
+    if (f % steps != shown) {
+      shown = f % steps;
+      const auto read_start = Clock::now();
+      renderer.set_voxels(load_volume(options_for_step(o.scene, shown)));
+      const double ms = ms_since(read_start);
+      if (o.output.stats) std::printf("step %d: read and upload %.2f ms\n", shown, ms);
+    }
+    const Camera cam(frame_view(o, f, steps), rank.whole.bounds());
     Image img(o.view.width, o.view.height);
     FrameStats st;
     const auto t = Clock::now();
@@ -88,7 +114,7 @@ int run_frames(const Options& o) {
                   static_cast<long long>(st.polygons), static_cast<long long>(st.fragments),
                   static_cast<long long>(st.samples));
     progress.update(f + 1, std::to_string(static_cast<int>(frame_ms.back())) + " ms");
-    if (f == 0) write_outputs(o, std::move(img));
+    if (f == 0 || writes_every_frame(o)) write_outputs(o, std::move(img), f);
   }
   if (o.output.stats && o.output.frames > 1) {
     const std::vector<double> warm(frame_ms.begin() + 1, frame_ms.end());

@@ -9,9 +9,13 @@ namespace volren {
 // Returns the exit status. Throws InputError / runtime_error.
 int run_frames(const Options& o);
 
-// Frame f of an orbit: the requested view turned by 360 * f / frames.
-ViewParams orbit_view(const Options& o, int frame);
-// Writes the NRRD (premultiplied) and the PNG (over the background) asked for.
-void write_outputs(const Options& o, Image img);
+// The view of frame f: an orbit (turned by 360 * f / frames) when the data
+// has one time step; a time series plays from the requested view.
+ViewParams frame_view(const Options& o, int frame, int steps);
+// Writes the NRRD (premultiplied) and the PNG (over the background) asked
+// for; a printf pattern in a name (frame_%03d.png) gets the frame number.
+void write_outputs(const Options& o, Image img, int frame = 0);
+// True when an output name is such a pattern: every frame is written.
+bool writes_every_frame(const Options& o);
 
 }  // namespace volren

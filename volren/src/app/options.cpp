@@ -69,8 +69,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
   std::vector<int64_t> dims;
   std::string type = "uint8", endian = "little";
 
-  auto* in = app.add_option("-i,--input", o.scene.input, "volume file: NRRD (.nrrd/.nhdr), or raw with --dims")
-                 ->check(CLI::ExistingFile);
+  auto* in = app.add_option("-i,--input", o.scene.input,
+                            "volume file: NRRD (.nrrd/.nhdr), or raw with --dims; a printf pattern such as "
+                            "jet_%03d.nrrd plays the files from 0 on as a time series, one step per frame");
   auto* raw_dims = app.add_option("--dims", dims, "raw input: voxels X,Y,Z")->delimiter(',')->expected(3)->needs(in)
       ->check(CLI::Range(int64_t(1), int64_t(1) << 20));
   app.add_option("--type", type, "raw input: uint8|int8|uint16|int16|uint32|int32|float32|float64")
@@ -82,6 +83,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
                     ->check(CLI::IsMember({"sphere", "slab", "marschner-lobb", "turbulence"}))->excludes(in);
   app.add_option("--synthetic-size", o.scene.synthetic_size, "voxels per side of the built-in field")
       ->check(CLI::Range(1, 1024))->capture_default_str();
+  app.add_option("--time-steps", o.scene.time_steps,
+                 "--synthetic turbulence: steps of its evolution, played one per frame")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_flag("--demo", o.scene.demo, "render the built-in demo: Marschner-Lobb, lit, view 30,25 (no file needed)")->excludes(in)->excludes(synth);
   app.add_option("--range", range,
                  "data values mapped to 0 and 1 (default: the volume's min,max; 0,1 for built-in fields)")
@@ -124,12 +128,13 @@ std::optional<Options> parse_options(int argc, char** argv) {
                  "under mpirun: write each frame's render, readback, sync wait, transport, blend, collect "
                  "times and bytes sent, per rank, as JSON");
 
-  app.add_option("-o,--output", o.output.png, "write the image as PNG");
+  app.add_option("-o,--output", o.output.png, "write the image as PNG (a printf pattern such as f_%03d.png: every frame)");
   app.add_option("--png-bits", o.output.png_bits, "PNG bits per channel: 8|16")
       ->check(CLI::IsMember({8, 16}))->capture_default_str();
-  app.add_option("--nrrd", o.output.nrrd, "write the float image (premultiplied RGBA) as NRRD");
+  app.add_option("--nrrd", o.output.nrrd, "write the float image (premultiplied RGBA) as NRRD (a pattern: every frame)");
   app.add_flag("--stats", o.output.stats, "print the time breakdown per frame");
-  app.add_option("--frames", o.output.frames, "render an orbit of N frames (benchmarks)")
+  app.add_option("--frames", o.output.frames,
+                 "render N frames: an orbit (benchmarks), or for a time series one step per frame")
       ->check(CLI::Range(1, 1000000))->capture_default_str();
   app.add_flag("--reference", o.output.reference,
                "render one frame with the CPU double-precision ray caster (post-classification, "

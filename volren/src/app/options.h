@@ -18,6 +18,8 @@ struct SceneOptions {
   std::optional<RawFormat> raw;           // set by --dims
   std::string synthetic;                  // sphere|slab|marschner-lobb|turbulence
   int synthetic_size = 64;
+  int time_steps = 1;  // turbulence: how many steps it evolves through
+  int step = 0;        // which step of a time series this is (set by the frame loops)
   bool demo = false;
   std::optional<std::array<double, 2>> range;  // --range lo,hi
   std::string tf;                         // preset name or file; empty = per scene

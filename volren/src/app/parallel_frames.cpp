@@ -25,9 +25,10 @@ namespace volren {
 namespace {
 
 // The seed thesis's Table 9.1 columns, per frame, one value per rank.
-constexpr int kColumns = 7;
-constexpr const char* kColumnNames[kColumns] = {"render_ms", "readback_ms", "sync_wait_ms", "transport_ms",
-                                                "blend_ms",  "collect_ms",  "bytes_sent"};
+// step_upload_ms: reading and uploading this rank's brick of a new time step.
+constexpr int kColumns = 8;
+constexpr const char* kColumnNames[kColumns] = {"step_upload_ms", "render_ms", "readback_ms", "sync_wait_ms",
+                                                "transport_ms",   "blend_ms",  "collect_ms",  "bytes_sent"};
 struct FrameBreakdown {
   std::vector<double> columns[kColumns];
 };
@@ -78,19 +79,35 @@ struct RankVolume {
   bool read_brick_only = false;  // raw data: this rank read its brick and nothing else
 };
 
-// Raw files and raw-encoded NRRDs: each rank reads only its brick and the
-// ranks agree on the range. Other inputs are read whole, then cut.
+// The layout of a raw file or raw-encoded NRRD, which a rank can read a
+// brick of; nullopt for everything else.
+std::optional<RawLayout> raw_layout_of(const SceneOptions& so) {
+  if (so.input.empty()) return std::nullopt;
+  return so.raw ? raw_file_layout(so.input, *so.raw) : nrrd_raw_layout(so.input);
+}
+
+// This rank's voxels of one step: read alone where the format allows.
+Volume load_region(const SceneOptions& so, const Brick& mine, bool* brick_only) {
+  if (const auto layout = raw_layout_of(so)) {
+    *brick_only = true;
+    return read_raw_region(*layout, mine.tex_lo, mine.tex_hi, so.input);
+  }
+  *brick_only = false;
+  return extract_region(load_volume(so), mine.tex_lo, mine.tex_hi);
+}
+
+// Step 0 fixes the geometry, the grid and (unless --range) the value range,
+// which the ranks agree on from their bricks.
 RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
-  RankVolume rv{LoadedScene{Volume{}, ValueRange{}, transfer_function_for(o.scene), o.scene.input}, {}, o.render, {}, {}, {}};
-  std::optional<RawLayout> layout;
-  if (!o.scene.input.empty())
-    layout = o.scene.raw ? raw_file_layout(o.scene.input, *o.scene.raw) : nrrd_raw_layout(o.scene.input);
-  if (!layout) {
-    rv.scene = load_scene(o.scene);
-    rv.whole = VolumeGeometry::of(rv.scene.volume);
-  } else {
+  const SceneOptions first = options_for_step(o.scene, 0);
+  RankVolume rv{LoadedScene{Volume{}, ValueRange{}, transfer_function_for(o.scene), first.input}, {}, o.render, {}, {}, {}};
+  const std::optional<RawLayout> layout = raw_layout_of(first);
+  if (layout) {
     rv.whole = {layout->format.dims, layout->format.spacing};
     rv.scene.description += " " + dims_text(rv.whole.dims) + " " + voxel_type_name(layout->format.type);
+  } else {
+    rv.scene = load_scene(first);
+    rv.whole = VolumeGeometry::of(rv.scene.volume);
   }
   rv.settings.max_ray_stretch = Camera(o.view, rv.whole.bounds()).max_ray_stretch();
   rv.grid = rank_grid(rv.whole.dims, mpi.transport().size());
@@ -101,8 +118,7 @@ RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
     rv.scene.volume = Volume{};  // only the brick is kept
     return rv;
   }
-  rv.region = read_raw_region(*layout, mine.tex_lo, mine.tex_hi, o.scene.input);
-  rv.read_brick_only = true;
+  rv.region = load_region(first, mine, &rv.read_brick_only);
   if (o.scene.range) {
     rv.scene.range = {(*o.scene.range)[0], (*o.scene.range)[1]};
   } else {
@@ -143,8 +159,18 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
 
   const Blender blend{&over_kernels(best_kernel_isa()), o.composite_threads};
   std::vector<FrameBreakdown> frames;
+  const int steps = count_steps(o.scene);
+  int shown = 0;  // the time step in this rank's textures
   for (int f = 0; f < o.output.frames; ++f) {
-    const Camera cam(orbit_view(o, f), whole.bounds());
+    double upload_ms = 0;
+    if (f % steps != shown) {
+      shown = f % steps;
+      const auto read_start = Clock::now();
+      bool brick_only = false;
+      renderer.set_voxels(load_region(options_for_step(o.scene, shown), mine, &brick_only));
+      upload_ms = ms_since(read_start);
+    }
+    const Camera cam(frame_view(o, f, steps), whole.bounds());
     Image img(o.view.width, o.view.height);
     FrameStats st;
     const ScreenRect rect = renderer.render(cam, img, st);
@@ -155,13 +181,13 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
     const std::vector<size_t> order = front_to_back(bricks, cam);
     CompositeStats cs;
     Image result = composite(o.composite, t, {&img, rect, std::vector<int>(order.begin(), order.end())}, blend, &cs);
-    const double mine[] = {st.geometry_ms + st.upload_ms + st.draw_ms, st.readback_ms, wait_ms, cs.transport_ms,
-                           cs.blend_ms, cs.collect_ms, static_cast<double>(cs.bytes_sent)};
+    const double figures[] = {upload_ms, st.geometry_ms + st.upload_ms + st.draw_ms, st.readback_ms, wait_ms,
+                              cs.transport_ms, cs.blend_ms, cs.collect_ms, static_cast<double>(cs.bytes_sent)};
     FrameBreakdown fb;
-    for (int i = 0; i < kColumns; ++i) fb.columns[i] = mpi.gather(mine[i]);
+    for (int i = 0; i < kColumns; ++i) fb.columns[i] = mpi.gather(figures[i]);
     if (root && o.output.stats) print_breakdown(f, fb);
     if (root) frames.push_back(std::move(fb));
-    if (root && f == 0) write_outputs(o, std::move(result));
+    if (root && (f == 0 || writes_every_frame(o))) write_outputs(o, std::move(result), f);
   }
   if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), frames);
   return 0;

@@ -10,11 +10,11 @@
 
 namespace volren {
 
-Volume synthetic_volume(const std::string& name, int size) {
+Volume synthetic_volume(const std::string& name, int size, double time) {
   if (name == "sphere") return sphere_field(size, "--synthetic-size");
   if (name == "slab") return slab_field(size, "--synthetic-size");
   if (name == "marschner-lobb") return marschner_lobb(size, "--synthetic-size");
-  if (name == "turbulence") return turbulence(size, 1, 0, "--synthetic-size");
+  if (name == "turbulence") return turbulence(size, 1, time, "--synthetic-size");
   throw InputError("--synthetic", "unknown field '" + name + "'");
 }
 
@@ -46,21 +46,50 @@ TransferFunction transfer_function_for(const SceneOptions& o) {
   return TransferFunction::preset(o.tf);  // reports the unknown name
 }
 
+namespace {
+
+// The turbulence moves this far in its time per step.
+constexpr double kTurbulenceTimeStep = 0.125;
+
+bool is_pattern(const std::string& input) { return input.find('%') != std::string::npos; }
+
+std::string step_file(const std::string& pattern, int step) {
+  char name[4096];
+  std::snprintf(name, sizeof name, pattern.c_str(), step);
+  return name;
+}
+
+}  // namespace
+
+int count_steps(const SceneOptions& o) {
+  if (o.synthetic == "turbulence") return o.time_steps;
+  if (!is_pattern(o.input)) return 1;
+  constexpr int kMaxSteps = 100000;
+  int n = 0;
+  std::error_code ec;
+  while (n < kMaxSteps && std::filesystem::exists(step_file(o.input, n), ec)) ++n;
+  if (n == 0) throw InputError(o.input, "no file for step 0 (" + step_file(o.input, 0) + ")");
+  return n;
+}
+
+SceneOptions options_for_step(const SceneOptions& o, int step) {
+  SceneOptions s = o;
+  s.step = step;
+  if (is_pattern(o.input)) s.input = step_file(o.input, step);
+  return s;
+}
+
+Volume load_volume(const SceneOptions& o) {
+  if (o.demo) return synthetic_volume(kDemoSynthetic, o.synthetic_size);
+  if (!o.synthetic.empty()) return synthetic_volume(o.synthetic, o.synthetic_size, o.step * kTurbulenceTimeStep);
+  if (o.raw) return read_raw(o.input, *o.raw);
+  return read_nrrd(o.input);
+}
+
 LoadedScene load_scene(const SceneOptions& o) {
-  LoadedScene s{Volume{}, ValueRange{}, TransferFunction::preset("grey-ramp"), ""};
-  if (o.demo) {
-    s.volume = synthetic_volume(kDemoSynthetic, o.synthetic_size);
-    s.description = std::string("demo: ") + kDemoSynthetic;
-  } else if (!o.synthetic.empty()) {
-    s.volume = synthetic_volume(o.synthetic, o.synthetic_size);
-    s.description = "synthetic " + o.synthetic;
-  } else if (o.raw) {
-    s.volume = read_raw(o.input, *o.raw);
-    s.description = o.input;
-  } else {
-    s.volume = read_nrrd(o.input);
-    s.description = o.input;
-  }
+  LoadedScene s{load_volume(o), ValueRange{}, TransferFunction::preset("grey-ramp"), ""};
+  s.description = o.demo ? std::string("demo: ") + kDemoSynthetic
+                         : (!o.synthetic.empty() ? "synthetic " + o.synthetic : o.input);
   s.description += " " + dims_text(s.volume.dims) + " " + voxel_type_name(s.volume.source_type);
   // Built-in fields are defined on [0,1] (the sphere's surface is the value
   // 0.5), so their range is fixed rather than taken from the samples.

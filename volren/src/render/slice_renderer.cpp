@@ -290,7 +290,21 @@ SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requeste
   }
   impl_ = std::make_unique<Impl>(scene, settings_, width, height);
 
-  // Sub-bricks: what fits the 3D texture limit and the texture budget.
+  max_3d_texture_size_ = gl.max_3d_texture_size();
+  cut_sub_bricks(*scene.voxels);
+  impl_->upload_tables();
+  if (impl_->subs.size() == 1) impl_->upload(0);
+  glFinish();
+  setup_ms_ = ms_since(start);
+}
+
+// Sub-bricks: what fits the 3D texture limit and the texture budget, each
+// with the empty-space blocks of these voxels.
+void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
+  const RankScene& scene = impl_->scene;
+  impl_->subs.clear();
+  impl_->resident = -1;
+  const int max_3d = max_3d_texture_size_;
   const bool pre = settings_.classification == Classification::pre;
   const int64_t bytes_per_voxel = pre ? 8 + (settings_.lighting ? 4 : 0) : 4;
   const int64_t max_voxels = settings_.texture_budget_mb > 0
@@ -301,32 +315,39 @@ SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requeste
   for (int a = 0; a < 3; ++a) owned[a] = scene.brick.hi[a] - scene.brick.lo[a];
   // The smallest possible sub-brick is one voxel plus its ghost layers.
   const int64_t smallest = (1 + 2 * int64_t(ghost)) * (1 + 2 * int64_t(ghost)) * (1 + 2 * int64_t(ghost));
-  if (smallest > max_voxels || 1 + 2 * ghost > gl.max_3d_texture_size())
+  if (smallest > max_voxels || 1 + 2 * ghost > max_3d)
     throw InputError("--texture-budget", "too small for a brick of " + std::to_string(1 + 2 * ghost) +
                                              "^3 voxels (one voxel and a ghost layer of " + std::to_string(ghost) +
                                              "; more slices per voxel need less ghost)");
-  const Index3 counts = brick_counts_for_budget(owned, max_voxels, gl.max_3d_texture_size(), ghost);
+  const Index3 counts = brick_counts_for_budget(owned, max_voxels, max_3d, ghost);
   for (const Brick& b : split_brick(scene.whole, scene.brick, counts, ghost)) {
-    int64_t voxels = 1;
-    for (int a = 0; a < 3; ++a) voxels *= b.tex_hi[a] - b.tex_lo[a];
-    if (voxels > max_voxels)
+    int64_t texels = 1;
+    for (int a = 0; a < 3; ++a) texels *= b.tex_hi[a] - b.tex_lo[a];
+    if (texels > max_voxels)
       throw InputError("--texture-budget", "too small: even a brick of single voxels does not fit");
     Index3 lo, hi;
     for (int a = 0; a < 3; ++a) {
       lo[a] = b.tex_lo[a] - scene.brick.tex_lo[a];
       hi[a] = b.tex_hi[a] - scene.brick.tex_lo[a];
     }
-    SubBrick sb{b, extract_region(*scene.voxels, lo, hi), {}};
+    SubBrick sb{b, extract_region(voxels, lo, hi), {}};
     const int nodes = settings_.table_nodes();
     auto visible = [&](double vlo, double vhi) { return table_can_be_visible(*scene.tf, nodes, vlo, vhi); };
     sb.blocks = select_blocks(scene.whole, b, sb.voxels, settings_.skip_empty ? settings_.block_size : 0,
                               ghost, visible, scene.range);
     impl_->subs.push_back(std::move(sb));
   }
-  impl_->upload_tables();
+}
+
+double SliceRenderer::set_voxels(const Volume& voxels) {
+  const auto start = Clock::now();
+  for (int a = 0; a < 3; ++a)
+    if (voxels.dims[a] != impl_->scene.brick.tex_hi[a] - impl_->scene.brick.tex_lo[a])
+      throw std::invalid_argument("SliceRenderer::set_voxels: not the brick's texture region");
+  cut_sub_bricks(voxels);
   if (impl_->subs.size() == 1) impl_->upload(0);
   glFinish();
-  setup_ms_ = ms_since(start);
+  return ms_since(start);
 }
 
 SliceRenderer::~SliceRenderer() = default;

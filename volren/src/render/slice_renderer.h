@@ -53,6 +53,11 @@ class SliceRenderer {
   // only the returned rectangle is written.
   ScreenRect render(const Camera& cam, Image& out, FrameStats& stats);
 
+  // Replaces the brick's voxels (the next step of a time series: same
+  // brick, same range and transfer function); returns the milliseconds spent
+  // on empty-space blocks and the upload.
+  double set_voxels(const Volume& voxels);
+
   // The settings in effect (the target may have been promoted).
   const RenderSettings& settings() const { return settings_; }
   // Warnings for the user, e.g. a promoted target.
@@ -68,7 +73,9 @@ class SliceRenderer {
 
  private:
   struct Impl;
+  void cut_sub_bricks(const Volume& voxels);
   std::unique_ptr<Impl> impl_;
+  int max_3d_texture_size_ = 0;
   RenderSettings settings_;
   std::vector<std::string> warnings_;
   double setup_ms_ = 0;
