@@ -359,9 +359,22 @@ TEST_F(IoTest, Nrrd64BitIntegersAreRejected) {
   EXPECT_NE(nrrd_error(path("ll.nrrd")).find("64-bit integer"), std::string::npos);
 }
 
-TEST_F(IoTest, NrrdDimensionFourIsRejected) {
-  save_nrrd(path("4d.nrrd"), nrrdTypeFloat, {1, 1, 1, 2}, {1, 2});
-  EXPECT_NE(nrrd_error(path("4d.nrrd")).find("dimension 4"), std::string::npos);
+// A fourth axis is time: each step reads as its own volume.
+TEST_F(IoTest, NrrdDimensionFourIsATimeSeries) {
+  for (const NrrdEncoding* encoding : {nrrdEncodingRaw, nrrdEncodingGzip}) {
+    save_nrrd(path("4d.nrrd"), nrrdTypeFloat, {2, 1, 1, 3}, {1, 2, 3, 4, 5, 6}, encoded(encoding));
+    EXPECT_EQ(nrrd_time_steps(path("4d.nrrd")), 3);
+    EXPECT_EQ(read_nrrd(path("4d.nrrd"), 0).values, (std::vector<float>{1, 2}));
+    EXPECT_EQ(read_nrrd(path("4d.nrrd"), 2).values, (std::vector<float>{5, 6})) << encoding->name;
+    EXPECT_NE(error_of([&] { read_nrrd(path("4d.nrrd"), 3); }).find("time step 3 is outside 0..2"), std::string::npos);
+    const auto layout = nrrd_raw_layout(path("4d.nrrd"), 1);
+    EXPECT_EQ(layout.has_value(), encoding == nrrdEncodingRaw);
+    if (layout) {
+      EXPECT_EQ(read_raw_region(*layout, {0, 0, 0}, {2, 1, 1}, "4d").values, (std::vector<float>{3, 4}));
+    }
+  }
+  save_nrrd(path("5d.nrrd"), nrrdTypeFloat, {1, 1, 1, 1, 2}, {1, 2});
+  EXPECT_NE(nrrd_error(path("5d.nrrd")).find("dimension 5"), std::string::npos);
 }
 
 TEST_F(IoTest, NrrdNanAndInfAreRejected) {

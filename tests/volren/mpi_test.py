@@ -6,6 +6,7 @@ rgba32f images are compared as floats (within 1e-5). Also: the TCP
 transport gives the same bytes as shared memory, and too many ranks for the
 volume is a clean error.
 """
+import gzip
 import json
 import math
 import os
@@ -114,8 +115,17 @@ class MpiTest(unittest.TestCase):
             with open(os.path.join(self.tmp.name, f"jet_{step:03d}.nrrd"), "wb") as f:
                 f.write(f"NRRD0004\ntype: uchar\ndimension: 3\nsizes: {n} {n} {n}\nencoding: raw\n\n".encode()
                         + bytes(values))
+        # The same three steps as 4-D NRRDs (time the last axis), raw and gzip.
+        steps = b"".join(open(os.path.join(self.tmp.name, f"jet_{k:03d}.nrrd"), "rb").read().split(b"\n\n", 1)[1]
+                         for k in range(3))
+        for encoding, payload in (("raw", steps), ("gzip", gzip.compress(steps))):
+            with open(os.path.join(self.tmp.name, f"jet4d_{encoding}.nrrd"), "wb") as f:
+                f.write(f"NRRD0004\ntype: uchar\ndimension: 4\nsizes: {n} {n} {n} 3\nencoding: {encoding}\n\n".encode()
+                        + payload)
         sequences = {
             "files": ["--input", os.path.join(self.tmp.name, "jet_%03d.nrrd"), "--tf", "grey-ramp"],
+            "4d-raw": ["--input", os.path.join(self.tmp.name, "jet4d_raw.nrrd"), "--tf", "grey-ramp"],
+            "4d-gzip": ["--input", os.path.join(self.tmp.name, "jet4d_gzip.nrrd"), "--tf", "grey-ramp"],
             "turbulence": ["--synthetic", "turbulence", "--synthetic-size", "24", "--time-steps", "3"],
         }
         for name, args in sequences.items():

@@ -83,7 +83,7 @@ struct RankVolume {
 // brick of; nullopt for everything else.
 std::optional<RawLayout> raw_layout_of(const SceneOptions& so) {
   if (so.input.empty()) return std::nullopt;
-  return so.raw ? raw_file_layout(so.input, *so.raw) : nrrd_raw_layout(so.input);
+  return so.raw ? raw_file_layout(so.input, *so.raw) : nrrd_raw_layout(so.input, so.step);
 }
 
 // This rank's voxels of one step: read alone where the format allows.

@@ -1,5 +1,6 @@
 #include "app/scene_setup.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/error.h"
@@ -63,7 +64,8 @@ std::string step_file(const std::string& pattern, int step) {
 
 int count_steps(const SceneOptions& o) {
   if (o.synthetic == "turbulence") return o.time_steps;
-  if (!is_pattern(o.input)) return 1;
+  if (o.input.empty() || o.raw) return 1;
+  if (!is_pattern(o.input)) return static_cast<int>(std::min<int64_t>(nrrd_time_steps(o.input), 100000));
   constexpr int kMaxSteps = 100000;
   int n = 0;
   std::error_code ec;
@@ -75,7 +77,10 @@ int count_steps(const SceneOptions& o) {
 SceneOptions options_for_step(const SceneOptions& o, int step) {
   SceneOptions s = o;
   s.step = step;
-  if (is_pattern(o.input)) s.input = step_file(o.input, step);
+  if (is_pattern(o.input)) {
+    s.input = step_file(o.input, step);
+    s.step = 0;  // the file holds one step
+  }
   return s;
 }
 
@@ -83,7 +88,7 @@ Volume load_volume(const SceneOptions& o) {
   if (o.demo) return synthetic_volume(kDemoSynthetic, o.synthetic_size);
   if (!o.synthetic.empty()) return synthetic_volume(o.synthetic, o.synthetic_size, o.step * kTurbulenceTimeStep);
   if (o.raw) return read_raw(o.input, *o.raw);
-  return read_nrrd(o.input);
+  return read_nrrd(o.input, is_pattern(o.input) ? 0 : o.step);  // a 4-D file holds every step
 }
 
 LoadedScene load_scene(const SceneOptions& o) {

@@ -65,21 +65,29 @@ double axis_spacing(const Nrrd* nrrd, unsigned axis) {
   return spacing;
 }
 
-// Shape, spacing and type from a header; validates them all.
-Volume describe(const Nrrd* nrrd, const std::string& path) {
-  if (nrrd->dim < 1 || nrrd->dim > 3)
+// Shape, spacing and type from a header; validates them all. A fourth axis
+// is time: `steps` volumes of the first three axes' shape.
+struct NrrdShape {
+  Volume volume;  // no values
+  int64_t steps = 1;
+};
+
+NrrdShape describe(const Nrrd* nrrd, const std::string& path) {
+  if (nrrd->dim < 1 || nrrd->dim > 4)
     throw InputError(
-        path, "dimension " + std::to_string(nrrd->dim) + " is not supported (need 1, 2 or 3)");
-  Volume v;
+        path, "dimension " + std::to_string(nrrd->dim) + " is not supported (need 1, 2, 3, or 4 with time last)");
+  NrrdShape shape;
+  Volume& v = shape.volume;
   v.source_type = voxel_type_of(nrrd->type, path);
   v.dims = {1, 1, 1};  // for the axes a 1- or 2-D file lacks
-  for (unsigned axis = 0; axis < nrrd->dim; ++axis) {
+  for (unsigned axis = 0; axis < std::min(nrrd->dim, 3u); ++axis) {
     v.dims[axis] = static_cast<int64_t>(nrrd->axis[axis].size);
     v.spacing[axis] = axis_spacing(nrrd, axis);
   }
+  if (nrrd->dim == 4) shape.steps = static_cast<int64_t>(nrrd->axis[3].size);
   check_dims(v.dims, path);
   check_spacing(v.spacing, path);
-  return v;
+  return shape;
 }
 
 // With a single data file Teem leaves it open after the header, positioned at
@@ -170,15 +178,20 @@ void check_detached_files(const std::string& path) {
 }
 
 // Reads the header only, so that nothing is allocated before the checks.
-Volume read_header(const std::string& path) {
+NrrdShape read_header(const std::string& path) {
   check_detached_files(path);
   TeemLoad header;
   nrrdIoStateSet(header.nio, nrrdIoStateSkipData, AIR_TRUE);
   nrrdIoStateSet(header.nio, nrrdIoStateKeepNrrdDataFileOpen, AIR_TRUE);
   load(header, path, false);
-  Volume v = describe(header.nrrd, path);
+  NrrdShape shape = describe(header.nrrd, path);
   check_data_file(header, path);
-  return v;
+  return shape;
+}
+
+void check_step(const NrrdShape& shape, int64_t step, const std::string& path) {
+  if (step < 0 || step >= shape.steps)
+    throw InputError(path, "time step " + std::to_string(step) + " is outside 0.." + std::to_string(shape.steps - 1));
 }
 
 // The line without its "[nrrd] " tag and leading "function: " prefixes.
@@ -219,14 +232,18 @@ std::string take_nrrd_error() {
   return message;
 }
 
-Volume read_nrrd_header(const std::string& path) {
+int64_t nrrd_time_steps(const std::string& path) {
   check_input_file(path);
   check_magic(path);
-  return read_header(path);
+  return read_header(path).steps;
 }
 
-std::optional<RawLayout> nrrd_raw_layout(const std::string& path) {
-  const Volume v = read_nrrd_header(path);  // every check a full read makes of the header
+std::optional<RawLayout> nrrd_raw_layout(const std::string& path, int64_t step) {
+  check_input_file(path);
+  check_magic(path);
+  const NrrdShape shape = read_header(path);  // every check a full read makes of the header
+  check_step(shape, step, path);
+  const Volume& v = shape.volume;
   TeemLoad header;
   nrrdIoStateSet(header.nio, nrrdIoStateSkipData, AIR_TRUE);
   nrrdIoStateSet(header.nio, nrrdIoStateKeepNrrdDataFileOpen, AIR_TRUE);
@@ -237,23 +254,28 @@ std::optional<RawLayout> nrrd_raw_layout(const std::string& path) {
   layout.path = header.nio->dataFNArr->len == 1 ? std::string(header.nio->dataFN[0]) : path;
   if (header.nio->dataFNArr->len == 1 && layout.path[0] != '/' && header.nio->path)
     layout.path = std::string(header.nio->path) + "/" + layout.path;
-  layout.offset = static_cast<uint64_t>(std::ftell(data));
+  const uint64_t step_bytes = static_cast<uint64_t>(v.voxel_count()) * nrrdElementSize(header.nrrd);
+  layout.offset = static_cast<uint64_t>(std::ftell(data)) + static_cast<uint64_t>(step) * step_bytes;
   layout.format = {v.dims, v.source_type, header.nrrd->type != nrrdTypeChar && header.nrrd->type != nrrdTypeUChar &&
                                               header.nio->endian == airEndianBig,
                    v.spacing};
   return layout;
 }
 
-Volume read_nrrd(const std::string& path) {
+Volume read_nrrd(const std::string& path, int64_t step) {
   check_input_file(path);
   check_magic(path);
-  Volume v = read_header(path);
+  const NrrdShape shape = read_header(path);
+  check_step(shape, step, path);
+  Volume v = shape.volume;
   TeemLoad full;
   load(full, path, true);
-  if (nrrdElementNumber(full.nrrd) != static_cast<size_t>(v.voxel_count()))
+  const size_t voxels = static_cast<size_t>(v.voxel_count());
+  if (nrrdElementNumber(full.nrrd) != voxels * static_cast<size_t>(shape.steps))
     throw InputError(path, "the file changed while it was read");
-  v.values.resize(static_cast<size_t>(v.voxel_count()));
-  convert_to_float(full.nrrd->data, voxel_type_of(full.nrrd->type, path), v.values);
+  v.values.resize(voxels);
+  const char* first = static_cast<const char*>(full.nrrd->data) + voxels * static_cast<size_t>(step) * nrrdElementSize(full.nrrd);
+  convert_to_float(first, voxel_type_of(full.nrrd->type, path), v.values);
   check_finite(v, path);
   return v;
 }
