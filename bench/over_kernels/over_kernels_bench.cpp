@@ -19,32 +19,27 @@ void fill(std::vector<T>& v, T alpha_max) {
   }
 }
 
-void over_rgba8(benchmark::State& state, volren::KernelIsa isa) {
+// One pass of `kernel` (a member of OverKernels) over images of T channels.
+template <typename T, auto kernel>
+void over(benchmark::State& state, volren::KernelIsa isa, T alpha_max) {
   if (!volren::cpu_supports(isa)) return state.SkipWithError("not supported by this CPU");
-  std::vector<uint8_t> f(kPixels * 4), b(kPixels * 4), out(kPixels * 4);
-  fill<uint8_t>(f, 255);
-  fill<uint8_t>(b, 255);
-  const auto kernel = volren::over_kernels(isa).rgba8;
+  std::vector<T> f(kPixels * 4), b(kPixels * 4), out(kPixels * 4);
+  fill<T>(f, alpha_max);
+  fill<T>(b, alpha_max);
+  const auto run = volren::over_kernels(isa).*kernel;
   for (auto _ : state) {
-    kernel(f.data(), b.data(), out.data(), kPixels);
+    run(f.data(), b.data(), out.data(), kPixels);
     benchmark::DoNotOptimize(out.data());
   }
-  state.SetBytesProcessed(int64_t(state.iterations()) * kPixels * 4 * 3);
+  state.SetBytesProcessed(int64_t(state.iterations()) * kPixels * 4 * sizeof(T) * 3);
   state.counters["Mpixel/s"] = benchmark::Counter(double(state.iterations()) * kPixels / 1e6, benchmark::Counter::kIsRate);
 }
 
+void over_rgba8(benchmark::State& state, volren::KernelIsa isa) {
+  over<uint8_t, &volren::OverKernels::rgba8>(state, isa, 255);
+}
 void over_rgba32f(benchmark::State& state, volren::KernelIsa isa) {
-  if (!volren::cpu_supports(isa)) return state.SkipWithError("not supported by this CPU");
-  std::vector<float> f(kPixels * 4), b(kPixels * 4), out(kPixels * 4);
-  fill<float>(f, 1.0f);
-  fill<float>(b, 1.0f);
-  const auto kernel = volren::over_kernels(isa).rgba32f;
-  for (auto _ : state) {
-    kernel(f.data(), b.data(), out.data(), kPixels);
-    benchmark::DoNotOptimize(out.data());
-  }
-  state.SetBytesProcessed(int64_t(state.iterations()) * kPixels * 16 * 3);
-  state.counters["Mpixel/s"] = benchmark::Counter(double(state.iterations()) * kPixels / 1e6, benchmark::Counter::kIsRate);
+  over<float, &volren::OverKernels::rgba32f>(state, isa, 1.0f);
 }
 
 }  // namespace

@@ -118,7 +118,8 @@ RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
     rv.scene.volume = Volume{};  // only the brick is kept
     return rv;
   }
-  rv.region = load_region(first, mine, &rv.read_brick_only);
+  rv.region = read_raw_region(*layout, mine.tex_lo, mine.tex_hi, first.input);
+  rv.read_brick_only = true;
   if (o.scene.range) {
     rv.scene.range = {(*o.scene.range)[0], (*o.scene.range)[1]};
   } else {

@@ -178,15 +178,20 @@ void check_detached_files(const std::string& path) {
 }
 
 // Reads the header only, so that nothing is allocated before the checks.
-NrrdShape read_header(const std::string& path) {
+// `header` keeps Teem's state, with the data file open at the data.
+NrrdShape read_header(const std::string& path, TeemLoad& header) {
   check_detached_files(path);
-  TeemLoad header;
   nrrdIoStateSet(header.nio, nrrdIoStateSkipData, AIR_TRUE);
   nrrdIoStateSet(header.nio, nrrdIoStateKeepNrrdDataFileOpen, AIR_TRUE);
   load(header, path, false);
   NrrdShape shape = describe(header.nrrd, path);
   check_data_file(header, path);
   return shape;
+}
+
+NrrdShape read_header(const std::string& path) {
+  TeemLoad header;
+  return read_header(path, header);
 }
 
 void check_step(const NrrdShape& shape, int64_t step, const std::string& path) {
@@ -241,13 +246,10 @@ int64_t nrrd_time_steps(const std::string& path) {
 std::optional<RawLayout> nrrd_raw_layout(const std::string& path, int64_t step) {
   check_input_file(path);
   check_magic(path);
-  const NrrdShape shape = read_header(path);  // every check a full read makes of the header
+  TeemLoad header;
+  const NrrdShape shape = read_header(path, header);  // every check a full read makes of the header
   check_step(shape, step, path);
   const Volume& v = shape.volume;
-  TeemLoad header;
-  nrrdIoStateSet(header.nio, nrrdIoStateSkipData, AIR_TRUE);
-  nrrdIoStateSet(header.nio, nrrdIoStateKeepNrrdDataFileOpen, AIR_TRUE);
-  load(header, path, false);
   std::FILE* data = header.nio->dataFile;
   if (header.nio->encoding != nrrdEncodingRaw || !data || header.nio->dataFNArr->len > 1) return std::nullopt;
   RawLayout layout;

@@ -6,18 +6,24 @@ namespace volren {
 
 namespace {
 
+// Throws with the info log if `status` of a shader or program is false;
+// `remove` deletes the object first.
+template <typename GetIv, typename GetLog, typename Remove>
+void check_status(GLuint id, GLenum status, GetIv get_iv, GetLog get_log, Remove remove, const char* what) {
+  GLint ok = 0;
+  get_iv(id, status, &ok);
+  if (ok) return;
+  char log[2048] = "";
+  get_log(id, sizeof log, nullptr, log);
+  remove(id);
+  throw std::runtime_error(std::string(what) + log);
+}
+
 GLuint compile(GLenum type, const char* src) {
   const GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &src, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = "";
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw std::runtime_error(std::string("shader compilation failed: ") + log);
-  }
+  check_status(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader, "shader compilation failed: ");
   return s;
 }
 
@@ -32,14 +38,7 @@ GlProgram::GlProgram(const char* vertex_src, const std::string& fragment_src) {
   glLinkProgram(id_);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = "";
-    glGetProgramInfoLog(id_, sizeof log, nullptr, log);
-    glDeleteProgram(id_);
-    throw std::runtime_error(std::string("shader link failed: ") + log);
-  }
+  check_status(id_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram, "shader link failed: ");
 }
 
 GlProgram::~GlProgram() { glDeleteProgram(id_); }
