@@ -1,9 +1,15 @@
 // Throughput of the over kernels per instruction set (Google Benchmark):
-// one 1024x1024 front image over a back image, as one compositing step.
+// one 1024x1024 front image over a back image, as one compositing step,
+// in image pairs per second on one core. Beside them, in the same run:
+// - stream3: a loop that reads two buffers and writes a third of the same
+//   sizes, the memory-bandwidth bound for a kernel (summarize.py divides);
+// - blend_threads: a whole layer blended with --composite-threads 1 and 2.
 #include <benchmark/benchmark.h>
 
+#include <cstring>
 #include <vector>
 
+#include "composite/layer.h"
 #include "composite/over_kernels.h"
 
 namespace {
@@ -19,6 +25,41 @@ void fill(std::vector<T>& v, T alpha_max) {
   }
 }
 
+template <typename T>
+void count_pairs(benchmark::State& state) {
+  state.SetBytesProcessed(int64_t(state.iterations()) * kPixels * 4 * sizeof(T) * 3);
+  state.counters["pairs/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// Reads two images' bytes and writes a third: what any kernel must move.
+template <typename T>
+void stream3(benchmark::State& state) {
+  const size_t words = kPixels * 4 * sizeof(T) / sizeof(uint64_t);
+  std::vector<uint64_t> a(words, 1), b(words, 2), out(words);
+  for (auto _ : state) {
+    for (size_t i = 0; i < words; ++i) out[i] = a[i] + b[i];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  count_pairs<T>(state);
+}
+
+// A whole 1024x1024 layer behind an image, as a strategy blends it, on
+// `threads` threads.
+template <typename T>
+void blend_threads(benchmark::State& state) {
+  volren::ImageOf<T> front(1024, 1024);
+  volren::Layer<T> back{{0, 0, 1024, 1024}, std::vector<T>(kPixels * 4)};
+  fill<T>(front.rgba, sizeof(T) == 1 ? T(255) : T(1));
+  fill<T>(back.rgba, sizeof(T) == 1 ? T(255) : T(1));
+  const volren::Blender blend{&volren::over_kernels(volren::best_kernel_isa()), static_cast<int>(state.range(0))};
+  for (auto _ : state) {
+    volren::composite_behind(front, back, blend);
+    benchmark::DoNotOptimize(front.rgba.data());
+  }
+  count_pairs<T>(state);
+}
+
 // One pass of `kernel` (a member of OverKernels) over images of T channels.
 template <typename T, auto kernel>
 void over(benchmark::State& state, volren::KernelIsa isa, T alpha_max) {
@@ -31,8 +72,7 @@ void over(benchmark::State& state, volren::KernelIsa isa, T alpha_max) {
     run(f.data(), b.data(), out.data(), kPixels);
     benchmark::DoNotOptimize(out.data());
   }
-  state.SetBytesProcessed(int64_t(state.iterations()) * kPixels * 4 * sizeof(T) * 3);
-  state.counters["Mpixel/s"] = benchmark::Counter(double(state.iterations()) * kPixels / 1e6, benchmark::Counter::kIsRate);
+  count_pairs<T>(state);
 }
 
 void over_rgba8(benchmark::State& state, volren::KernelIsa isa) {
@@ -43,6 +83,11 @@ void over_rgba32f(benchmark::State& state, volren::KernelIsa isa) {
 }
 
 }  // namespace
+
+BENCHMARK_TEMPLATE(stream3, uint8_t)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(stream3, float)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(blend_threads, uint8_t)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_TEMPLATE(blend_threads, float)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 #define KERNEL_BENCH(fn, isa) BENCHMARK_CAPTURE(fn, isa, volren::KernelIsa::isa)->Unit(benchmark::kMicrosecond)
 KERNEL_BENCH(over_rgba8, scalar);

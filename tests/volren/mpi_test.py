@@ -2,7 +2,12 @@
 
 Usage: mpi_test.py MPIRUN VOLREN [STENT]  (run by ctest, label mpi)
 
-rgba32f images are compared as floats (within 1e-5). Also: the TCP
+rgba32f images are compared as floats (within 1e-5). 8-bit compositing
+(--composite-pixels rgba8) rounds each rank's image once and blends with the
+exact x/255 over, so it is compared in LSB against the single-rank image
+rounded to 8 bits: within 2 LSB (the bound for a rounded front over a
+rounded back, see volren/src/composite/README.md) and within 1 LSB for all
+but 0.1% of the channels. Also: the TCP
 transport gives the same bytes as shared memory, and too many ranks for the
 volume is a clean error.
 """
@@ -45,14 +50,20 @@ class MpiTest(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         return out
 
-    def expect_same_as_one_rank(self, scene, rank_counts, name):
+    def expect_same_as_one_rank(self, scene, rank_counts, name, pixels="rgba32f", lsb_bound=2):
         single = floats(self.render(None, scene, name + "-single"))
         for n in rank_counts:
             for strategy in ("direct", "bswap"):
-                with self.subTest(ranks=n, strategy=strategy):
-                    image = floats(self.render(n, [*scene, "--composite", strategy], f"{name}-{n}-{strategy}"))
-                    worst = max(abs(a - b) for a, b in zip(image, single))
-                    self.assertLessEqual(worst, 1e-5, f"{n} ranks, {strategy}")
+                with self.subTest(ranks=n, strategy=strategy, pixels=pixels):
+                    image = floats(self.render(n, [*scene, "--composite", strategy, "--composite-pixels", pixels],
+                                               f"{name}-{n}-{strategy}"))
+                    if pixels == "rgba32f":
+                        worst = max(abs(a - b) for a, b in zip(image, single))
+                        self.assertLessEqual(worst, 1e-5, f"{n} ranks, {strategy}")
+                        continue
+                    lsb = [abs(round(a * 255) - round(min(max(b, 0.0), 1.0) * 255)) for a, b in zip(image, single)]
+                    self.assertLessEqual(max(lsb), lsb_bound, f"{n} ranks, {strategy}")
+                    self.assertLessEqual(sum(1 for d in lsb if d > 1), len(lsb) // 1000, f"{n} ranks, {strategy}")
 
     def test_synthetic_orthographic(self):
         scene = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--view", "30,20"]
@@ -63,11 +74,37 @@ class MpiTest(unittest.TestCase):
                  "--fov", "40"]
         self.expect_same_as_one_rank(scene, (2, 4, 8), "ml-persp")
 
+    def test_synthetic_views_along_other_brick_faces(self):
+        ml = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56"]
+        self.expect_same_as_one_rank([*ml, "--view", "90,0"], (2, 4, 8), "ml-face-x")
+        self.expect_same_as_one_rank([*ml, "--view", "0,90", "--fov", "30"], (2, 4, 8), "ml-face-y")
+
+    def test_synthetic_eight_bit_compositing(self):
+        ml = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56"]
+        for i, view in enumerate((["--view", "30,20"], ["--view", "0,90", "--fov", "30"])):
+            self.expect_same_as_one_rank([*ml, *view], (1, 2, 3, 4, 6, 8), f"ml8-{i}", pixels="rgba8")
+
+    def test_eight_bit_framebuffers(self):
+        # --target rgba8 rounds every slice in each brick's framebuffer, so
+        # the bricks' roundings differ from the whole volume's: measured
+        # 3 LSB at most, over 0.25% of the channels at most.
+        ml = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--target", "rgba8"]
+        single = floats(self.render(None, ml, "ml-fb8-single"))
+        for n in (2, 4, 8):
+            image = floats(self.render(n, [*ml, "--composite", "bswap"], f"ml-fb8-{n}"))
+            lsb = [abs(round(a * 255) - round(b * 255)) for a, b in zip(image, single)]
+            self.assertLessEqual(max(lsb), 3, f"{n} ranks")
+            self.assertLessEqual(sum(1 for d in lsb if d > 1), len(lsb) * 4 // 1000, f"{n} ranks")
+
     def test_stent(self):
         if not STENT or not os.path.exists(STENT):
             self.skipTest(f"stent volume not found at {STENT}")
         scene = ["--input", STENT, "--tf", "ct-bone", "--size", "96x96", "--view", "30,20"]
         self.expect_same_as_one_rank(scene, (2, 4), "stent")
+        self.expect_same_as_one_rank(scene, (2, 3, 4, 6, 8), "stent8", pixels="rgba8")
+        persp = ["--input", STENT, "--tf", "ct-bone", "--size", "96x96", "--view", "0,90", "--fov", "30"]
+        self.expect_same_as_one_rank(persp, (2, 8), "stent-persp")
+        self.expect_same_as_one_rank(persp, (2, 8), "stent8-persp", pixels="rgba8")
 
     def test_each_rank_reads_only_its_brick_of_raw_data(self):
         # A smooth uint16 field as a big-endian raw file, an attached raw NRRD and a detached one.

@@ -40,7 +40,7 @@ Image composite_ranks(CompositeStrategy s, const std::vector<RankResult>& ranks,
   std::vector<std::thread> threads;
   for (int r = 0; r < n; ++r)
     threads.emplace_back([&, r] {
-      Image img = composite(s, hub.endpoint(r), {&ranks[r].image, ranks[r].rect, order}, Blender{&over_kernels(best_kernel_isa())});
+      Image img = composite(s, hub.endpoint(r), CompositeJob<float>{&ranks[r].image, ranks[r].rect, order}, Blender{&over_kernels(best_kernel_isa())});
       if (r == 0) result = std::move(img);
     });
   for (auto& t : threads) t.join();

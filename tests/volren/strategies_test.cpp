@@ -43,16 +43,22 @@ Image serial_composite(const std::vector<RankImage>& ranks, const std::vector<in
   return acc;
 }
 
-std::vector<Image> run_ranks(CompositeStrategy s, const std::vector<RankImage>& ranks, const std::vector<int>& order,
-                             std::vector<CompositeStats>& stats, int blend_threads = 1) {
+// Each rank's image in T channels: float as given, or rounded to 8 bits.
+const Image& pixels_of(const Image& img, const Image*) { return img; }
+Image8 pixels_of(const Image& img, const Image8*) { return to_rgba8(img); }
+
+template <typename T = float>
+std::vector<ImageOf<T>> run_ranks(CompositeStrategy s, const std::vector<RankImage>& ranks, const std::vector<int>& order,
+                                  std::vector<CompositeStats>& stats, int blend_threads = 1) {
   const int n = static_cast<int>(ranks.size());
   LocalTransportHub hub(n);
-  std::vector<Image> out(n);
+  std::vector<ImageOf<T>> out(n);
   stats.assign(n, {});
   std::vector<std::thread> threads;
   for (int r = 0; r < n; ++r)
     threads.emplace_back([&, r] {
-      CompositeJob job{&ranks[r].image, ranks[r].valid, order};
+      const ImageOf<T> mine = pixels_of(ranks[r].image, static_cast<const ImageOf<T>*>(nullptr));
+      CompositeJob<T> job{&mine, ranks[r].valid, order};
       out[r] = composite(s, hub.endpoint(r), job, Blender{&over_kernels(best_kernel_isa()), blend_threads}, &stats[r]);
     });
   for (auto& t : threads) t.join();
@@ -104,6 +110,36 @@ TEST_P(StrategyTest, EmptyRanksSendNoPixels) {
       EXPECT_EQ(stats[r].bytes_sent, 16LL * stats[r].messages_sent) << n << " ranks, rank " << r;
     }
     EXPECT_EQ(*std::max_element(out.rgba.begin(), out.rgba.end()), 0.0f);
+  }
+}
+
+// 8-bit pixels: direct send blends in the serial order, so it matches the
+// serial 8-bit composite bit for bit; binary swap blends in a tree, and each
+// of its roundings may land on the other side (8-bit over is not
+// associative). Each pixel costs 4 bytes instead of 16.
+TEST(Strategies, EightBitPixelsFollowTheSerial8BitComposite) {
+  std::mt19937 rng(21);
+  for (int n : {2, 3, 5, 6, 8}) {
+    std::vector<RankImage> ranks;
+    for (int r = 0; r < n; ++r) ranks.push_back(random_rank_image(48, 40, rng, false));
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    Image8 serial(48, 40);
+    for (int r : order) {
+      const Image8 layer = to_rgba8(ranks[r].image);
+      over_kernels(KernelIsa::scalar).rgba8(serial.rgba.data(), layer.rgba.data(), serial.rgba.data(), serial.rgba.size() / 4);
+    }
+    std::vector<CompositeStats> stats8, stats32;
+    EXPECT_EQ(run_ranks<uint8_t>(CompositeStrategy::direct_send, ranks, order, stats8)[0].rgba, serial.rgba) << n;
+    run_ranks(CompositeStrategy::direct_send, ranks, order, stats32);
+    for (int r = 0; r < n; ++r)
+      EXPECT_EQ(stats32[r].bytes_sent - 16 * stats32[r].messages_sent,
+                4 * (stats8[r].bytes_sent - 16 * stats8[r].messages_sent)) << n;
+    const Image8 bswap = run_ranks<uint8_t>(CompositeStrategy::binary_swap, ranks, order, stats8)[0];
+    int worst = 0;
+    for (size_t i = 0; i < serial.rgba.size(); ++i) worst = std::max(worst, std::abs(bswap.rgba[i] - serial.rgba[i]));
+    EXPECT_LE(worst, n - 1) << n << " ranks: each blend after the first may round the other way";
   }
 }
 

@@ -26,7 +26,11 @@ std::string one_line(std::string s) {
 int run(int argc, char** argv, volren::MpiSession* mpi) {
   const auto options = volren::parse_options(argc, argv);
   if (!options) return 0;
-  if (mpi && mpi->transport().size() > 1) return volren::run_parallel_frames(*options, *mpi);
+  // --stats-json is the per-rank breakdown, so one rank under mpirun gives it too.
+  if (mpi && (mpi->transport().size() > 1 || !options->stats_json.empty()))
+    return volren::run_parallel_frames(*options, *mpi);
+  if (!options->stats_json.empty())
+    throw volren::InputError("--stats-json", "the per-rank breakdown needs mpirun (one process: --stats)");
   return volren::run_frames(*options);
 }
 

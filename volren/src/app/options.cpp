@@ -124,6 +124,11 @@ std::optional<Options> parse_options(int argc, char** argv) {
   app.add_option("--composite-threads", o.composite_threads,
                  "under mpirun: threads that blend on each rank (default: the cores per rank on this node)")
       ->check(CLI::Range(1, 256))->capture_default_str();
+  std::string composite_pixels;
+  app.add_option("--composite-pixels", composite_pixels,
+                 "under mpirun: pixels the ranks exchange and blend, rgba8 (4 bytes, exact x/255 over) or "
+                 "rgba32f (16 bytes) (default: rgba8 with --target rgba8, else rgba32f)")
+      ->check(CLI::IsMember({"rgba8", "rgba32f"}));
   app.add_option("--stats-json", o.stats_json,
                  "under mpirun: write each frame's render, readback, sync wait, transport, blend, collect "
                  "times and bytes sent, per rank, as JSON");
@@ -172,6 +177,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   o.render.target = parse_target(target);
   o.context = parse_context_platform(context);
   o.composite = parse_composite_strategy(composite);
+  o.composite_rgba8 = composite_pixels.empty() ? o.render.target == Target::rgba8 : composite_pixels == "rgba8";
   const auto wh = parse_size(size, "--size");
   o.view.width = wh[0];
   o.view.height = wh[1];

@@ -51,8 +51,8 @@ void print_breakdown(int frame, const FrameBreakdown& fb) {
 void write_stats_json(const Options& o, int ranks, const std::vector<FrameBreakdown>& frames) {
   std::FILE* f = std::fopen(o.stats_json.c_str(), "w");
   if (!f) throw InputError(o.stats_json, std::string("cannot write: ") + std::strerror(errno));
-  std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"frames\": [", ranks,
-               composite_strategy_name(o.composite), o.composite_threads);
+  std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"composite_pixels\": \"%s\", \"frames\": [",
+               ranks, composite_strategy_name(o.composite), o.composite_threads, o.composite_rgba8 ? "rgba8" : "rgba32f");
   for (size_t n = 0; n < frames.size(); ++n) {
     std::fprintf(f, "%s\n  {", n ? "," : "");
     for (int i = 0; i < kColumns; ++i) {
@@ -130,6 +130,15 @@ RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
   return rv;
 }
 
+// One frame's composite, in the pixels --composite-pixels asks for; 8-bit
+// pixels are rounded once from this rank's image and blended exactly.
+Image composite_frame(const Options& o, Transport& t, const Image& img, const ScreenRect& rect,
+                      const std::vector<int>& order, const Blender& blend, CompositeStats* cs) {
+  if (!o.composite_rgba8) return composite(o.composite, t, CompositeJob<float>{&img, rect, order}, blend, cs);
+  const Image8 mine = to_rgba8(img);
+  return to_float(composite(o.composite, t, CompositeJob<uint8_t>{&mine, rect, order}, blend, cs));
+}
+
 }  // namespace
 
 int run_parallel_frames(const Options& o, MpiSession& mpi) {
@@ -150,10 +159,11 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
   if (root)
     for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
   if (root && o.output.stats)
-    std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads\n",
+    std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads, %s pixels\n",
                 scene.description.c_str(), t.size(), static_cast<long long>(grid[0]),
                 static_cast<long long>(grid[1]), static_cast<long long>(grid[2]),
-                composite_strategy_name(o.composite), kernel_isa_name(best_kernel_isa()), o.composite_threads);
+                composite_strategy_name(o.composite), kernel_isa_name(best_kernel_isa()), o.composite_threads,
+                o.composite_rgba8 ? "rgba8" : "rgba32f");
   if (root && o.output.stats)
     std::printf("input: %s\n", rv.read_brick_only ? "each rank read only its brick (raw data)"
                                                   : "each rank read the whole volume and kept its brick (compressed, ascii or built-in)");
@@ -181,7 +191,7 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
     const double wait_ms = ms_since(t0);
     const std::vector<size_t> order = front_to_back(bricks, cam);
     CompositeStats cs;
-    Image result = composite(o.composite, t, {&img, rect, std::vector<int>(order.begin(), order.end())}, blend, &cs);
+    Image result = composite_frame(o, t, img, rect, std::vector<int>(order.begin(), order.end()), blend, &cs);
     const double figures[] = {upload_ms, st.geometry_ms + st.upload_ms + st.draw_ms, st.readback_ms, wait_ms,
                               cs.transport_ms, cs.blend_ms, cs.collect_ms, static_cast<double>(cs.bytes_sent)};
     FrameBreakdown fb;

@@ -1,4 +1,7 @@
 // layer.h - premultiplied pixels of one screen rectangle, and their messages.
+//
+// T is the channel type: float, or uint8_t for the seed thesis's 8-bit
+// compositing, which sends a quarter of the bytes.
 #pragma once
 
 #include "composite/over_kernels.h"
@@ -7,15 +10,19 @@
 
 namespace volren {
 
+template <typename T>
 struct Layer {
-  ScreenRect rect;          // empty: nothing to draw
-  std::vector<float> rgba;  // rect's pixels, rows bottom up
+  ScreenRect rect;      // empty: nothing to draw
+  std::vector<T> rgba;  // rect's pixels, rows bottom up
 };
 
 // The part of `img` inside `r` (an empty rect gives an empty layer).
-Layer crop(const Image& img, const ScreenRect& r);
-Message encode(const Layer& l);
-Layer decode(const Message& m);  // throws std::runtime_error on a malformed message
+template <typename T>
+Layer<T> crop(const ImageOf<T>& img, const ScreenRect& r);
+template <typename T>
+Message encode(const Layer<T>& l);
+template <typename T>
+Layer<T> decode(const Message& m);  // throws std::runtime_error on a malformed message
 
 // The kernels to blend with, and how many threads share the rows (the
 // seed thesis blended on both CPUs of its dual-processor nodes).
@@ -25,10 +32,13 @@ struct Blender {
 };
 
 // dst's pixels inside `back.rect` become dst over back (dst is in front).
-void composite_behind(Image& dst, const Layer& back, const Blender& b);
+template <typename T>
+void composite_behind(ImageOf<T>& dst, const Layer<T>& back, const Blender& b);
 // dst's pixels inside `front.rect` become front over dst.
-void composite_in_front(Image& dst, const Layer& front, const Blender& b);
+template <typename T>
+void composite_in_front(ImageOf<T>& dst, const Layer<T>& front, const Blender& b);
 // Copies the layer into dst.
-void paste(Image& dst, const Layer& l);
+template <typename T>
+void paste(ImageOf<T>& dst, const Layer<T>& l);
 
 }  // namespace volren

@@ -18,7 +18,8 @@ enum Tag { kPart = 1, kGather = 2, kFold = 3, kSwap = 16 };
 class Link {
  public:
   Link(Transport& t, const Blender& blend, CompositeStats* stats) : t_(t), blend_(blend), stats_(stats ? stats : &own_) {}
-  void send(int to, int tag, const Layer& l) {
+  template <typename T>
+  void send(int to, int tag, const Layer<T>& l) {
     const auto start = Clock::now();
     Message m = encode(l);
     stats_->bytes_sent += static_cast<long long>(m.size());
@@ -26,14 +27,17 @@ class Link {
     t_.send(to, tag, std::move(m));
     if (collecting_) stats_->collect_ms += ms_since(start);
   }
-  Layer receive(int from, int tag) {
+  template <typename T>
+  Layer<T> receive(int from, int tag) {
     const auto start = Clock::now();
-    Layer l = decode(t_.receive(from, tag));
+    Layer<T> l = decode<T>(t_.receive(from, tag));
     (collecting_ ? stats_->collect_ms : stats_->transport_ms) += ms_since(start);
     return l;
   }
-  void behind(Image& acc, const Layer& back) { timed_blend([&] { composite_behind(acc, back, blend_); }); }
-  void in_front(Image& acc, const Layer& front) { timed_blend([&] { composite_in_front(acc, front, blend_); }); }
+  template <typename T>
+  void behind(ImageOf<T>& acc, const Layer<T>& back) { timed_blend([&] { composite_behind(acc, back, blend_); }); }
+  template <typename T>
+  void in_front(ImageOf<T>& acc, const Layer<T>& front) { timed_blend([&] { composite_in_front(acc, front, blend_); }); }
   // From here on, messages are the gather at rank 0.
   void start_collecting() { collecting_ = true; }
 
@@ -51,23 +55,26 @@ class Link {
   bool collecting_ = false;
 };
 
-ScreenRect whole(const Image& img) { return {0, 0, img.width, img.height}; }
+template <typename T>
+ScreenRect whole(const ImageOf<T>& img) { return {0, 0, img.width, img.height}; }
 
-ScreenRect band(const Image& img, int b, int n) {
+template <typename T>
+ScreenRect band(const ImageOf<T>& img, int b, int n) {
   return {0, static_cast<int>(int64_t(img.height) * b / n), img.width, static_cast<int>(int64_t(img.height) * (b + 1) / n)};
 }
 
-Image direct_send(Transport& t, const CompositeJob& job, Link& link) {
+template <typename T>
+ImageOf<T> direct_send(Transport& t, const CompositeJob<T>& job, Link& link) {
   const int n = t.size(), me = t.rank();
-  const Image& mine = *job.image;
+  const ImageOf<T>& mine = *job.image;
   const ScreenRect valid = intersect(job.valid, whole(mine));
   for (int b = 0; b < n; ++b)
     if (b != me) link.send(b, kPart, crop(mine, intersect(valid, band(mine, b, n))));
 
-  Image acc(mine.width, mine.height);
+  ImageOf<T> acc(mine.width, mine.height);
   ScreenRect filled;
   for (int r : job.front_to_back) {
-    const Layer l = r == me ? crop(mine, intersect(valid, band(mine, me, n))) : link.receive(r, kPart);
+    const Layer<T> l = r == me ? crop(mine, intersect(valid, band(mine, me, n))) : link.receive<T>(r, kPart);
     link.behind(acc, l);
     filled = bounding(filled, l.rect);
   }
@@ -76,11 +83,12 @@ Image direct_send(Transport& t, const CompositeJob& job, Link& link) {
     link.send(0, kGather, crop(acc, filled));
     return {};
   }
-  for (int b = 1; b < n; ++b) paste(acc, link.receive(b, kGather));
+  for (int b = 1; b < n; ++b) paste(acc, link.receive<T>(b, kGather));
   return acc;
 }
 
-Image binary_swap(Transport& t, const CompositeJob& job, Link& link) {
+template <typename T>
+ImageOf<T> binary_swap(Transport& t, const CompositeJob<T>& job, Link& link) {
   const int n = t.size(), me = t.rank();
   const auto& order = job.front_to_back;
   const int pos = static_cast<int>(std::find(order.begin(), order.end(), me) - order.begin());
@@ -90,7 +98,7 @@ Image binary_swap(Transport& t, const CompositeJob& job, Link& link) {
   // Virtual position u of the p that swap: folded pairs first, then the rest.
   auto rank_of = [&](int u) { return u < extra ? order[2 * u] : order[u + extra]; };
 
-  Image acc = *job.image;
+  ImageOf<T> acc = *job.image;
   ScreenRect valid = intersect(job.valid, whole(acc));
   bool active = true;
   int v = pos - extra;
@@ -99,7 +107,7 @@ Image binary_swap(Transport& t, const CompositeJob& job, Link& link) {
       link.send(order[pos - 1], kFold, crop(acc, valid));
       active = false;
     } else {
-      const Layer back = link.receive(order[pos + 1], kFold);
+      const Layer<T> back = link.receive<T>(order[pos + 1], kFold);
       link.behind(acc, back);
       valid = bounding(valid, back.rect);
       v = pos / 2;
@@ -113,7 +121,7 @@ Image binary_swap(Transport& t, const CompositeJob& job, Link& link) {
     const ScreenRect lower{region.x0, region.y0, region.x1, mid}, upper{region.x0, mid, region.x1, region.y1};
     const ScreenRect keep = (v & bit) ? upper : lower, give = (v & bit) ? lower : upper;
     link.send(rank_of(partner), kSwap + stage, crop(acc, intersect(valid, give)));
-    const Layer other = link.receive(rank_of(partner), kSwap + stage);
+    const Layer<T> other = link.receive<T>(rank_of(partner), kSwap + stage);
     if (v < partner)
       link.behind(acc, other);
     else
@@ -127,10 +135,10 @@ Image binary_swap(Transport& t, const CompositeJob& job, Link& link) {
     if (active) link.send(0, kGather, crop(acc, intersect(valid, region)));
     return {};
   }
-  Image out(acc.width, acc.height);
+  ImageOf<T> out(acc.width, acc.height);
   if (active) paste(out, crop(acc, intersect(valid, region)));
   for (int u = 0; u < p; ++u)
-    if (rank_of(u) != 0) paste(out, link.receive(rank_of(u), kGather));
+    if (rank_of(u) != 0) paste(out, link.receive<T>(rank_of(u), kGather));
   return out;
 }
 
@@ -146,8 +154,9 @@ const char* composite_strategy_name(CompositeStrategy s) {
   return s == CompositeStrategy::direct_send ? "direct" : "bswap";
 }
 
-Image composite(CompositeStrategy s, Transport& t, const CompositeJob& job, const Blender& k,
-                CompositeStats* stats) {
+template <typename T>
+ImageOf<T> composite(CompositeStrategy s, Transport& t, const CompositeJob<T>& job, const Blender& k,
+                     CompositeStats* stats) {
   std::vector<int> sorted = job.front_to_back;
   std::sort(sorted.begin(), sorted.end());
   for (int r = 0; r < t.size(); ++r)
@@ -156,5 +165,9 @@ Image composite(CompositeStrategy s, Transport& t, const CompositeJob& job, cons
   Link link(t, k, stats);
   return s == CompositeStrategy::direct_send ? direct_send(t, job, link) : binary_swap(t, job, link);
 }
+
+template Image composite(CompositeStrategy, Transport&, const CompositeJob<float>&, const Blender&, CompositeStats*);
+template Image8 composite(CompositeStrategy, Transport&, const CompositeJob<uint8_t>&, const Blender&,
+                          CompositeStats*);
 
 }  // namespace volren

@@ -26,8 +26,10 @@ enum class CompositeStrategy { direct_send, binary_swap };
 CompositeStrategy parse_composite_strategy(const std::string& s);  // direct|bswap; throws InputError
 const char* composite_strategy_name(CompositeStrategy s);
 
+// T: float, or uint8_t for 8-bit compositing (a quarter of the bytes).
+template <typename T>
 struct CompositeJob {
-  const Image* image = nullptr;   // this rank's image, the full viewport
+  const ImageOf<T>* image = nullptr;  // this rank's image, the full viewport
   ScreenRect valid;               // pixels outside it are transparent
   std::vector<int> front_to_back; // every rank once, nearest first
 };
@@ -43,7 +45,8 @@ struct CompositeStats {
 
 // Collective: every rank of `t` calls it with the same order. Returns the
 // image at rank 0 and an empty image elsewhere.
-Image composite(CompositeStrategy s, Transport& t, const CompositeJob& job, const Blender& blend,
-                CompositeStats* stats = nullptr);
+template <typename T>
+ImageOf<T> composite(CompositeStrategy s, Transport& t, const CompositeJob<T>& job, const Blender& blend,
+                     CompositeStats* stats = nullptr);
 
 }  // namespace volren

@@ -1,21 +1,27 @@
-// image.h - a premultiplied RGBA float image, row 0 at the bottom (GL order).
+// image.h - a premultiplied RGBA image, row 0 at the bottom (GL order):
+// float channels for rendering, 8-bit ones (0..255) for compact compositing.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace volren {
 
-struct Image {
+template <typename T>
+struct ImageOf {
   int width = 0, height = 0;
-  std::vector<float> rgba;  // width*height*4, premultiplied by alpha
+  std::vector<T> rgba;  // width*height*4, premultiplied by alpha
 
-  Image() = default;
-  Image(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, 0.0f) {}
-  float* pixel(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
-  const float* pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+  ImageOf() = default;
+  ImageOf(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, T(0)) {}
+  T* pixel(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+  const T* pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
 };
+
+using Image = ImageOf<float>;
+using Image8 = ImageOf<uint8_t>;
 
 // A rectangle of pixels, [x0, x1) x [y0, y1).
 struct ScreenRect {
@@ -37,6 +43,10 @@ inline ScreenRect bounding(const ScreenRect& a, const ScreenRect& b) {
   return {a.x0 < b.x0 ? a.x0 : b.x0, a.y0 < b.y0 ? a.y0 : b.y0, a.x1 > b.x1 ? a.x1 : b.x1,
           a.y1 > b.y1 ? a.y1 : b.y1};
 }
+
+// Channels rounded to the nearest of 0..255 (clamped), and back to x/255.
+Image8 to_rgba8(const Image& img);
+Image to_float(const Image8& img);
 
 // Adds the background once, behind everything: c += (1 - a) * bg, a = 1.
 void add_background(Image& img, const std::array<double, 3>& rgb);
