@@ -26,6 +26,7 @@ add_library(volren_core STATIC
   src/io/raw_reader.cpp
   src/io/volume_checks.cpp
   src/io/image_writer.cpp
+  src/io/output_file.cpp
   src/classify/transfer_function.cpp
   src/classify/opacity.cpp
   src/classify/tables.cpp
@@ -70,8 +71,10 @@ target_compile_options(volren_parallel PRIVATE ${PROJECT_WARNINGS})
 add_library(volren_app STATIC
   src/app/options.cpp
   src/app/parallel_frames.cpp
+  src/app/rank_volume.cpp
   src/app/scene_setup.cpp
   src/app/progress.cpp
+  src/app/interrupt.cpp
   src/app/frame_loop.cpp
   src/app/study.cpp
 )

@@ -73,14 +73,14 @@ void run_case(MpiSession& mpi, const ImageOf<T>& mine, const char* pixels, int r
   const int n = t.size(), size = mine.width;
   std::vector<int> order(n);  // every rank's image is full, so any order costs the same
   std::iota(order.begin(), order.end(), 0);
-  const Blender blend{&over_kernels(best_kernel_isa()), 1};
+  const Blender blend{&fastest_over_kernels(), 1};
   // The model's inputs: one full image between two ranks, one blend of a full pair.
   const size_t image_bytes = mine.rgba.size() * sizeof(T);
   const double t_s = n > 1 ? one_way_s(image_bytes, reps) : 0.0;
   ImageOf<T> acc = mine;
+  const Layer<T> back{{0, 0, size, size}, mine.rgba};
   const auto start = Clock::now();
-  for (int i = 0; i < reps; ++i)
-    composite_behind(acc, Layer<T>{{0, 0, size, size}, mine.rgba}, blend);
+  for (int i = 0; i < reps; ++i) composite_behind(acc, back, blend);
   const double c_s = ms_since(start) / 1e3 / reps;
   for (CompositeStrategy s : {CompositeStrategy::direct_send, CompositeStrategy::binary_swap}) {
     CompositeStats stats;
@@ -89,11 +89,14 @@ void run_case(MpiSession& mpi, const ImageOf<T>& mine, const char* pixels, int r
     });
     double bytes = double(stats.bytes_sent) / reps, total = 0;
     MPI_Allreduce(&bytes, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    // Rank 0's own split of its time (it also collects the image).
     if (t.rank() == 0)
       std::printf("{\"ranks\": %d, \"size\": %d, \"strategy\": \"%s\", \"pixels\": \"%s\", \"ms\": %.3f, "
-                  "\"bytes_per_rank\": %.0f, \"t_ms\": %.3f, \"c_ms\": %.3f, \"direct_model_ms\": %.3f}\n",
+                  "\"bytes_per_rank\": %.0f, \"t_ms\": %.3f, \"c_ms\": %.3f, \"direct_model_ms\": %.3f, "
+                  "\"rank0_transport_ms\": %.3f, \"rank0_blend_ms\": %.3f, \"rank0_collect_ms\": %.3f}\n",
                   n, size, composite_strategy_name(s), pixels, seconds * 1e3, total / n, t_s * 1e3, c_s * 1e3,
-                  (2 * t_s + c_s) * (n - 1) / n * 1e3);
+                  (2 * t_s + c_s) * (n - 1) / n * 1e3, stats.transport_ms / reps, stats.blend_ms / reps,
+                  stats.collect_ms / reps);
   }
 }
 

@@ -52,7 +52,7 @@ void blend_threads(benchmark::State& state) {
   volren::Layer<T> back{{0, 0, 1024, 1024}, std::vector<T>(kPixels * 4)};
   fill<T>(front.rgba, sizeof(T) == 1 ? T(255) : T(1));
   fill<T>(back.rgba, sizeof(T) == 1 ? T(255) : T(1));
-  const volren::Blender blend{&volren::over_kernels(volren::best_kernel_isa()), static_cast<int>(state.range(0))};
+  const volren::Blender blend{&volren::fastest_over_kernels(), static_cast<int>(state.range(0))};
   for (auto _ : state) {
     volren::composite_behind(front, back, blend);
     benchmark::DoNotOptimize(front.rgba.data());

@@ -43,3 +43,9 @@ add_custom_target(update-volren-golden-traces
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden_trace_test.py ${volren_golden_args} --update
   DEPENDS volren spyglass_launcher spyglass_shim)
 add_dependencies(update-golden-traces update-volren-golden-traces)
+
+# Faults: outputs past a file-size limit, SIGINT/SIGTERM during long runs,
+# a rank killed mid-run (docs/reliability.md lists each).
+add_test(NAME volren.faults COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fault_test.py
+         ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren>)
+set_tests_properties(volren.faults PROPERTIES LABELS "unit;mpi" TIMEOUT 300)

@@ -19,6 +19,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 MPIRUN = VOLREN = STENT = None
@@ -201,6 +202,50 @@ class MpiTest(unittest.TestCase):
                        "bytes_sent"):
             self.assertEqual(len(stats["frames"][0][column]), 3, column)
         self.assertGreater(sum(stats["frames"][0]["bytes_sent"]), 0)
+
+    def test_compressed_data_is_read_at_rank_0_and_scattered(self):
+        n = 26
+        values = bytes(int(128 + 100 * math.sin(x / 3.0) * math.cos(y / 4.0) * math.sin(z / 5.0 + 0.5))
+                       for z in range(n) for y in range(n + 4) for x in range(n))
+        path = os.path.join(self.tmp.name, "field.gz.nrrd")
+        with open(path, "wb") as f:
+            f.write(f"NRRD0004\ntype: uchar\ndimension: 3\nsizes: {n} {n + 4} {n}\nencoding: gzip\n\n".encode()
+                    + gzip.compress(values))
+        scene = ["--input", path, "--size", "48x40", "--view", "35,25", "--tf", "grey-ramp"]
+        self.expect_same_as_one_rank(scene, (2, 3, 4), "gzip")
+        r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", "2", VOLREN, *scene, "--stats"], capture_output=True, text=True,
+                           timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("input: rank 0 read the whole volume and sent each rank its brick", r.stdout)
+
+    def expect_one_error_line(self, args, fragment, ranks=3):
+        start = time.monotonic()
+        r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", str(ranks), VOLREN, *args], capture_output=True, text=True,
+                           timeout=120)
+        self.assertLess(time.monotonic() - start, 60, "every rank ends within seconds")
+        self.assertNotEqual(r.returncode, 0)
+        ours = [line for line in r.stderr.splitlines() if line.startswith("volren:")]
+        self.assertEqual(len(ours), 1, r.stderr)
+        self.assertRegex(ours[0], r"^volren: error: ")
+        self.assertIn(fragment, ours[0])
+
+    def test_missing_or_unreadable_input_ends_every_rank(self):
+        self.expect_one_error_line(["--input", os.path.join(self.tmp.name, "missing.nrrd")], "missing.nrrd")
+        truncated = os.path.join(self.tmp.name, "truncated.nrrd")
+        with open(truncated, "wb") as f:  # compressed: only rank 0 reads it, the others wait for their bricks
+            f.write(b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 20 20 20\nencoding: gzip\n\n"
+                    + gzip.compress(os.urandom(8000))[:200])
+        self.expect_one_error_line(["--input", truncated], "truncated.nrrd")
+        short_raw = os.path.join(self.tmp.name, "short.raw")
+        with open(short_raw, "wb") as f:
+            f.write(bytes(100))
+        self.expect_one_error_line(["--input", short_raw, "--dims", "10,10,10", "--type", "uint8"], "short.raw")
+        unreadable = os.path.join(self.tmp.name, "unreadable.nrrd")
+        with open(unreadable, "wb") as f:
+            f.write(b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n" + bytes(64))
+        os.chmod(unreadable, 0)
+        if os.geteuid() != 0:  # root reads it anyway
+            self.expect_one_error_line(["--input", unreadable], "unreadable.nrrd")
 
     def test_too_many_ranks_is_a_clean_error(self):
         r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, "--synthetic", "sphere", "--synthetic-size", "4",

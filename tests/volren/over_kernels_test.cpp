@@ -107,6 +107,9 @@ TEST(KernelDispatch, TheBestSupportedIsaIsTheWidest) {
   ASSERT_FALSE(isas.empty());
   EXPECT_EQ(isas.front(), KernelIsa::scalar);
   EXPECT_EQ(best_kernel_isa(), isas.back());
+  EXPECT_EQ(fastest_over_kernels().rgba8, over_kernels(fastest_isa_rgba8()).rgba8);
+  EXPECT_EQ(fastest_over_kernels().rgba32f, over_kernels(fastest_isa_rgba32f()).rgba32f);
+  EXPECT_NE(fastest_isa_rgba32f(), KernelIsa::avx512);
 }
 
 }  // namespace

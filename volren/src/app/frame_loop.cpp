@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/timing.h"
 #include "app/scene_setup.h"
@@ -54,6 +55,14 @@ bool writes_every_frame(const Options& o) {
   return o.output.png.find('%') != std::string::npos || o.output.nrrd.find('%') != std::string::npos;
 }
 
+int report_interrupt(const Options& o, int finished, int signal_number) {
+  std::fprintf(stderr, "volren: interrupted: %d of %d frames finished%s\n", finished, o.output.frames,
+               o.output.png.empty() && o.output.nrrd.empty() ? ""
+               : writes_every_frame(o)                       ? ", each written"
+                                                             : ", frame 0 written");
+  return interrupted_exit_status(signal_number);
+}
+
 void write_outputs(const Options& o, Image img, int frame) {
   if (!o.output.nrrd.empty()) write_nrrd_float(frame_path(o.output.nrrd, frame), img);
   if (!o.output.png.empty()) {
@@ -92,8 +101,9 @@ int run_frames(const Options& o) {
 
   ProgressBar progress("rendering", o.output.frames);
   std::vector<double> frame_ms;
+  const InterruptGuard interrupt;
   int shown = 0;  // the time step in the textures
-  for (int f = 0; f < o.output.frames; ++f) {
+  for (int f = 0; f < o.output.frames && !interrupt.interrupted(); ++f) {
     if (f % steps != shown) {
       shown = f % steps;
       const auto read_start = Clock::now();
@@ -116,6 +126,7 @@ int run_frames(const Options& o) {
     progress.update(f + 1, std::to_string(static_cast<int>(frame_ms.back())) + " ms");
     if (f == 0 || writes_every_frame(o)) write_outputs(o, std::move(img), f);
   }
+  if (interrupt.interrupted()) return report_interrupt(o, static_cast<int>(frame_ms.size()), interrupt.signal_number());
   if (o.output.stats && o.output.frames > 1) {
     const std::vector<double> warm(frame_ms.begin() + 1, frame_ms.end());
     std::printf("median frame after the first: %.2f ms (%.1f frames/s)\n", median(warm), 1000.0 / median(warm));

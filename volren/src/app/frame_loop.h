@@ -15,6 +15,9 @@ ViewParams frame_view(const Options& o, int frame, int steps);
 // Writes the NRRD (premultiplied) and the PNG (over the background) asked
 // for; a printf pattern in a name (frame_%03d.png) gets the frame number.
 void write_outputs(const Options& o, Image img, int frame = 0);
+// After SIGINT or SIGTERM: says how many frames finished and were written,
+// and returns the exit status (128 + the signal).
+int report_interrupt(const Options& o, int finished, int signal_number);
 // True when an output name is such a pattern: every frame is written.
 bool writes_every_frame(const Options& o);
 

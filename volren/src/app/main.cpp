@@ -2,6 +2,7 @@
 // caster) on one rank, or on N ranks under mpirun, and writes PNG / NRRD
 // images and timing statistics.
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -37,6 +38,9 @@ int run(int argc, char** argv, volren::MpiSession* mpi) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit a write should fail with EFBIG and be reported,
+  // not kill the process with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::unique_ptr<volren::MpiSession> mpi;
   if (volren::launched_by_mpirun()) mpi = std::make_unique<volren::MpiSession>(&argc, &argv);
   // Every rank sees the same input errors: rank 0 alone reports them.

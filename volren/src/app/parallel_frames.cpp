@@ -6,17 +6,14 @@
 #include <string>
 #include <cstdio>
 #include <numeric>
-#include <optional>
 
 #include "app/frame_loop.h"
-#include "app/scene_setup.h"
+#include "app/interrupt.h"
+#include "app/rank_volume.h"
 #include "composite/strategies.h"
 #include "core/error.h"
-#include "io/nrrd_reader.h"
-#include "io/raw_reader.h"
-#include "io/volume_checks.h"
 #include "core/timing.h"
-#include "parallel/partition.h"
+#include "io/output_file.h"
 #include "render/slice_renderer.h"
 #include "render/visibility.h"
 
@@ -49,8 +46,8 @@ void print_breakdown(int frame, const FrameBreakdown& fb) {
 }
 
 void write_stats_json(const Options& o, int ranks, const std::vector<FrameBreakdown>& frames) {
-  std::FILE* f = std::fopen(o.stats_json.c_str(), "w");
-  if (!f) throw InputError(o.stats_json, std::string("cannot write: ") + std::strerror(errno));
+  OutputFile out(o.stats_json);
+  std::FILE* f = out.file();
   std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"composite_pixels\": \"%s\", \"frames\": [",
                ranks, composite_strategy_name(o.composite), o.composite_threads, o.composite_rgba8 ? "rgba8" : "rgba32f");
   for (size_t n = 0; n < frames.size(); ++n) {
@@ -64,70 +61,7 @@ void write_stats_json(const Options& o, int ranks, const std::vector<FrameBreakd
     std::fprintf(f, "}");
   }
   std::fprintf(f, "\n]}\n");
-  if (std::fclose(f) != 0) throw InputError(o.stats_json, std::string("cannot write: ") + std::strerror(errno));
-}
-
-// This rank's view of the scene: the grid, its brick's voxels (with ghost),
-// and the one global value range.
-struct RankVolume {
-  LoadedScene scene;  // scene.volume stays empty when the brick was read alone
-  VolumeGeometry whole;
-  RenderSettings settings;
-  Index3 grid;
-  std::vector<Brick> bricks;
-  Volume region;
-  bool read_brick_only = false;  // raw data: this rank read its brick and nothing else
-};
-
-// The layout of a raw file or raw-encoded NRRD, which a rank can read a
-// brick of; nullopt for everything else.
-std::optional<RawLayout> raw_layout_of(const SceneOptions& so) {
-  if (so.input.empty()) return std::nullopt;
-  return so.raw ? raw_file_layout(so.input, *so.raw) : nrrd_raw_layout(so.input, so.step);
-}
-
-// This rank's voxels of one step: read alone where the format allows.
-Volume load_region(const SceneOptions& so, const Brick& mine, bool* brick_only) {
-  if (const auto layout = raw_layout_of(so)) {
-    *brick_only = true;
-    return read_raw_region(*layout, mine.tex_lo, mine.tex_hi, so.input);
-  }
-  *brick_only = false;
-  return extract_region(load_volume(so), mine.tex_lo, mine.tex_hi);
-}
-
-// Step 0 fixes the geometry, the grid and (unless --range) the value range,
-// which the ranks agree on from their bricks.
-RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
-  const SceneOptions first = options_for_step(o.scene, 0);
-  RankVolume rv{LoadedScene{Volume{}, ValueRange{}, transfer_function_for(o.scene), first.input}, {}, o.render, {}, {}, {}};
-  const std::optional<RawLayout> layout = raw_layout_of(first);
-  if (layout) {
-    rv.whole = {layout->format.dims, layout->format.spacing};
-    rv.scene.description += " " + dims_text(rv.whole.dims) + " " + voxel_type_name(layout->format.type);
-  } else {
-    rv.scene = load_scene(first);
-    rv.whole = VolumeGeometry::of(rv.scene.volume);
-  }
-  rv.settings.max_ray_stretch = Camera(o.view, rv.whole.bounds()).max_ray_stretch();
-  rv.grid = rank_grid(rv.whole.dims, mpi.transport().size());
-  rv.bricks = split_into_bricks(rv.whole, rv.grid, rv.settings.ghost_voxels());
-  const Brick& mine = rv.bricks[static_cast<size_t>(mpi.transport().rank())];
-  if (!layout) {
-    rv.region = extract_region(rv.scene.volume, mine.tex_lo, mine.tex_hi);
-    rv.scene.volume = Volume{};  // only the brick is kept
-    return rv;
-  }
-  rv.region = read_raw_region(*layout, mine.tex_lo, mine.tex_hi, first.input);
-  rv.read_brick_only = true;
-  if (o.scene.range) {
-    rv.scene.range = {(*o.scene.range)[0], (*o.scene.range)[1]};
-  } else {
-    // Ghost voxels belong to a neighbour's brick too, so the union is exact.
-    const ValueRange local = value_range_of(rv.region);
-    rv.scene.range = {mpi.min_over_ranks(local.lo), mpi.max_over_ranks(local.hi)};
-  }
-  return rv;
+  out.commit();
 }
 
 // One frame's composite, in the pixels --composite-pixels asks for; 8-bit
@@ -162,23 +96,27 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
     std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads, %s pixels\n",
                 scene.description.c_str(), t.size(), static_cast<long long>(grid[0]),
                 static_cast<long long>(grid[1]), static_cast<long long>(grid[2]),
-                composite_strategy_name(o.composite), kernel_isa_name(best_kernel_isa()), o.composite_threads,
+                composite_strategy_name(o.composite), kernel_isa_name(o.composite_rgba8 ? fastest_isa_rgba8() : fastest_isa_rgba32f()), o.composite_threads,
                 o.composite_rgba8 ? "rgba8" : "rgba32f");
   if (root && o.output.stats)
     std::printf("input: %s\n", rv.read_brick_only ? "each rank read only its brick (raw data)"
-                                                  : "each rank read the whole volume and kept its brick (compressed, ascii or built-in)");
+                                                  : "rank 0 read the whole volume and sent each rank its brick (compressed, ascii or built-in)");
 
-  const Blender blend{&over_kernels(best_kernel_isa()), o.composite_threads};
+  const Blender blend{&fastest_over_kernels(), o.composite_threads};
   std::vector<FrameBreakdown> frames;
   const int steps = count_steps(o.scene);
   int shown = 0;  // the time step in this rank's textures
+  const InterruptGuard interrupt;
+  int finished = 0, signal_number = 0;
   for (int f = 0; f < o.output.frames; ++f) {
+    // The ranks stop together: a signal may reach some of them a frame late.
+    signal_number = static_cast<int>(mpi.max_over_ranks(interrupt.signal_number()));
+    if (signal_number) break;
     double upload_ms = 0;
     if (f % steps != shown) {
       shown = f % steps;
       const auto read_start = Clock::now();
-      bool brick_only = false;
-      renderer.set_voxels(load_region(options_for_step(o.scene, shown), mine, &brick_only));
+      renderer.set_voxels(load_step_region(options_for_step(o.scene, shown), rv, mpi));
       upload_ms = ms_since(read_start);
     }
     const Camera cam(frame_view(o, f, steps), whole.bounds());
@@ -199,8 +137,10 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
     if (root && o.output.stats) print_breakdown(f, fb);
     if (root) frames.push_back(std::move(fb));
     if (root && (f == 0 || writes_every_frame(o))) write_outputs(o, std::move(result), f);
+    finished = f + 1;
   }
   if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), frames);
+  if (signal_number) return root ? report_interrupt(o, finished, signal_number) : interrupted_exit_status(signal_number);
   return 0;
 }
 

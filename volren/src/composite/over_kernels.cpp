@@ -167,6 +167,18 @@ const OverKernels& over_kernels(KernelIsa isa) { return kKernels[static_cast<int
 
 KernelIsa best_kernel_isa() { return supported_kernel_isas().back(); }
 
+KernelIsa fastest_isa_rgba8() { return best_kernel_isa(); }
+
+KernelIsa fastest_isa_rgba32f() {
+  const KernelIsa best = best_kernel_isa();
+  return best == KernelIsa::avx512 ? KernelIsa::avx2 : best;
+}
+
+const OverKernels& fastest_over_kernels() {
+  static const OverKernels k{over_kernels(fastest_isa_rgba8()).rgba8, over_kernels(fastest_isa_rgba32f()).rgba32f};
+  return k;
+}
+
 std::vector<KernelIsa> supported_kernel_isas() {
   std::vector<KernelIsa> out;
   for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::sse2, KernelIsa::avx2, KernelIsa::avx512})

@@ -32,6 +32,12 @@ bool cpu_supports(KernelIsa isa);
 const OverKernels& over_kernels(KernelIsa isa);
 // The widest instruction set this CPU supports.
 KernelIsa best_kernel_isa();
+// The kernels compositing uses: the widest set for RGBA8, but AVX2 rather
+// than AVX-512 for float, whose 64-byte loads made it 0.55 of the memory
+// bound against AVX2's 1.0 (bench/over_kernels). Same bits either way.
+const OverKernels& fastest_over_kernels();
+KernelIsa fastest_isa_rgba8();
+KernelIsa fastest_isa_rgba32f();
 // Every instruction set this CPU supports, scalar first.
 std::vector<KernelIsa> supported_kernel_isas();
 

@@ -7,9 +7,11 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "core/error.h"
+#include "io/output_file.h"
 #include "io/nrrd_reader.h"
 
 namespace volren {
@@ -112,13 +114,11 @@ void write_png(const std::string& path, const Image& img, int bits) {
   const size_t stride = samples.size() / rows.size();
   for (size_t r = 0; r < rows.size(); ++r) rows[r] = samples.data() + r * stride;
 
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (!file) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+  OutputFile out(path);
   PngError error;
-  const bool encoded = encode_png(file, layout, rows.data(), &error);
-  const bool closed = std::fclose(file) == 0;
-  if (!encoded) throw InputError(path, std::string("cannot write PNG: ") + error.text);
-  if (!closed) throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+  if (!encode_png(out.file(), layout, rows.data(), &error))
+    throw InputError(path, std::string("cannot write PNG: ") + error.text);
+  out.commit();
 }
 
 void write_nrrd_float(const std::string& path, const Image& img) {
@@ -140,19 +140,19 @@ void write_nrrd_float(const std::string& path, const Image& img) {
   }
   // nrrdSave ignores failed writes and fclose (a full disk passes), so the
   // file is ours: Teem writes into it, and we check what the OS says.
-  std::FILE* file = failed ? nullptr : std::fopen(path.c_str(), "wb");
-  const int open_errno = errno;
-  if (file) failed = nrrdWrite(file, nrrd, nio);
+  std::unique_ptr<OutputFile> out;
+  try {
+    if (!failed) out = std::make_unique<OutputFile>(path);
+  } catch (...) {
+    nrrdIoStateNix(nio);
+    nrrdNix(nrrd);
+    throw;
+  }
+  if (out) failed = nrrdWrite(out->file(), nrrd, nio);
   nrrdIoStateNix(nio);
   nrrdNix(nrrd);  // the data belongs to `flipped`
-  if (failed) {
-    if (file) std::fclose(file);
-    throw InputError(path, "cannot write NRRD: " + take_nrrd_error());
-  }
-  if (!file) throw InputError(path, std::string("cannot write NRRD: ") + std::strerror(open_errno));
-  const bool write_failed = std::ferror(file) != 0;
-  if (std::fclose(file) != 0 || write_failed)
-    throw InputError(path, std::string("cannot write NRRD: ") + std::strerror(errno));
+  if (failed) throw InputError(path, "cannot write NRRD: " + take_nrrd_error());
+  out->commit();
 }
 
 }  // namespace volren

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <list>
+#include <malloc.h>
 
 namespace volren {
 
@@ -60,6 +61,12 @@ class MpiSession::World : public Transport {
 };
 
 MpiSession::MpiSession(int* argc, char*** argv) {
+  // Compositing allocates and frees full-image buffers of the same sizes
+  // every frame. glibc would map and unmap each one and fault its pages in
+  // again; keeping freed memory in the heap made binary swap of 1024^2
+  // float images 6x faster (bench/composite).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   MPI_Init(argc, argv);
   world_ = std::make_unique<World>();
 }

@@ -1,0 +1,139 @@
+#include "app/rank_volume.h"
+
+#include <cstring>
+#include <optional>
+
+#include "core/error.h"
+#include "io/nrrd_reader.h"
+#include "io/raw_reader.h"
+#include "io/volume_checks.h"
+#include "parallel/partition.h"
+#include "render/camera.h"
+
+namespace volren {
+
+namespace {
+
+// Tags of the scatter's messages (the compositing strategies use 1..63).
+enum ScatterTag { kGeometry = 1000, kRegion = 1001 };
+
+// The layout of a raw file or raw-encoded NRRD, which a rank can read a
+// brick of; nullopt for everything else.
+std::optional<RawLayout> raw_layout_of(const SceneOptions& so) {
+  if (so.input.empty()) return std::nullopt;
+  return so.raw ? raw_file_layout(so.input, *so.raw) : nrrd_raw_layout(so.input, so.step);
+}
+
+// What every rank must know of a volume only rank 0 read.
+struct SceneGeometry {
+  int64_t dims[3];
+  double spacing[3];
+  double range_lo, range_hi;
+};
+
+template <typename T>
+Message bytes_of(const T& value) {
+  Message m(sizeof value);
+  std::memcpy(m.data(), &value, sizeof value);
+  return m;
+}
+
+// Rank 0 sends every other rank its brick of `whole`; the others receive
+// theirs. Returns this rank's brick.
+Volume scatter_bricks(const Volume* whole, const std::vector<Brick>& bricks, Transport& t) {
+  if (t.rank() == 0) {
+    for (int r = 1; r < t.size(); ++r) {
+      const Brick& b = bricks[static_cast<size_t>(r)];
+      const Volume v = extract_region(*whole, b.tex_lo, b.tex_hi);
+      Message m(sizeof(int32_t) + v.values.size() * sizeof(float));
+      const int32_t type = static_cast<int32_t>(v.source_type);
+      std::memcpy(m.data(), &type, sizeof type);
+      std::memcpy(m.data() + sizeof type, v.values.data(), v.values.size() * sizeof(float));
+      t.send(r, kRegion, std::move(m));
+    }
+    return extract_region(*whole, bricks[0].tex_lo, bricks[0].tex_hi);
+  }
+  const Brick& mine = bricks[static_cast<size_t>(t.rank())];
+  const Message m = t.receive(0, kRegion);
+  Volume v;
+  for (int a = 0; a < 3; ++a) v.dims[a] = mine.tex_hi[a] - mine.tex_lo[a];
+  v.values.resize(static_cast<size_t>(v.voxel_count()));
+  int32_t type = 0;
+  if (m.size() != sizeof type + v.values.size() * sizeof(float))
+    throw std::runtime_error("scatter: brick message of the wrong size");
+  std::memcpy(&type, m.data(), sizeof type);
+  std::memcpy(v.values.data(), m.data() + sizeof type, v.values.size() * sizeof(float));
+  v.source_type = static_cast<VoxelType>(type);
+  return v;
+}
+
+// The grid and bricks of `rv.whole` for this camera and rank count.
+void cut_into_bricks(RankVolume& rv, const Options& o, int ranks) {
+  rv.settings.max_ray_stretch = Camera(o.view, rv.whole.bounds()).max_ray_stretch();
+  rv.grid = rank_grid(rv.whole.dims, ranks);
+  rv.bricks = split_into_bricks(rv.whole, rv.grid, rv.settings.ghost_voxels());
+}
+
+// Raw data: each rank reads its brick; the range is agreed with MPI.
+void read_own_brick(RankVolume& rv, const Options& o, const RawLayout& layout, const std::string& input,
+                    MpiSession& mpi) {
+  rv.whole = {layout.format.dims, layout.format.spacing};
+  rv.scene.description += " " + dims_text(rv.whole.dims) + " " + voxel_type_name(layout.format.type);
+  cut_into_bricks(rv, o, mpi.transport().size());
+  const Brick& mine = rv.bricks[static_cast<size_t>(mpi.transport().rank())];
+  rv.region = read_raw_region(layout, mine.tex_lo, mine.tex_hi, input);
+  rv.read_brick_only = true;
+  if (o.scene.range) {
+    rv.scene.range = {(*o.scene.range)[0], (*o.scene.range)[1]};
+  } else {
+    // Ghost voxels belong to a neighbour's brick too, so the union is exact.
+    const ValueRange local = value_range_of(rv.region);
+    rv.scene.range = {mpi.min_over_ranks(local.lo), mpi.max_over_ranks(local.hi)};
+  }
+}
+
+// Everything else: rank 0 loads the scene and scatters geometry and bricks.
+void receive_brick_from_root(RankVolume& rv, const Options& o, const SceneOptions& first, Transport& t) {
+  SceneGeometry g{};
+  if (t.rank() == 0) {
+    rv.scene = load_scene(first);
+    rv.whole = VolumeGeometry::of(rv.scene.volume);
+    g = {{rv.whole.dims[0], rv.whole.dims[1], rv.whole.dims[2]},
+         {rv.whole.spacing[0], rv.whole.spacing[1], rv.whole.spacing[2]}, rv.scene.range.lo, rv.scene.range.hi};
+    for (int r = 1; r < t.size(); ++r) t.send(r, kGeometry, bytes_of(g));
+  } else {
+    const Message m = t.receive(0, kGeometry);
+    if (m.size() != sizeof g) throw std::runtime_error("scatter: geometry message of the wrong size");
+    std::memcpy(&g, m.data(), sizeof g);
+    rv.whole = {{g.dims[0], g.dims[1], g.dims[2]}, {g.spacing[0], g.spacing[1], g.spacing[2]}};
+    rv.scene.range = {g.range_lo, g.range_hi};
+  }
+  cut_into_bricks(rv, o, t.size());
+  rv.region = scatter_bricks(t.rank() == 0 ? &rv.scene.volume : nullptr, rv.bricks, t);
+  rv.region.spacing = rv.whole.spacing;
+  rv.scene.volume = Volume{};  // only the brick is kept
+}
+
+}  // namespace
+
+RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
+  const SceneOptions first = options_for_step(o.scene, 0);
+  RankVolume rv{LoadedScene{Volume{}, ValueRange{}, transfer_function_for(o.scene), first.input}, {}, o.render, {}, {}, {}};
+  if (const std::optional<RawLayout> layout = raw_layout_of(first))
+    read_own_brick(rv, o, *layout, first.input, mpi);
+  else
+    receive_brick_from_root(rv, o, first, mpi.transport());
+  return rv;
+}
+
+Volume load_step_region(const SceneOptions& step, const RankVolume& rv, MpiSession& mpi) {
+  Transport& t = mpi.transport();
+  const Brick& mine = rv.bricks[static_cast<size_t>(t.rank())];
+  if (const auto layout = raw_layout_of(step)) return read_raw_region(*layout, mine.tex_lo, mine.tex_hi, step.input);
+  const Volume whole = t.rank() == 0 ? load_volume(step) : Volume{};
+  Volume v = scatter_bricks(t.rank() == 0 ? &whole : nullptr, rv.bricks, t);
+  v.spacing = rv.whole.spacing;
+  return v;
+}
+
+}  // namespace volren
