@@ -7,7 +7,7 @@ glgen_generate(spyglass EMIT spyglass OUT_DIR "${gen}"
 
 add_library(spyglass_shim SHARED
   shim/config.cpp shim/format.cpp shim/init.cpp shim/output.cpp shim/resolve.cpp
-  shim/special.cpp shim/trace.cpp "${gen}/spy_wrappers.c" "${gen}/spy_enums.c")
+  shim/signals.cpp shim/special.cpp shim/trace.cpp "${gen}/spy_wrappers.c" "${gen}/spy_enums.c")
 add_dependencies(spyglass_shim spyglass_generate)
 target_include_directories(spyglass_shim PRIVATE shim "${gen}")
 target_link_libraries(spyglass_shim PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)

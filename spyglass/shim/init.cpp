@@ -18,8 +18,6 @@ namespace spy {
 
 namespace {
 
-const int fatal_signals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
-struct sigaction previous[NSIG];
 bool finished = false;
 
 void finish() {
@@ -29,27 +27,6 @@ void finish() {
   if (config().stats)
     print_stats();
   flush_output();
-}
-
-// Flush, put back what was there before, and let the signal do what it would
-// have done: a fault re-executes into the old action, a raised signal is re-raised.
-void on_fatal_signal(int sig, siginfo_t *info, void *) {
-  close_open_line_for_signal(sig);
-  flush_for_signal();
-  sigaction(sig, &previous[sig], nullptr);
-  if (info->si_code <= 0)
-    raise(sig);
-}
-
-void install_signal_handlers() {
-  for (int sig : fatal_signals) {
-    struct sigaction sa;
-    std::memset(&sa, 0, sizeof sa);
-    sa.sa_sigaction = on_fatal_signal;
-    sa.sa_flags = SA_SIGINFO | SA_NODEFER;
-    sigemptyset(&sa.sa_mask);
-    sigaction(sig, &sa, &previous[sig]);
-  }
 }
 
 // With --no-follow, programs this one executes do not load the shim.

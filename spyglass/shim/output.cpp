@@ -23,6 +23,25 @@ size_t used = 0;
 int fd = -1;
 pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 
+// Holds the lock with cancellation off: write(2) is a cancellation point, and
+// a GL thread cancelled inside it would keep the lock from every other thread.
+class OutputLock {
+ public:
+  OutputLock() {
+    pthread_setcancelstate(PTHREAD_CANCEL_DISABLE, &cancel_state_);
+    pthread_mutex_lock(&lock);
+  }
+  ~OutputLock() {
+    pthread_mutex_unlock(&lock);
+    pthread_setcancelstate(cancel_state_, nullptr);
+  }
+  OutputLock(const OutputLock &) = delete;
+  OutputLock &operator=(const OutputLock &) = delete;
+
+ private:
+  int cancel_state_ = PTHREAD_CANCEL_ENABLE;
+};
+
 void write_all(const char *data, size_t n) {
   while (n > 0 && fd >= 0) {
     ssize_t w = ::write(fd, data, n);
@@ -115,21 +134,18 @@ void open_output() {
 }
 
 void write_line(const Line &line) {
-  pthread_mutex_lock(&lock);
+  OutputLock held;
   append_locked(line.text, line.size);
-  pthread_mutex_unlock(&lock);
 }
 
 void write_text(const char *text) {
-  pthread_mutex_lock(&lock);
+  OutputLock held;
   append_locked(text, std::strlen(text));
-  pthread_mutex_unlock(&lock);
 }
 
 void flush_output() {
-  pthread_mutex_lock(&lock);
+  OutputLock held;
   flush_locked();
-  pthread_mutex_unlock(&lock);
 }
 
 // A thread may hold the lock when the signal arrives; writing what the buffer

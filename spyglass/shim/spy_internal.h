@@ -66,6 +66,9 @@ double tick_ns();
 bool take_pending_error(unsigned *error);
 void close_open_line_for_signal(int sig);
 
+// signals.cpp: flush on the signals that end a process, keep the application's handlers
+void install_signal_handlers();
+
 // resolve.cpp
 void *real_getter(unsigned ns);   // the real OSMesa/EGL/GLX getter, or null
 int find_command(const char *name);  // index in spy_commands, or -1

@@ -272,6 +272,65 @@ def case_launcher_errors(r):
               f"{argv}: stderr {result.stderr!r}")
 
 
+def clear_color_lines(text):
+    """The glClearColor calls, without the [Tn] thread prefix."""
+    calls = (re.sub(r"^\[T\d+\] ", "", l) for l in text.splitlines())
+    return [l for l in calls if l.startswith("glClearColor(")]
+
+
+def case_killed(r):
+    """SIGTERM or SIGINT while the program waits: the trace holds all its calls; it dies of the signal."""
+    n = 3000
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        path = r.trace_path(f"killed-{sig.name}.txt")
+        p = subprocess.Popen([r.args.launcher, "--output", path, "--", r.program("signals"), "wait", str(n)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=r.work)
+        try:
+            check(p.stdout.readline() == "ready\n", "the program did not start")
+            p.send_signal(sig)
+            p.wait(timeout=30)
+        finally:
+            p.kill()
+        check(p.returncode == -sig, f"{sig.name}: exit {p.returncode}")
+        with open(path, encoding="utf-8") as f:
+            calls = clear_color_lines(f.read())
+        check(len(calls) == n, f"{sig.name}: {len(calls)} glClearColor lines of {n}")
+
+
+def case_own_handlers(r):
+    """The program's own SIGSEGV (sigaction) and SIGTERM (signal) handlers still run, after the flush."""
+    n = 2500
+    result, text = r.trace([r.program("signals"), "own-segv", str(n)])
+    check(result.returncode == 3 and result.stdout == "handled\n",
+          f"own SIGSEGV handler: exit {result.returncode}, stdout {result.stdout!r}")
+    check(len(clear_color_lines(text)) == n, f"{len(clear_color_lines(text))} lines of {n} before the fault")
+    path = r.trace_path("keep-term.txt")
+    p = subprocess.Popen([r.args.launcher, "--output", path, "--", r.program("signals"), "keep-term", str(n)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=r.work)
+    try:
+        check(p.stdout.readline() == "ready\n", "the program did not start")
+        p.send_signal(signal.SIGTERM)
+        p.wait(timeout=30)
+    finally:
+        p.kill()
+    check(p.returncode == 0, f"own SIGTERM handler: exit {p.returncode}")
+    with open(path, encoding="utf-8") as f:
+        calls = clear_color_lines(f.read())
+    check(len(calls) == n + 1 and calls[-1] == "glClearColor(1, 1, 1, 1);", f"{len(calls)} lines, last {calls[-1:]}")
+
+
+def case_cancelled_thread(r):
+    """A GL thread cancelled mid-loop: no deadlock, no torn line, main's calls all traced."""
+    for attempt in range(3):
+        result, text = r.trace([r.program("cancel"), "500"], ["--no-errors"], timeout=60)
+        check(result.returncode == 0 and result.stdout == "done\n", f"exit {result.returncode}: {result.stderr}")
+        for line in text.splitlines():
+            check(LINE.match(line), f"torn line: {line[:120]!r}")
+        main_calls = [l for l in clear_color_lines(text) if ", 2, 0, 1);" in l]
+        check(len(main_calls) == 500, f"attempt {attempt}: {len(main_calls)} of main's 500 calls")
+        check(any(", 1, 0, 1);" in l for l in clear_color_lines(text)), "the thread's calls are traced")
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 

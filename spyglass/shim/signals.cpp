@@ -1,0 +1,114 @@
+// The trace survives the signals that end a process (faults, abort, SIGTERM,
+// SIGINT, SIGHUP, SIGQUIT), and the application's own handlers keep working.
+//
+// Our handler stays installed for those signals. When the application
+// installs its own with sigaction(2) or signal(2), the call is interposed:
+// the application's action is recorded (and reported back as the old one),
+// and our handler, after flushing, runs it. Without one, the default action
+// happens: a fault re-executes into it, a sent signal is raised again.
+#include <dlfcn.h>
+#include <signal.h>
+
+#include <cstring>
+
+#include "spy_internal.h"
+
+namespace spy {
+
+namespace {
+
+const int watched_signals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTERM, SIGINT, SIGHUP, SIGQUIT};
+struct sigaction app_action[NSIG];  // what the application asked for (at start: what it had)
+bool watching[NSIG];
+
+using SigactionFn = int (*)(int, const struct sigaction *, struct sigaction *);
+
+SigactionFn real_sigaction() {
+  static SigactionFn real = reinterpret_cast<SigactionFn>(dlsym(RTLD_NEXT, "sigaction"));
+  return real;
+}
+
+bool is_watched(int sig) { return sig > 0 && sig < NSIG && watching[sig]; }
+
+void on_signal(int sig, siginfo_t *info, void *context) {
+  close_open_line_for_signal(sig);
+  flush_for_signal();
+  const struct sigaction &app = app_action[sig];
+  if (app.sa_flags & SA_SIGINFO) {
+    if (app.sa_sigaction)
+      return app.sa_sigaction(sig, info, context);
+  } else if (app.sa_handler == SIG_IGN) {
+    if (info->si_code <= 0)
+      return;  // a sent signal the application ignores
+  } else if (app.sa_handler != SIG_DFL) {
+    return app.sa_handler(sig);
+  }
+  // The default action (an ignored fault cannot be ignored either).
+  struct sigaction dfl;
+  std::memset(&dfl, 0, sizeof dfl);
+  dfl.sa_handler = SIG_DFL;
+  real_sigaction()(sig, &dfl, nullptr);
+  if (info->si_code <= 0)
+    raise(sig);
+}
+
+struct sigaction our_action(const struct sigaction &app) {
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_sigaction = on_signal;
+  // The application's mask and restart behaviour, on its alternate stack if it has one.
+  sa.sa_mask = app.sa_mask;
+  sa.sa_flags = SA_SIGINFO | SA_NODEFER | SA_ONSTACK | (app.sa_flags & SA_RESTART);
+  return sa;
+}
+
+}  // namespace
+
+void install_signal_handlers() {
+  for (int sig : watched_signals) {
+    struct sigaction current;
+    if (real_sigaction()(sig, nullptr, &current) != 0)
+      continue;
+    // A signal ignored from the start (nohup, a background job) stays ignored.
+    if (!(current.sa_flags & SA_SIGINFO) && current.sa_handler == SIG_IGN && sig != SIGSEGV && sig != SIGBUS &&
+        sig != SIGFPE && sig != SIGILL && sig != SIGABRT)
+      continue;
+    app_action[sig] = current;
+    const struct sigaction sa = our_action(current);
+    if (real_sigaction()(sig, &sa, nullptr) == 0)
+      watching[sig] = true;
+  }
+}
+
+}  // namespace spy
+
+extern "C" {
+
+SPY_EXPORT int sigaction(int sig, const struct sigaction *act, struct sigaction *old) {
+  if (!spy::is_watched(sig))
+    return spy::real_sigaction()(sig, act, old);
+  if (old)
+    *old = spy::app_action[sig];
+  if (act) {
+    const struct sigaction sa = spy::our_action(*act);
+    if (spy::real_sigaction()(sig, &sa, nullptr) != 0)
+      return -1;
+    spy::app_action[sig] = *act;
+  }
+  return 0;
+}
+
+// glibc's signal(2) calls its internal sigaction, so it is interposed too,
+// with its BSD semantics (SA_RESTART, the handler stays).
+SPY_EXPORT sighandler_t signal(int sig, sighandler_t handler) {
+  struct sigaction act, old;
+  std::memset(&act, 0, sizeof act);
+  act.sa_handler = handler;
+  act.sa_flags = SA_RESTART;
+  sigemptyset(&act.sa_mask);
+  if (sigaction(sig, &act, &old) != 0)
+    return SIG_ERR;
+  return old.sa_handler;  // shares its storage with sa_sigaction
+}
+
+}  // extern "C"
