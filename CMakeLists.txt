@@ -23,6 +23,33 @@ endif()
 # compiled with the same flags, so they must be clean too.
 set(PROJECT_WARNINGS -Wall -Wextra)
 
+# A sanitized build (CI's second pass): -DPROJECT_SANITIZE=address,undefined.
+# Every target is instrumented except what is preloaded into other programs
+# (spyglass's shim and the loader tests' preload library), which get UBSan
+# only: an ASan runtime must come first in a process, and a preloaded
+# library cannot put it there for a program that was built without it.
+set(PROJECT_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined (empty: none)")
+if(PROJECT_SANITIZE)
+  add_compile_options(-fsanitize=${PROJECT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${PROJECT_SANITIZE})
+endif()
+# preloaded_library_sanitizers(TARGET): UBSan alone for a library that is
+# LD_PRELOADed into programs, and for the programs it is preloaded into.
+# without_sanitizers(TARGET): test fixtures that crash on purpose (a store
+# through NULL is the point), so UBSan must not stop them first.
+function(without_sanitizers target)
+  if(PROJECT_SANITIZE)
+    target_compile_options(${target} PRIVATE -fno-sanitize=all)
+    target_link_options(${target} PRIVATE -fno-sanitize=all)
+  endif()
+endfunction()
+function(preloaded_library_sanitizers target)
+  if(PROJECT_SANITIZE MATCHES "address")
+    target_compile_options(${target} PRIVATE -fno-sanitize=address)
+    target_link_options(${target} PRIVATE -fno-sanitize=address)
+  endif()
+endfunction()
+
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
 find_package(Threads REQUIRED)
 

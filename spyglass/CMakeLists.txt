@@ -5,10 +5,17 @@ glgen_generate(spyglass EMIT spyglass OUT_DIR "${gen}"
   OUTPUTS "${gen}/spy_types.h" "${gen}/spy_wrappers.c" "${gen}/spy_enums.c"
   ARGS --api gl --api glx --api egl --api osmesa)
 
-add_library(spyglass_shim SHARED
-  shim/config.cpp shim/format.cpp shim/init.cpp shim/output.cpp shim/resolve.cpp
-  shim/signals.cpp shim/special.cpp shim/trace.cpp "${gen}/spy_wrappers.c" "${gen}/spy_enums.c")
+# Everything but the process hooks (init: constructor and exit/exec; signals):
+# the formatter's fuzzer links these into a program of its own.
+set(SPYGLASS_CORE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/shim/config.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/format.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shim/output.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/resolve.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shim/special.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/trace.cpp
+  "${gen}/spy_wrappers.c" "${gen}/spy_enums.c" CACHE INTERNAL "")
+set(SPYGLASS_GENERATED_DIR "${gen}" CACHE INTERNAL "")
+add_library(spyglass_shim SHARED ${SPYGLASS_CORE_SOURCES} shim/init.cpp shim/signals.cpp)
 add_dependencies(spyglass_shim spyglass_generate)
+preloaded_library_sanitizers(spyglass_shim)
 target_include_directories(spyglass_shim PRIVATE shim "${gen}")
 target_link_libraries(spyglass_shim PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_options(spyglass_shim PRIVATE ${PROJECT_WARNINGS})
@@ -21,7 +28,14 @@ set_target_properties(spyglass_shim PROPERTIES
 # cannot hijack them.
 target_link_options(spyglass_shim PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
+find_package(CLI11 REQUIRED CONFIG)
+# The options apart, so the fuzzer can parse command lines without exec'ing.
+add_library(spyglass_options STATIC launcher/options.cpp)
+target_link_libraries(spyglass_options PUBLIC CLI11::CLI11)
+target_include_directories(spyglass_options PUBLIC launcher)
+target_compile_options(spyglass_options PRIVATE ${PROJECT_WARNINGS})
 add_executable(spyglass_launcher launcher/spyglass.cpp)
+target_link_libraries(spyglass_launcher PRIVATE spyglass_options)
 set_target_properties(spyglass_launcher PROPERTIES OUTPUT_NAME spyglass)
 target_compile_options(spyglass_launcher PRIVATE ${PROJECT_WARNINGS})
 add_dependencies(spyglass_launcher spyglass_shim)

@@ -22,11 +22,16 @@ add_subdirectory(abi)
 add_subdirectory(consumer)
 add_subdirectory(spyglass)
 add_subdirectory(volren)
+option(PROJECT_FUZZ "build the libFuzzer targets (clang)" OFF)
+if(PROJECT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # A driver that reports an extension but lacks one of its entry points: the
 # flag is false and glewinfo names the missing function.
 add_library(hide_entry_points SHARED loader/hide_entry_points.c)
 target_link_libraries(hide_entry_points PRIVATE ${CMAKE_DL_LIBS})
+preloaded_library_sanitizers(hide_entry_points)
 add_test(NAME glewinfo.reported_but_missing_entry_point
   COMMAND ${CMAKE_COMMAND} -E env LD_PRELOAD=$<TARGET_FILE:hide_entry_points>
           HIDE_ENTRY_POINTS=glDebugMessageCallback $<TARGET_FILE:glewinfo> -platform osmesa)

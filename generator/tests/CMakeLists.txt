@@ -20,3 +20,13 @@ endforeach()
 if(TEST generator.determinism)
   set_tests_properties(generator.determinism PROPERTIES RUN_SERIAL TRUE)
 endif()
+
+# The registry parser's fuzz loop: 30 s of mutated registries per run (the
+# seed is printed; failures are saved and replayed from fuzz_regressions/).
+add_test(NAME generator.fuzz_registry
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_registry.py --seconds 30
+          --save ${CMAKE_CURRENT_BINARY_DIR}/fuzz-failures
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/generator)
+set_tests_properties(generator.fuzz_registry PROPERTIES
+  LABELS "generator;fuzz"
+  ENVIRONMENT "GLGEN_REGISTRY=${KHRONOS_REGISTRY_DIR};GLGEN_SUPPLEMENTS=${PROJECT_SOURCE_DIR}/registry")

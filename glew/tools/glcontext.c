@@ -202,9 +202,11 @@ typedef struct glx_api {
   glctx_voidfn (*GetProcAddressARB)(const GLubyte *);
 } glx_api;
 
+/* GL libraries stay loaded once opened: drivers keep global state and exit
+ * handlers that do not expect to be unloaded, and leak checkers can only
+ * name (and so suppress) a driver's own leaks while it is still mapped. */
 static void unload(void **lib)
 {
-  if (*lib) dlclose(*lib);
   *lib = NULL;
 }
 
@@ -644,14 +646,16 @@ static int egl_open_display(egl_api *a, const char *name, EGLDisplay *out,
 static void egl_close_display(egl_api *a, EGLDisplay dpy, int tracked)
 {
   int i;
+  (void)a;
   if (!tracked || dpy == EGL_NO_DISPLAY) return;
   egl_lock_acquire();
   for (i = 0; i < (int)(sizeof egl_refs / sizeof egl_refs[0]); ++i) {
     if (egl_refs[i].refs > 0 && egl_refs[i].dpy == dpy) {
-      if (--egl_refs[i].refs == 0) {
+      /* The last user leaves the display initialized, as the libraries stay
+       * loaded: eglTerminate would unload Mesa's driver under its own
+       * allocations, and a later eglInitialize of it is cheap. */
+      if (--egl_refs[i].refs == 0)
         egl_refs[i].dpy = EGL_NO_DISPLAY;
-        a->Terminate(dpy);
-      }
       break;
     }
   }

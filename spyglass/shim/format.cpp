@@ -1,5 +1,8 @@
 // Argument formatting: enums by the parameter's group, bitmasks as | lists,
 // strings quoted and truncated, pointers in hex (or stable tokens).
+#include <sys/uio.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cstring>
@@ -83,14 +86,50 @@ void put_bitmask(Line &line, const spy_param &p, uint64_t v) {
   }
 }
 
-void put_string(Line &line, const char *s) {
-  if (!s) {
+// Copies up to n bytes from `from` into `to` without faulting: the kernel
+// reads them (process_vm_readv on ourselves), one piece per page, so a
+// string that runs into an unmapped page still yields its first part.
+// Returns the bytes copied; 0 for a wild pointer.
+size_t copy_readable(const void *from, char *to, size_t n) {
+  const uintptr_t start = reinterpret_cast<uintptr_t>(from);
+  static const uintptr_t page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
+  size_t done = 0;
+  while (done < n) {
+    const uintptr_t at = start + done;
+    const size_t piece = std::min<size_t>(n - done, page - at % page);
+    struct iovec local = {to + done, piece}, remote = {reinterpret_cast<void *>(at), piece};
+    if (process_vm_readv(getpid(), &local, 1, &remote, 1, 0) != static_cast<ssize_t>(piece))
+      break;
+    done += piece;
+  }
+  return done;
+}
+
+// A value of pointer type the application passed: read it only if readable.
+bool read_pointer_at(const void *address, uint64_t *value) {
+  const void *p = nullptr;
+  if (copy_readable(address, reinterpret_cast<char *>(&p), sizeof p) != sizeof p)
+    return false;
+  *value = reinterpret_cast<uintptr_t>(p);
+  return true;
+}
+
+void put_string(Line &line, const char *address) {
+  if (!address) {
     line.put("NULL");
+    return;
+  }
+  // One more byte than is printed, to know whether to add "...".
+  char s[kMaxString + 2] = {};
+  const size_t readable = copy_readable(address, s, kMaxString + 1);
+  if (readable == 0) {
+    format_pointer(line, reinterpret_cast<uintptr_t>(address));
+    line.put(" /* unreadable */");
     return;
   }
   line.put('"');
   size_t i = 0;
-  for (; s[i] && i < kMaxString; ++i) {
+  for (; i < readable && s[i] && i < kMaxString; ++i) {
     char c = s[i];
     if (c == '"' || c == '\\') {
       line.put('\\');
@@ -106,8 +145,10 @@ void put_string(Line &line, const char *s) {
     }
   }
   line.put('"');
-  if (s[i])
+  if (i < readable && s[i])
     line.put("...");
+  else if (i == readable && i < kMaxString)
+    line.put(" /* unreadable after this */");
 }
 
 }  // namespace
@@ -206,7 +247,8 @@ void format_value(Line &line, const spy_param &p, unsigned ns, const spy_arg *ar
   case SPY_K_BITMASK: put_bitmask(line, p, a.u); break;
   case SPY_K_STRING: put_string(line, reinterpret_cast<const char *>(static_cast<uintptr_t>(a.u))); break;
   case SPY_K_STRINGS: {
-    auto strings = reinterpret_cast<const char *const *>(static_cast<uintptr_t>(a.u));
+    // Addresses as integers: pointer arithmetic past a wild value is undefined.
+    const uintptr_t strings = static_cast<uintptr_t>(a.u);
     int64_t count = args[p.aux].i;
     if (!strings || count < 0) {
       format_pointer(line, a.u);
@@ -216,7 +258,11 @@ void format_value(Line &line, const spy_param &p, unsigned ns, const spy_arg *ar
     for (int64_t i = 0; i < count && i < kMaxStrings; ++i) {
       if (i)
         line.put(", ");
-      put_string(line, strings[i]);
+      uint64_t element = 0;
+      if (read_pointer_at(reinterpret_cast<const void *>(strings + static_cast<uintptr_t>(i) * sizeof(void *)), &element))
+        put_string(line, reinterpret_cast<const char *>(static_cast<uintptr_t>(element)));
+      else
+        line.put("/* unreadable */");
     }
     if (count > kMaxStrings)
       line.put(", ...");

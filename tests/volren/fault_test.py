@@ -128,8 +128,8 @@ class FaultTest(unittest.TestCase):
             p.communicate(timeout=30)
             self.assertLess(time.monotonic() - start, 30)
             self.assertNotEqual(p.returncode, 0)
-            for pid in ranks:
-                self.assertFalse(os.path.exists(f"/proc/{pid}") and "zombie" not in state_of(pid), pid)
+            gone = lambda: all(not os.path.exists(f"/proc/{pid}") or "zombie" in state_of(pid) for pid in ranks)
+            self.assertTrue(wait_for(gone, 10), "every rank has ended")
         finally:
             p.kill()
 

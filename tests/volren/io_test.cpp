@@ -668,3 +668,22 @@ TEST_F(IoTest, FloatNrrdUnwritablePath) {
 }
 
 }  // namespace
+
+namespace volren {
+namespace {
+
+// The whole magic line is checked before Teem sees the file (Teem leaks on
+// a mangled version, as the fuzzer found: tests/fuzz/regressions/fuzz_nrrd).
+TEST_F(IoTest, NrrdMagicLineMustNameAVersion) {
+  for (const char* header : {"NRRD000nan4\ntype: short\n", "NRRD0009\ntype: uchar\n", "NRRD\n", "NRRD0004"}) {
+    const std::string p = write_file("magic.nrrd", header);
+    EXPECT_NE(nrrd_error(p).find("its first line is not NRRD0001 to NRRD0005"), std::string::npos) << header;
+  }
+  const std::string ok =
+      write_file("ok.nrrd", std::string("NRRD0001\ntype: uchar\ndimension: 3\nsizes: 2 1 1\nencoding: raw\n\n") +
+                                std::string("\x01\x02", 2));
+  EXPECT_EQ(read_nrrd(ok).values, (std::vector<float>{1, 2}));
+}
+
+}  // namespace
+}  // namespace volren

@@ -19,6 +19,9 @@ function(spy_program name)
   add_executable(spy_${name} ${name}.c)
   target_link_libraries(spy_${name} PRIVATE ${ARGN})
   target_compile_options(spy_${name} PRIVATE -Wall -Wextra)
+  # They run with the shim preloaded, so they cannot carry an ASan runtime,
+  # and some crash on purpose, which UBSan would stop first.
+  without_sanitizers(spy_${name})
   # ENABLE_EXPORTS (-rdynamic): dladdr, and so --symbolize, sees main and friends.
   set_target_properties(spy_${name} PROPERTIES
     C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF ENABLE_EXPORTS ON)

@@ -108,13 +108,17 @@ void check_data_file(const TeemLoad& header, const std::string& path) {
 }
 
 // Teem would also take PNG, PNM, VTK and plain text (any "1 2 3" file would
-// pass as a volume), so we insist on the NRRD magic.
+// pass as a volume), so we insist on the NRRD magic. The whole magic line:
+// Teem leaks memory on a mangled version ("NRRD000x"), which the fuzzer found.
 void check_magic(const std::string& path) {
-  char magic[4] = {};
+  char magic[9] = {};
   std::ifstream in(path, std::ios::binary);
   in.read(magic, sizeof magic);
-  if (in.gcount() != sizeof magic || std::memcmp(magic, "NRRD", sizeof magic) != 0)
+  if (in.gcount() < 4 || std::memcmp(magic, "NRRD", 4) != 0)
     throw InputError(path, "not a NRRD file (it does not start with \"NRRD\")");
+  const bool versioned = in.gcount() == sizeof magic && std::memcmp(magic, "NRRD000", 7) == 0 &&
+                         magic[7] >= '1' && magic[7] <= '5' && (magic[8] == '\n' || magic[8] == '\r');
+  if (!versioned) throw InputError(path, "not a NRRD file (its first line is not NRRD0001 to NRRD0005)");
 }
 
 void load(TeemLoad& teem, const std::string& path, bool with_data) {
