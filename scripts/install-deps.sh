@@ -18,6 +18,8 @@ packages=(
   libteem-dev libpng-dev openmpi-bin libopenmpi-dev gnuplot-nox
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev gdb
+  # the fuzz targets (libFuzzer is clang's) and sanitizer reports' symbols
+  clang libclang-rt-14-dev llvm
   # peers measured by the benchmarks (never linked into the product)
   libglew-dev apitrace apitrace-tracers python3-vtk9
 )
