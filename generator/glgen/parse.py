@@ -33,8 +33,13 @@ class _FileParser:
         root = parse_file(self.path, self.name)
         if root.tag != "registry":
             self.fail(root, f"<{root.tag}>", "root element must be <registry>")
+        # The sections <registry> may hold; anything else (comments, vendor
+        # ids, or a <command> out of its <commands>) is skipped, as before,
+        # but never handed to the parser of an inner element.
+        sections = {"types": self._types, "enums": self._enums, "groups": self._groups,
+                    "commands": self._commands, "feature": self._feature, "extensions": self._extensions}
         for child in root.children:
-            handler = getattr(self, "_" + child.tag, None)
+            handler = sections.get(child.tag)
             if handler:
                 handler(child)
 

@@ -411,6 +411,20 @@ class MalformedInProcessTest(MalformedBase):
 
     # --- selection -----------------------------------------------------------
 
+    def test_inner_elements_out_of_their_sections_are_skipped(self):
+        # Found by fuzz_registry.py: a <command> straight under <registry> reached the
+        # parser of commands without its namespace (a TypeError traceback).
+        path = self.file("loose.xml", registry_text(BASIC_TYPES + """
+            <command><proto>void <name>glFoo</name></proto></command>
+            <group name="Loose"/>
+            <enum name="GL_LOOSE" value="1"/>
+            <type>typedef int <name>GLloose</name>;</type>
+            <require><command name="glFoo"/></require>
+        """))
+        # Skipped: the registry has no feature at all, and says so cleanly.
+        self.assertErrorLine(["--registry", path, "--api", "gl"],
+                             "--api: no feature of API 'gl' in the registry (known: )")
+
     def test_small_registry_is_valid(self):
         # The selection cases below must fail because of their options only.
         out = os.path.join(self.dir, "out")
