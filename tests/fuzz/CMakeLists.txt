@@ -15,11 +15,18 @@ function(fuzz_target name)
   # Regressions first (each must pass), then a timed run on a copy of the seeds.
   add_test(NAME fuzz.${name}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
-            LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0
+            LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_BINARY_DIR}/lsan.supp:print_suppressions=0
             ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:${name}> ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
             ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${work} ${FUZZ_SECONDS})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600)
 endfunction()
+
+# The test suite's suppressions and the fuzzers' own, in one file.
+file(READ ${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp suite_suppressions)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/lsan-fuzz.supp fuzz_suppressions)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/lsan.supp "${suite_suppressions}${fuzz_suppressions}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp ${CMAKE_CURRENT_SOURCE_DIR}/lsan-fuzz.supp)
 
 add_custom_target(fuzzers)
 fuzz_target(fuzz_nrrd)
