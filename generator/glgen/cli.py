@@ -6,7 +6,7 @@ import json
 import sys
 import time
 
-from .errors import GenError
+from .errors import GenError, one_line
 from .parse import parse
 from .select import DEFAULT_APIS, select
 
@@ -117,5 +117,5 @@ def main(argv=None):
         print(f"glgen: error: {e}", file=sys.stderr)
         return 1
     except OSError as e:
-        print(f"glgen: error: {e.filename or ''}: {e.strerror}", file=sys.stderr)
+        print(f"glgen: error: {one_line(str(e.filename or ''))}: {e.strerror}", file=sys.stderr)
         return 1

@@ -1,6 +1,12 @@
 """The one error type of the generator, formatted as a single line."""
 
 
+def one_line(text):
+    """Control characters of registry text (a newline inside a name) escaped, so
+    the error stays on one line; found by generator/tests/fuzz_registry.py."""
+    return "".join(c if c >= " " and c != "\x7f" else repr(c)[1:-1] for c in text)
+
+
 class GenError(Exception):
     """A user-facing error: where it happened and what went wrong.
 
@@ -22,4 +28,4 @@ class GenError(Exception):
         if self.element:
             parts.append(self.element)
         parts.append(self.message)
-        return ": ".join(parts)
+        return one_line(": ".join(parts))

@@ -411,6 +411,19 @@ class MalformedInProcessTest(MalformedBase):
 
     # --- selection -----------------------------------------------------------
 
+    def test_newline_inside_a_name_stays_on_one_line(self):
+        # Found by fuzz_registry.py: the name was printed as it was, over two lines.
+        path = self.file("split.xml", registry_text(BASIC_TYPES + """
+            <commands namespace="GL">
+                <command>
+                    <proto>void <name>glFoo</name></proto>
+                    <param><ptype>GLuin
+t</ptype> <name>x</name></param>
+                </command>
+            </commands>
+        """))
+        self.assertOneError(["--registry", path, "--api", "gl"], "split.xml:", "undefined type 'GLuin\\nt'")
+
     def test_inner_elements_out_of_their_sections_are_skipped(self):
         # Found by fuzz_registry.py: a <command> straight under <registry> reached the
         # parser of commands without its namespace (a TypeError traceback).

@@ -1,6 +1,7 @@
 // volren: renders a volume by 3D-texture slicing (or with the reference ray
 // caster) on one rank, or on N ranks under mpirun, and writes PNG / NRRD
 // images and timing statistics.
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <thread>
 
 #include "app/frame_loop.h"
 #include "app/options.h"
@@ -43,14 +45,18 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   std::unique_ptr<volren::MpiSession> mpi;
   if (volren::launched_by_mpirun()) mpi = std::make_unique<volren::MpiSession>(&argc, &argv);
-  // Every rank sees the same input errors: rank 0 alone reports them.
+  // Input errors are usually the same on every rank: rank 0 reports them (see below).
   const bool reports = !mpi || mpi->transport().rank() == 0;
   const std::string rank = mpi && mpi->transport().size() > 1 ? "rank " + std::to_string(mpi->transport().rank()) + ": " : "";
   try {
     return run(argc, argv, mpi.get());
   } catch (const volren::InputError& e) {
-    if (reports)
-      std::fprintf(stderr, "volren: error: %s: %s\n", one_line(e.where()).c_str(), one_line(e.what()).c_str());
+    // Another rank may abort the job before rank 0 has printed the error they
+    // share; an error only this rank sees is printed after a grace period
+    // in which rank 0, seeing it too, would have ended the job.
+    if (!reports) std::this_thread::sleep_for(std::chrono::seconds(2));
+    std::fprintf(stderr, "volren: error: %s%s: %s\n", reports ? "" : rank.c_str(), one_line(e.where()).c_str(),
+                 one_line(e.what()).c_str());
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "volren: error: %smemory: out of memory (a smaller volume, --size or --texture-budget may fit)\n",
                  rank.c_str());
