@@ -151,7 +151,6 @@ typedef struct egl_api {
   PFNEGLGETERRORPROC GetError;
   PFNEGLQUERYSTRINGPROC QueryString;
   PFNEGLINITIALIZEPROC Initialize;
-  PFNEGLTERMINATEPROC Terminate;
   PFNEGLBINDAPIPROC BindAPI;
   PFNEGLCHOOSECONFIGPROC ChooseConfig;
   PFNEGLGETCONFIGSPROC GetConfigs;
@@ -271,7 +270,7 @@ static int egl_load(egl_api *a, char *err, size_t n)
 #define R(f, m) { f, offsetof(egl_api, m) }
     R("eglGetProcAddress", GetProcAddress), R("eglGetError", GetError),
     R("eglQueryString", QueryString), R("eglInitialize", Initialize),
-    R("eglTerminate", Terminate), R("eglBindAPI", BindAPI),
+    R("eglBindAPI", BindAPI),
     R("eglChooseConfig", ChooseConfig), R("eglGetConfigs", GetConfigs),
     R("eglGetConfigAttrib", GetConfigAttrib), R("eglCreateContext", CreateContext),
     R("eglDestroyContext", DestroyContext),
@@ -643,10 +642,9 @@ static int egl_open_display(egl_api *a, const char *name, EGLDisplay *out,
   return 0;
 }
 
-static void egl_close_display(egl_api *a, EGLDisplay dpy, int tracked)
+static void egl_close_display(EGLDisplay dpy, int tracked)
 {
   int i;
-  (void)a;
   if (!tracked || dpy == EGL_NO_DISPLAY) return;
   egl_lock_acquire();
   for (i = 0; i < (int)(sizeof egl_refs / sizeof egl_refs[0]); ++i) {
@@ -834,7 +832,7 @@ static void egl_destroy(glctx *c)
       c->egl.DestroySurface(c->egl_dpy, c->egl_surf);
     if (c->egl_ctx != EGL_NO_CONTEXT)
       c->egl.DestroyContext(c->egl_dpy, c->egl_ctx);
-    egl_close_display(&c->egl, c->egl_dpy, c->egl_tracked);
+    egl_close_display(c->egl_dpy, c->egl_tracked);
   }
   unload(&c->egl.lib);
 }
@@ -904,7 +902,7 @@ static int egl_enumerate(const char *display, void (*cb)(const glctx_config_info
   }
   free(cfgs);
 done:
-  egl_close_display(&a, d, tracked);
+  egl_close_display(d, tracked);
   unload(&a.lib);
   return num;
 }
@@ -1342,7 +1340,7 @@ glctx_platform glctx_default_platform(const char *display)
       EGLDisplay d;
       int tracked, ok;
       ok = egl_open_display(&a, NULL, &d, NULL, NULL, &tracked, NULL, 0) == 0;
-      if (ok) egl_close_display(&a, d, tracked);
+      if (ok) egl_close_display(d, tracked);
       unload(&a.lib);
       if (ok) return GLCTX_PLATFORM_EGL;
     }

@@ -17,7 +17,8 @@ namespace spy {
 
 namespace {
 
-const int watched_signals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTERM, SIGINT, SIGHUP, SIGQUIT};
+const int fault_signals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+const int ending_signals[] = {SIGTERM, SIGINT, SIGHUP, SIGQUIT};
 struct sigaction app_action[NSIG];  // what the application asked for (at start: what it had)
 bool watching[NSIG];
 
@@ -62,21 +63,28 @@ struct sigaction our_action(const struct sigaction &app) {
   return sa;
 }
 
+void watch(int sig) {
+  struct sigaction current;
+  if (real_sigaction()(sig, nullptr, &current) != 0)
+    return;
+  app_action[sig] = current;
+  const struct sigaction sa = our_action(current);
+  if (real_sigaction()(sig, &sa, nullptr) == 0)
+    watching[sig] = true;
+}
+
 }  // namespace
 
 void install_signal_handlers() {
-  for (int sig : watched_signals) {
+  for (int sig : fault_signals)
+    watch(sig);
+  for (int sig : ending_signals) {
     struct sigaction current;
-    if (real_sigaction()(sig, nullptr, &current) != 0)
-      continue;
     // A signal ignored from the start (nohup, a background job) stays ignored.
-    if (!(current.sa_flags & SA_SIGINFO) && current.sa_handler == SIG_IGN && sig != SIGSEGV && sig != SIGBUS &&
-        sig != SIGFPE && sig != SIGILL && sig != SIGABRT)
+    if (real_sigaction()(sig, nullptr, &current) == 0 && !(current.sa_flags & SA_SIGINFO) &&
+        current.sa_handler == SIG_IGN)
       continue;
-    app_action[sig] = current;
-    const struct sigaction sa = our_action(current);
-    if (real_sigaction()(sig, &sa, nullptr) == 0)
-      watching[sig] = true;
+    watch(sig);
   }
 }
 

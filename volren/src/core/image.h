@@ -45,7 +45,9 @@ inline ScreenRect bounding(const ScreenRect& a, const ScreenRect& b) {
 }
 
 // Channels rounded to the nearest of 0..255 (clamped), and back to x/255.
-Image8 to_rgba8(const Image& img);
+// Only the pixels inside `within` are converted; the rest stay 0.
+Image8 to_rgba8(const Image& img, const ScreenRect& within);
+inline Image8 to_rgba8(const Image& img) { return to_rgba8(img, {0, 0, img.width, img.height}); }
 Image to_float(const Image8& img);
 
 // Adds the background once, behind everything: c += (1 - a) * bg, a = 1.

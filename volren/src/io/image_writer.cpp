@@ -7,7 +7,6 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
-#include <memory>
 #include <vector>
 
 #include "core/error.h"
@@ -128,6 +127,9 @@ void write_nrrd_float(const std::string& path, const Image& img) {
   for (int y = 0; y < img.height; ++y)
     std::memcpy(&flipped[(img.height - 1 - y) * row], img.pixel(0, y), row * sizeof(float));
 
+  // nrrdSave ignores failed writes and fclose (a full disk passes), so the
+  // file is ours: Teem writes into it, and we check what the OS says.
+  OutputFile out(path);
   Nrrd* nrrd = nrrdNew();
   NrrdIoState* nio = nrrdIoStateNew();
   nio->encoding = nrrdEncodingRaw;
@@ -138,21 +140,11 @@ void write_nrrd_float(const std::string& path, const Image& img) {
     nrrd->axis[0].kind = nrrdKindRGBAColor;
     nrrdCommentAdd(nrrd, "premultiplied RGBA; the first row is the top of the image");
   }
-  // nrrdSave ignores failed writes and fclose (a full disk passes), so the
-  // file is ours: Teem writes into it, and we check what the OS says.
-  std::unique_ptr<OutputFile> out;
-  try {
-    if (!failed) out = std::make_unique<OutputFile>(path);
-  } catch (...) {
-    nrrdIoStateNix(nio);
-    nrrdNix(nrrd);
-    throw;
-  }
-  if (out) failed = nrrdWrite(out->file(), nrrd, nio);
+  if (!failed) failed = nrrdWrite(out.file(), nrrd, nio);
   nrrdIoStateNix(nio);
   nrrdNix(nrrd);  // the data belongs to `flipped`
   if (failed) throw InputError(path, "cannot write NRRD: " + take_nrrd_error());
-  out->commit();
+  out.commit();
 }
 
 }  // namespace volren
