@@ -685,5 +685,15 @@ TEST_F(IoTest, NrrdMagicLineMustNameAVersion) {
   EXPECT_EQ(read_nrrd(ok).values, (std::vector<float>{1, 2}));
 }
 
+// A detached-data pattern goes to snprintf: anything but one integer
+// conversion is refused (a "%n" crashed the reader; found by the fuzzer).
+TEST_F(IoTest, NrrdDataFilePatternMustHoldOneIntegerConversion) {
+  for (const char* pattern : {"s_%n.raw 0 1 1", "s_%s.raw 0 1 1", "s_%d_%d.raw 0 1 1", "s_%.raw 0 1 1"}) {
+    const std::string p = write_file("pattern.nhdr", std::string("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 1 2\n"
+                                                                 "encoding: raw\ndata file: ") + pattern + " 2\n");
+    EXPECT_NE(nrrd_error(p).find("one integer conversion"), std::string::npos) << pattern;
+  }
+}
+
 }  // namespace
 }  // namespace volren

@@ -133,6 +133,21 @@ void load(TeemLoad& teem, const std::string& path, bool with_data) {
 // The detached data files a header names: one name, "LIST" and then one
 // name a line, or "FORMAT min max step [subdim]". Teem opens them while it
 // parses the header, before any check of ours could run.
+// True when `f` has exactly one conversion of an int, %[flags][width](d|i|o|u|x|X|c), besides "%%".
+bool one_integer_conversion(const std::string& f) {
+  const auto in = [](const char* set, char c) { return c != '\0' && std::strchr(set, c) != nullptr; };
+  int conversions = 0;
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (f[i] != '%') continue;
+    if (++i < f.size() && f[i] == '%') continue;
+    while (i < f.size() && in("-+ 0#", f[i])) ++i;
+    while (i < f.size() && f[i] >= '0' && f[i] <= '9') ++i;
+    if (i >= f.size() || !in("diouxXc", f[i])) return false;
+    ++conversions;
+  }
+  return conversions == 1;
+}
+
 std::vector<std::string> detached_file_names(const std::string& path) {
   std::ifstream in(path);
   std::string line;
@@ -148,10 +163,15 @@ std::vector<std::string> detached_file_names(const std::string& path) {
       while (std::getline(in, line))
         if (!line.empty()) names.push_back(line);
     } else if (first.find('%') != std::string::npos) {
+      // The pattern goes to snprintf (and to Teem's own): a "%n" or "%s" in it was a crash the fuzzer found.
+      if (!one_integer_conversion(first))
+        throw InputError(path, "data file: the pattern must hold one integer conversion such as %03d, not '" +
+                                   printable(first) + "'");
       long lo = 0, hi = -1, step = 1;
       value >> lo >> hi >> step;
-      constexpr long kMaxFiles = 1 << 20;
-      if (step == 0 || (hi - lo) / step >= kMaxFiles || (hi - lo) / step < 0)
+      constexpr long kMaxFiles = 1 << 20, kMaxIndex = 1L << 40;
+      if (step == 0 || std::labs(lo) > kMaxIndex || std::labs(hi) > kMaxIndex || (hi - lo) / step >= kMaxFiles ||
+          (hi - lo) / step < 0)
         throw InputError(path, "data file: bad range in '" + printable(line) + "'");
       for (long i = lo; step > 0 ? i <= hi : i >= hi; i += step) {
         char name[4096];
