@@ -16,8 +16,11 @@ packages=(
   libcli11-dev
   # volren: NRRD volumes (Teem), PNG images, MPI, the study's plot
   libteem-dev libpng-dev openmpi-bin libopenmpi-dev gnuplot-nox
-  # tests and benchmarks
+  # volren --serve: the web server (Boost.Beast), its messages, JPEG frames
+  libboost-dev nlohmann-json3-dev libturbojpeg0-dev
+  # tests and benchmarks (the viewer's: a WebSocket client, headless Chromium)
   libgtest-dev libgmock-dev libbenchmark-dev gdb
+  python3-websocket python3-selenium chromium chromium-driver
   # the fuzz targets (libFuzzer is clang's) and sanitizer reports' symbols
   clang libclang-rt-14-dev llvm
   # peers measured by the benchmarks (never linked into the product)

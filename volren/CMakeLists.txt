@@ -8,6 +8,7 @@ if(NOT TEEM_INCLUDE_DIR OR NOT TEEM_LIBRARY)
   message(FATAL_ERROR "Teem not found: install the Debian package libteem-dev")
 endif()
 find_package(PNG REQUIRED)
+find_package(libjpeg-turbo REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 
 # LOAD_ALL_GL: the context is OSMesa or EGL, chosen at run time, so even GL
@@ -46,7 +47,7 @@ add_library(volren_core STATIC
 )
 set_source_files_properties(src/composite/over_kernels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(volren_core PUBLIC src ${TEEM_INCLUDE_DIR})
-target_link_libraries(volren_core PUBLIC ${TEEM_LIBRARY} PNG::PNG Threads::Threads)
+target_link_libraries(volren_core PUBLIC ${TEEM_LIBRARY} PNG::PNG libjpeg-turbo::turbojpeg Threads::Threads)
 target_compile_options(volren_core PRIVATE ${PROJECT_WARNINGS})
 
 # The GL renderer, through the subset loader and a run-time chosen context.
@@ -68,6 +69,27 @@ add_library(volren_parallel STATIC
 target_link_libraries(volren_parallel PUBLIC volren_core MPI::MPI_CXX)
 target_compile_options(volren_parallel PRIVATE ${PROJECT_WARNINGS})
 
+# The browser viewer (--serve): Boost.Beast serves the embedded page and the
+# frame stream, nlohmann-json reads and writes its messages, libturbojpeg
+# encodes the frames.
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+set(viewer_page_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_page.cpp)
+add_custom_command(OUTPUT ${viewer_page_cpp}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/src/serve/page.html -DOUTPUT=${viewer_page_cpp}
+          -DFUNCTION=viewer_page -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS src/serve/page.html ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding the viewer page")
+add_library(volren_serve STATIC
+  src/serve/protocol.cpp
+  src/serve/steering.cpp
+  src/serve/web_server.cpp
+  ${viewer_page_cpp}
+)
+target_include_directories(volren_serve PUBLIC src)
+target_link_libraries(volren_serve PUBLIC volren_core Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_options(volren_serve PRIVATE ${PROJECT_WARNINGS})
+
 add_library(volren_app STATIC
   src/app/options.cpp
   src/app/parallel_frames.cpp
@@ -77,8 +99,9 @@ add_library(volren_app STATIC
   src/app/interrupt.cpp
   src/app/frame_loop.cpp
   src/app/study.cpp
+  src/app/serve_loop.cpp
 )
-target_link_libraries(volren_app PUBLIC volren_gl volren_parallel CLI11::CLI11)
+target_link_libraries(volren_app PUBLIC volren_gl volren_parallel volren_serve CLI11::CLI11)
 target_compile_options(volren_app PRIVATE ${PROJECT_WARNINGS})
 
 add_executable(volren src/app/main.cpp)

@@ -49,3 +49,13 @@ add_dependencies(update-golden-traces update-volren-golden-traces)
 add_test(NAME volren.faults COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fault_test.py
          ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren>)
 set_tests_properties(volren.faults PROPERTIES LABELS "unit;mpi" TIMEOUT 300)
+
+# The browser viewer (--serve): its protocol and safety, and a real browser
+# (headless Chromium) against mpirun -np 2; the screenshot is an artifact.
+volren_test(volren_viewer_protocol_test viewer_protocol_test.cpp)
+add_test(NAME volren.serve COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py
+         ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren>)
+set_tests_properties(volren.serve PROPERTIES LABELS "unit;mpi" TIMEOUT 300)
+add_test(NAME volren.browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
+         ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren> ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+set_tests_properties(volren.browser PROPERTIES LABELS "unit;mpi;browser" TIMEOUT 300)

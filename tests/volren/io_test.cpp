@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <png.h>
 #include <teem/nrrd.h>
+#include <turbojpeg.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -640,6 +641,45 @@ TEST_F(IoTest, PngErrors) {
             std::string::npos);
   EXPECT_NE(error_of([&] { write_png(path("e.png"), Image(), 8); }).find("empty"),
             std::string::npos);
+}
+
+TEST_F(IoTest, PngInMemoryIsTheFile) {
+  Image img(3, 2);
+  for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = 0.1f * static_cast<float>(i % 7);
+  for (int bits : {8, 16}) {
+    write_png(path("m.png"), img, bits);
+    std::ifstream in(path("m.png"), std::ios::binary);
+    const std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(encode_png(img, bits), file) << bits << " bits";
+  }
+  EXPECT_THROW(encode_png(Image(), 8), InputError);
+}
+
+TEST_F(IoTest, JpegDecodesToTheImageTopRowFirst) {
+  Image img(32, 16);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 32; ++x) set_pixel(img, x, y, y < 8 ? std::array<float, 4>{0.8f, 0.2f, 0.1f, 1} : std::array<float, 4>{0.1f, 0.3f, 0.9f, 1});
+  const std::vector<uint8_t> jpeg = encode_jpeg(img, 95);
+  ASSERT_GT(jpeg.size(), 4u);
+  EXPECT_EQ(jpeg[0], 0xff);
+  EXPECT_EQ(jpeg[1], 0xd8);
+  tjhandle tj = tjInitDecompress();
+  int w = 0, h = 0, sub = 0, space = 0;
+  ASSERT_EQ(tjDecompressHeader3(tj, jpeg.data(), jpeg.size(), &w, &h, &sub, &space), 0);
+  EXPECT_EQ(w, 32);
+  EXPECT_EQ(h, 16);
+  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
+  ASSERT_EQ(tjDecompress2(tj, jpeg.data(), jpeg.size(), rgb.data(), w, 0, h, TJPF_RGB, 0), 0);
+  tjDestroy(tj);
+  // Away from the edge between the halves: the top rows are the blue half (row 8 up).
+  const uint8_t* top = &rgb[(2 * 32 + 4) * 3];
+  const uint8_t* bottom = &rgb[(13 * 32 + 4) * 3];
+  EXPECT_NEAR(top[2], 0.9 * 255, 6);
+  EXPECT_NEAR(top[0], 0.1 * 255, 6);
+  EXPECT_NEAR(bottom[0], 0.8 * 255, 6);
+  EXPECT_NEAR(bottom[2], 0.1 * 255, 6);
+  EXPECT_NE(error_of([&] { encode_jpeg(img, 0); }).find("1..100"), std::string::npos);
+  EXPECT_THROW(encode_jpeg(Image(), 80), InputError);
 }
 
 TEST_F(IoTest, FloatNrrdIsPremultipliedTopRowFirst) {

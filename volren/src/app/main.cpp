@@ -14,6 +14,7 @@
 #include "app/frame_loop.h"
 #include "app/options.h"
 #include "app/parallel_frames.h"
+#include "app/serve_loop.h"
 #include "core/error.h"
 #include "parallel/mpi_transport.h"
 
@@ -29,6 +30,7 @@ std::string one_line(std::string s) {
 int run(int argc, char** argv, volren::MpiSession* mpi) {
   const auto options = volren::parse_options(argc, argv);
   if (!options) return 0;
+  if (options->serve.enabled) return volren::run_serve(*options, mpi);
   // --stats-json is the per-rank breakdown, so one rank under mpirun gives it too.
   if (mpi && (mpi->transport().size() > 1 || !options->stats_json.empty()))
     return volren::run_parallel_frames(*options, *mpi);

@@ -147,6 +147,28 @@ std::optional<Options> parse_options(int argc, char** argv) {
   app.add_option("--reference-rate", o.output.reference_rate, "reference samples per voxel (0 = --slices-per-voxel)")
       ->check(kFinite & CLI::Range(0.0, 1024.0));
 
+  auto* serve = app.add_flag("--serve", o.serve.enabled,
+                             "keep running and serve a browser viewer (drag to rotate, wheel to zoom) until "
+                             "SIGINT/SIGTERM; see docs/viewer.md");
+  app.add_option("--bind", o.serve.bind, "--serve: the address to listen on (0.0.0.0 exposes it to the network)")
+      ->capture_default_str()->needs(serve);
+  app.add_option("--port", o.serve.port, "--serve: the TCP port (0: any free one, printed)")
+      ->check(CLI::Range(0, 65535))->capture_default_str()->needs(serve);
+  app.add_flag("--token", o.serve.token,
+               "--serve: require a secret on the URL and the socket: $VOLREN_TOKEN, or a random one (printed)")
+      ->needs(serve);
+  for (const char* batch_only : {"--reference", "--frames", "--output", "--nrrd", "--stats-json"}) serve->excludes(batch_only);
+  app.add_option("--stream-format", o.serve.format, "--serve: frames as jpeg|png")
+      ->check(CLI::IsMember({"jpeg", "png"}))->capture_default_str()->needs(serve);
+  app.add_option("--jpeg-quality", o.serve.jpeg_quality, "--serve: JPEG quality 1..100")
+      ->check(CLI::Range(1, 100))->capture_default_str()->needs(serve);
+  app.add_option("--interactive-scale", o.serve.interactive_scale,
+                 "--serve: image side while the user drags, as a share of --size (the page upscales)")
+      ->check(kFinite & CLI::Range(0.05, 1.0))->capture_default_str()->needs(serve);
+  app.add_option("--interactive-slices", o.serve.interactive_slices,
+                 "--serve: slices per voxel while the user drags, as a share of the refined ones")
+      ->check(kFinite & CLI::Range(0.05, 1.0))->capture_default_str()->needs(serve);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -36,6 +36,18 @@ struct OutputOptions {
   double reference_rate = 0;      // its samples per voxel; 0 = same as slices
 };
 
+// --serve: the browser viewer (docs/viewer.md).
+struct ServeOptions {
+  bool enabled = false;
+  std::string bind = "127.0.0.1";
+  int port = 8080;
+  bool token = false;            // require a secret (VOLREN_TOKEN, or a random one)
+  std::string format = "jpeg";   // frames as jpeg or png
+  int jpeg_quality = 85;
+  double interactive_scale = 0.5;   // image side while the user drags
+  double interactive_slices = 0.5;  // share of the slices per voxel while the user drags
+};
+
 struct Options {
   SceneOptions scene;
   RenderSettings render;
@@ -46,6 +58,7 @@ struct Options {
   int composite_threads = 1;  // blending threads per rank (default: its share of the cores)
   bool composite_rgba8 = false;  // ranks exchange and blend 8-bit pixels (default: with --target rgba8)
   std::string stats_json;     // under mpirun: the per-frame, per-rank breakdown as JSON
+  ServeOptions serve;
 };
 
 // Parses argv. Returns nullopt after printing --help / --version (exit 0).

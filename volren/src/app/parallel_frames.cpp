@@ -64,16 +64,14 @@ void write_stats_json(const Options& o, int ranks, const std::vector<FrameBreakd
   out.commit();
 }
 
-// One frame's composite, in the pixels --composite-pixels asks for; 8-bit
-// pixels are rounded once from this rank's image and blended exactly.
+}  // namespace
+
 Image composite_frame(const Options& o, Transport& t, const Image& img, const ScreenRect& rect,
                       const std::vector<int>& order, const Blender& blend, CompositeStats* cs) {
   if (!o.composite_rgba8) return composite(o.composite, t, CompositeJob<float>{&img, rect, order}, blend, cs);
   const Image8 mine = to_rgba8(img, rect);  // only the rectangle can travel
   return to_float(composite(o.composite, t, CompositeJob<uint8_t>{&mine, rect, order}, blend, cs));
 }
-
-}  // namespace
 
 int run_parallel_frames(const Options& o, MpiSession& mpi) {
   Transport& t = mpi.transport();

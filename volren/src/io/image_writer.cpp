@@ -2,11 +2,15 @@
 
 #include <png.h>
 #include <teem/nrrd.h>
+#include <turbojpeg.h>
 
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
+#include <new>
+#include <stdexcept>
 #include <vector>
 
 #include "core/error.h"
@@ -34,7 +38,7 @@ void on_png_error(png_structp png, png_const_charp message) {
 void on_png_warning(png_structp, png_const_charp) {}  // warnings change nothing we write
 
 // Only plain C data lives in this frame, so libpng's longjmp skips no destructor.
-bool encode_png(std::FILE* file, const PngLayout& layout, png_bytep* rows, PngError* error) {
+bool write_png_stream(std::FILE* file, const PngLayout& layout, png_bytep* rows, PngError* error) {
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
   if (!png) return false;
@@ -101,24 +105,70 @@ void check_image(const std::string& path, const Image& img) {
                                std::to_string(img.width) + "x" + std::to_string(img.height) + ")");
 }
 
-}  // namespace
-
-void write_png(const std::string& path, const Image& img, int bits) {
-  if (bits != 8 && bits != 16)
-    throw InputError(path, "PNG bit depth must be 8 or 16, not " + std::to_string(bits));
-  check_image(path, img);
+// The PNG of an image into `file`; false (and error's text) when libpng fails.
+bool write_png_to(std::FILE* file, const Image& img, int bits, PngError* error) {
   const PngLayout layout{img.width, img.height, bits, all_opaque(img) ? 3 : 4};
   std::vector<png_byte> samples = png_samples(img, layout);
   std::vector<png_bytep> rows(static_cast<size_t>(img.height));
   const size_t stride = samples.size() / rows.size();
   for (size_t r = 0; r < rows.size(); ++r) rows[r] = samples.data() + r * stride;
+  return write_png_stream(file, layout, rows.data(), error);
+}
 
+void check_png_bits(const std::string& where, int bits) {
+  if (bits != 8 && bits != 16)
+    throw InputError(where, "PNG bit depth must be 8 or 16, not " + std::to_string(bits));
+}
+
+}  // namespace
+
+void write_png(const std::string& path, const Image& img, int bits) {
+  check_png_bits(path, bits);
+  check_image(path, img);
   OutputFile out(path);
   PngError error;
-  if (!encode_png(out.file(), layout, rows.data(), &error))
+  if (!write_png_to(out.file(), img, bits, &error))
     throw InputError(path, std::string("cannot write PNG: ") + error.text);
   out.commit();
 }
+
+std::vector<uint8_t> encode_png(const Image& img, int bits) {
+  check_png_bits("PNG encoder", bits);
+  check_image("PNG encoder", img);
+  // libpng writes to a FILE*; a memory stream lets both writers share it.
+  char* data = nullptr;
+  size_t size = 0;
+  std::FILE* memory = open_memstream(&data, &size);
+  if (!memory) throw std::bad_alloc();
+  PngError error;
+  const bool ok = write_png_to(memory, img, bits, &error);
+  std::fclose(memory);
+  std::vector<uint8_t> bytes(data, data + (ok ? size : 0));
+  std::free(data);
+  if (!ok) throw std::runtime_error(std::string("PNG encoder: ") + error.text);
+  return bytes;
+}
+
+std::vector<uint8_t> encode_jpeg(const Image& img, int quality) {
+  check_image("JPEG encoder", img);
+  if (quality < 1 || quality > 100)
+    throw InputError("JPEG encoder", "quality must be in 1..100, not " + std::to_string(quality));
+  const PngLayout rgb8{img.width, img.height, 8, 3};  // JPEG has no alpha: composite a background first
+  const std::vector<png_byte> samples = png_samples(img, rgb8);
+  tjhandle tj = tjInitCompress();
+  if (!tj) throw std::runtime_error("JPEG encoder: cannot start libturbojpeg");
+  unsigned char* jpeg = nullptr;
+  unsigned long size = 0;
+  const int failed = tjCompress2(tj, samples.data(), img.width, 0, img.height, TJPF_RGB, &jpeg, &size,
+                                 TJSAMP_420, quality, TJFLAG_FASTDCT);
+  const std::string why = failed ? tjGetErrorStr2(tj) : "";
+  std::vector<uint8_t> bytes(jpeg, jpeg + (failed ? 0 : size));
+  tjFree(jpeg);
+  tjDestroy(tj);
+  if (failed) throw std::runtime_error("JPEG encoder: " + why);
+  return bytes;
+}
+
 
 void write_nrrd_float(const std::string& path, const Image& img) {
   check_image(path, img);

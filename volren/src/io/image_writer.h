@@ -4,7 +4,9 @@
 // top row first in the file.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/image.h"
 
@@ -13,6 +15,13 @@ namespace volren {
 // An 8- or 16-bit PNG: RGB when every alpha is 1, else RGBA with straight
 // (un-premultiplied) colour; values clamped to [0,1] and rounded to nearest.
 void write_png(const std::string& path, const Image& img, int bits);
+
+// The same PNG in memory (a frame for the browser viewer).
+std::vector<uint8_t> encode_png(const Image& img, int bits);
+
+// A baseline JPEG (4:2:0, libturbojpeg) of an opaque image: add the
+// background first, as JPEG keeps no alpha. quality: 1..100.
+std::vector<uint8_t> encode_jpeg(const Image& img, int quality);
 
 // The premultiplied floats as a raw NRRD of 4 x width x height (axis 0 of
 // kind RGBA), for analysis.

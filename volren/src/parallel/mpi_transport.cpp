@@ -2,7 +2,9 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdio>
+#include <thread>
 #include <cstdlib>
 #include <list>
 #include <malloc.h>
@@ -86,6 +88,16 @@ std::vector<double> MpiSession::gather(double value) const {
 }
 
 void MpiSession::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }
+
+void MpiSession::broadcast(void* data, size_t bytes) const {
+  MPI_Request request;
+  MPI_Ibcast(data, static_cast<int>(bytes), MPI_BYTE, 0, MPI_COMM_WORLD, &request);
+  for (int done = 0;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
 
 double MpiSession::min_over_ranks(double value) const {
   double out = value;

@@ -4,6 +4,7 @@
 // PMI_SIZE is set), so a plain `volren` never pays for MPI's start-up.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,9 @@ class MpiSession {
   // Gathers one value from every rank at rank 0 (empty elsewhere).
   std::vector<double> gather(double value) const;
   void barrier() const;
+  // Rank 0's bytes, at every rank. A waiting rank sleeps between polls, so
+  // ranks idle between a viewer's frames do not spin a core each.
+  void broadcast(void* data, size_t bytes) const;
   // The smallest and largest value over all ranks, at every rank.
   double min_over_ranks(double value) const;
   double max_over_ranks(double value) const;

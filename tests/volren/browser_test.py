@@ -1,0 +1,127 @@
+"""The viewer in a real browser: headless Chromium against mpirun -np 2.
+
+Usage: browser_test.py MPIRUN VOLREN ARTIFACT_DIR  (run by ctest, labels
+unit, mpi and browser)
+
+Chromium, driven by chromedriver (Debian's chromium, chromium-driver and
+python3-selenium), opens the page and checks that a frame appears, that a
+drag brings interactive frames and then a refined, different one, that the
+preset control changes the transfer function, and that the wheel zooms.
+It saves a screenshot, viewer.png, in ARTIFACT_DIR.
+"""
+import hashlib
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import viewer_client  # noqa: E402
+
+MPIRUN = VOLREN = ARTIFACTS = None
+CHROMEDRIVER = "/usr/bin/chromedriver"
+SCENE = ["--synthetic", "marschner-lobb", "--synthetic-size", "48", "--size", "256x256", "--view", "30,20"]
+
+
+def missing_tools():
+    try:
+        import selenium  # noqa: F401
+    except ImportError:
+        return "python3-selenium"
+    if not os.path.exists(CHROMEDRIVER) or not shutil.which("chromium"):
+        return "chromium and chromium-driver"
+    return None
+
+
+class BrowserTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+
+        cls.server = viewer_client.Server(VOLREN, [*SCENE, "--token"], ranks=2, mpirun=MPIRUN,
+                                          env={"VOLREN_TOKEN": "browser-test-token"})
+        options = webdriver.ChromeOptions()
+        cls.profile = tempfile.TemporaryDirectory(prefix="volren-chromium-")
+        for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                    "--window-size=800,800", f"--user-data-dir={cls.profile.name}"):
+            options.add_argument(arg)
+        options.binary_location = shutil.which("chromium")
+        cls.driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+        cls.driver.set_page_load_timeout(60)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.driver.quit()
+        cls.profile.cleanup()
+        # mpirun's own status after a signal says nothing of volren's.
+        _, err = cls.server.stop()
+        if "stopped serving" not in err:
+            raise AssertionError(f"volren --serve did not stop cleanly: {err}")
+
+    def body(self, name):
+        return self.driver.execute_script(f"return document.body.dataset.{name} || ''")
+
+    def frames(self):
+        return int(self.body("frames") or 0)
+
+    def wait(self, predicate, seconds, what):
+        if not viewer_client.wait_for(predicate, seconds):
+            self.fail(f"timed out after {seconds} s waiting for {what}; page says: "
+                      + self.driver.find_element("id", "status").text)
+
+    def canvas_digest(self):
+        url = self.driver.execute_script("return document.getElementById('view').toDataURL('image/png')")
+        return hashlib.sha256(url.encode()).hexdigest()
+
+    def test_viewer(self):
+        from selenium.webdriver.common.action_chains import ActionChains
+        from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
+        from selenium.webdriver.support.ui import Select
+
+        self.driver.get(self.server.url)
+        self.wait(lambda: self.frames() >= 1, 90, "the first frame")
+        self.assertEqual(self.body("quality"), "refined")
+        self.assertIn("steering", self.driver.find_element("id", "role").text)
+        first = self.canvas_digest()
+
+        with self.subTest("drag: interactive frames, then a refined, different one"):
+            canvas = self.driver.find_element("id", "view")
+            before = self.frames()
+            chain = ActionChains(self.driver).move_to_element(canvas).click_and_hold()
+            for _ in range(6):
+                chain.move_by_offset(15, 4).pause(0.15)
+            chain.release().perform()
+            self.wait(lambda: self.frames() > before and self.body("quality") == "refined"
+                      and int(self.body("interactiveFrames") or 0) > 0, 90, "a refined frame after the drag")
+            self.assertNotEqual(self.canvas_digest(), first, "the drag did not change the image")
+            self.assertIn("refined", self.driver.find_element("id", "quality").text)
+
+        with self.subTest("the preset control switches the transfer function"):
+            Select(self.driver.find_element("id", "preset")).select_by_value("ct-bone")
+            self.wait(lambda: self.body("preset") == "ct-bone", 90, "a frame with preset ct-bone")
+
+        with self.subTest("the wheel zooms"):
+            zoom_before = float(self.body("zoom"))
+            ActionChains(self.driver).scroll_from_origin(ScrollOrigin.from_element(canvas), 0, -300).perform()
+            self.wait(lambda: float(self.body("zoom") or 0) > zoom_before and self.body("quality") == "refined",
+                      90, "a refined frame zoomed in")
+
+        stats = self.driver.find_element("id", "stats").text
+        self.assertRegex(stats, r"render +[\d.]+ ms")
+        self.assertIn("2 ranks", stats)
+        os.makedirs(ARTIFACTS, exist_ok=True)
+        shot = os.path.join(ARTIFACTS, "viewer.png")
+        self.assertTrue(self.driver.save_screenshot(shot))
+        self.assertGreater(os.path.getsize(shot), 1000)
+        print(f"browser_test: screenshot {shot}")
+
+
+if __name__ == "__main__":
+    MPIRUN, VOLREN, ARTIFACTS = sys.argv[1], sys.argv[2], sys.argv[3]
+    del sys.argv[1:4]
+    missing = missing_tools()
+    if missing:
+        sys.exit(f"browser_test: error: {missing} not installed (scripts/install-deps.sh installs them)")
+    unittest.main(verbosity=2)

@@ -1,0 +1,342 @@
+#include "app/serve_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <list>
+#include <memory>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/interrupt.h"
+#include "app/parallel_frames.h"
+#include "app/rank_volume.h"
+#include "app/scene_setup.h"
+#include "core/error.h"
+#include "core/timing.h"
+#include "io/image_writer.h"
+#include "render/slice_renderer.h"
+#include "render/visibility.h"
+#include "serve/page.h"
+#include "serve/protocol.h"
+#include "serve/steering.h"
+#include "serve/web_server.h"
+
+namespace volren {
+
+namespace {
+
+// A drag that holds still this long is refined, as is one whose client left.
+constexpr auto kRefineAfter = std::chrono::milliseconds(300);
+// How often rank 0 looks for SIGINT/SIGTERM while no request comes.
+constexpr auto kPoll = std::chrono::milliseconds(50);
+
+// What every rank renders next; rank 0 broadcasts it.
+struct FrameCommand {
+  int32_t quit = 0, refined = 1, preset = 0, target = 0, width = 0, height = 0;
+  double azimuth = 0, elevation = 0, zoom = 1, slices_per_voxel = 1;
+};
+
+// The page's transfer functions: the presets, after the one the command line
+// gave when it is not a preset ("file", or the scene's "default").
+struct PresetList {
+  std::vector<std::string> names;
+  std::vector<TransferFunction> tfs;
+  int initial = 0;
+};
+
+PresetList presets_for(const SceneOptions& s, const TransferFunction& start) {
+  PresetList p;
+  const std::vector<std::string> names = TransferFunction::preset_names();
+  if (std::find(names.begin(), names.end(), s.tf) == names.end()) {
+    p.names.push_back(s.tf.empty() ? "default" : "file");
+    p.tfs.push_back(start);
+  }
+  for (const std::string& n : names) {
+    if (n == s.tf) p.initial = static_cast<int>(p.names.size());
+    p.names.push_back(n);
+    p.tfs.push_back(TransferFunction::preset(n));
+  }
+  return p;
+}
+
+// One process without mpirun: the whole volume is rank 0's one brick.
+RankVolume whole_volume(const Options& o) {
+  RankVolume rv{load_scene(options_for_step(o.scene, 0)), {}, o.render, {1, 1, 1}, {}, {}};
+  rv.whole = VolumeGeometry::of(rv.scene.volume);
+  rv.bricks = {whole_volume_scene(rv.scene.volume, rv.scene.range, rv.scene.tf).brick};
+  rv.region = std::move(rv.scene.volume);
+  return rv;
+}
+
+struct RendererKey {
+  int preset;
+  Target target;
+  double slices_per_voxel;
+  int width, height;
+  bool operator==(const RendererKey&) const = default;
+};
+
+// The renderers of the settings used last: the interactive and the refined
+// one of the current settings, so switching between them costs nothing.
+class RendererCache {
+ public:
+  RendererCache(const GlContext& gl, const RankVolume& rv, const Brick& mine, const PresetList& presets,
+                const ViewParams& view, bool reports)
+      : gl_(gl), rv_(rv), mine_(mine), presets_(presets), view_(view), reports_(reports) {}
+
+  SliceRenderer& get(const RendererKey& k, double* setup_ms) {
+    for (auto it = entries_.begin(); it != entries_.end(); ++it)
+      if (it->first == k) {
+        entries_.splice(entries_.begin(), entries_, it);
+        return *entries_.front().second;
+      }
+    RenderSettings s = rv_.settings;
+    s.target = k.target;
+    s.slices_per_voxel = k.slices_per_voxel;
+    ViewParams v = view_;
+    v.width = k.width;
+    v.height = k.height;
+    s.max_ray_stretch = Camera(v, rv_.whole.bounds()).max_ray_stretch();
+    const RankScene scene{rv_.whole, mine_, &rv_.region, rv_.scene.range, &presets_.tfs[static_cast<size_t>(k.preset)]};
+    if (entries_.size() >= kKept) entries_.pop_back();  // before building: one fewer texture at a time
+    entries_.emplace_front(k, std::make_unique<SliceRenderer>(gl_, s, scene, k.width, k.height));
+    SliceRenderer& r = *entries_.front().second;
+    *setup_ms += r.setup_ms();
+    for (const std::string& w : r.warnings())
+      if (reports_ && warned_.insert(w).second) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
+    return r;
+  }
+
+ private:
+  static constexpr size_t kKept = 2;
+  const GlContext& gl_;
+  const RankVolume& rv_;
+  const Brick& mine_;
+  const PresetList& presets_;
+  const ViewParams view_;
+  const bool reports_;
+  std::list<std::pair<RendererKey, std::unique_ptr<SliceRenderer>>> entries_;  // used last first
+  std::set<std::string> warned_;
+};
+
+// A frame's image (the composite, at rank 0) and what it cost.
+struct FrameResult {
+  Image image;
+  double render_ms = 0, readback_ms = 0, composite_ms = 0, setup_ms = 0;  // slowest rank's, but composite: rank 0's
+};
+
+class FrameRenderer {
+ public:
+  FrameRenderer(const Options& o, MpiSession* mpi, RankVolume&& rv, const PresetList& presets)
+      : o_(o), mpi_(mpi), rv_(std::move(rv)), gl_(o.context),
+        cache_(gl_, rv_, rv_.bricks[static_cast<size_t>(rank())], presets, o.view, rank() == 0),
+        blend_{&fastest_over_kernels(), o.composite_threads} {}
+
+  int rank() const { return mpi_ ? mpi_->transport().rank() : 0; }
+  int ranks() const { return mpi_ ? mpi_->transport().size() : 1; }
+  const RankVolume& volume() const { return rv_; }
+
+  // Collective under mpirun: every rank renders the same command.
+  FrameResult render(const FrameCommand& c) {
+    FrameResult out;
+    double setup_ms = 0;
+    SliceRenderer& r = cache_.get(key_of(c), &setup_ms);
+    ViewParams v = o_.view;
+    v.azimuth_deg = c.azimuth;
+    v.elevation_deg = c.elevation;
+    v.zoom = c.zoom;
+    v.width = c.width;
+    v.height = c.height;
+    const Camera cam(v, rv_.whole.bounds());
+    Image img(c.width, c.height);
+    FrameStats st;
+    const ScreenRect rect = r.render(cam, img, st);
+    const auto t = Clock::now();
+    if (ranks() > 1) {
+      const std::vector<size_t> order = front_to_back(rv_.bricks, cam);
+      out.image = composite_frame(o_, mpi_->transport(), img, rect, std::vector<int>(order.begin(), order.end()),
+                                  blend_, nullptr);
+    } else {
+      out.image = std::move(img);
+    }
+    out.composite_ms = ms_since(t);
+    out.render_ms = slowest(st.geometry_ms + st.upload_ms + st.draw_ms);
+    out.readback_ms = slowest(st.readback_ms);
+    out.setup_ms = slowest(setup_ms);
+    return out;
+  }
+
+  void broadcast(FrameCommand& c) const {
+    if (mpi_) mpi_->broadcast(&c, sizeof c);
+  }
+
+ private:
+  static RendererKey key_of(const FrameCommand& c) {
+    return {c.preset, static_cast<Target>(c.target), c.slices_per_voxel, c.width, c.height};
+  }
+  double slowest(double mine) const {
+    if (!mpi_) return mine;
+    const std::vector<double> all = mpi_->gather(mine);
+    return all.empty() ? mine : *std::max_element(all.begin(), all.end());
+  }
+
+  const Options& o_;
+  MpiSession* mpi_;
+  RankVolume rv_;
+  const GlContext gl_;
+  RendererCache cache_;
+  const Blender blend_;
+};
+
+FrameCommand command_for(const ViewState& s, bool refined, const Options& o) {
+  FrameCommand c;
+  c.refined = refined;
+  c.preset = s.preset;
+  c.target = static_cast<int32_t>(s.target);
+  const double scale = refined ? 1.0 : o.serve.interactive_scale;
+  c.width = std::max(1, static_cast<int>(std::lround(o.view.width * scale)));
+  c.height = std::max(1, static_cast<int>(std::lround(o.view.height * scale)));
+  c.azimuth = s.azimuth;
+  c.elevation = s.elevation;
+  c.zoom = s.zoom;
+  c.slices_per_voxel = s.slices_per_voxel * (refined ? 1.0 : o.serve.interactive_slices);
+  return c;
+}
+
+// Characters that survive a URL's query unescaped.
+bool url_safe(const std::string& s) {
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+           c == '.' || c == '~';
+  });
+}
+
+// $VOLREN_TOKEN, or 128 random bits as hex; empty without --token.
+std::string serve_token(const ServeOptions& s) {
+  if (!s.token) return "";
+  if (const char* env = std::getenv("VOLREN_TOKEN")) {
+    const std::string t = env;
+    if (t.size() < 8 || t.size() > 128 || !url_safe(t))
+      throw InputError("VOLREN_TOKEN", "expected 8..128 characters of A-Z a-z 0-9 - _ . ~");
+    return t;
+  }
+  std::random_device random;
+  std::string t;
+  char hex[9];
+  for (int i = 0; i < 4; ++i) {
+    std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(random()));
+    t += hex;
+  }
+  return t;
+}
+
+std::string viewer_url(const ServeOptions& s, uint16_t port, const std::string& token) {
+  const std::string host = s.bind.find(':') != std::string::npos ? "[" + s.bind + "]" : s.bind;
+  return "http://" + host + ":" + std::to_string(port) + "/" + (token.empty() ? "" : "?token=" + token);
+}
+
+// Rank 0: the web server, the steering client's requests, the frames.
+int lead(const Options& o, FrameRenderer& frames, const PresetList& presets, const InterruptGuard& interrupt) {
+  const ViewState initial{o.view.azimuth_deg, o.view.elevation_deg, o.view.zoom, presets.initial,
+                          o.render.slices_per_voxel, o.render.target};
+  SteeringInbox inbox(initial);
+  WebServerHandlers handlers;
+  handlers.hello = [&](bool steering) {
+    return hello_message(steering, presets.names, inbox.snapshot().state, o.serve.format, o.view.width,
+                         o.view.height);
+  };
+  handlers.role = [](bool steering) { return role_message(steering); };
+  handlers.message = [&](const std::string& text, bool steering) -> ClientReply {
+    ClientMessage m;
+    try {
+      m = parse_client_message(text, presets.names);
+    } catch (const ProtocolError& e) {
+      return {ClientReply::Action::close, e.what()};
+    }
+    if (!steering) return {ClientReply::Action::notice, notice_message("another client steers; this one watches")};
+    inbox.post(m);
+    return {};
+  };
+  WebServerConfig config;
+  config.bind = o.serve.bind;
+  config.port = static_cast<uint16_t>(o.serve.port);
+  config.token = serve_token(o.serve);
+  config.max_message_bytes = ViewerLimits::max_message_bytes;
+  WebServer server(config, std::string(viewer_page()), handlers);
+  const RankVolume& rv = frames.volume();
+  std::printf("volren: serving %s on %d rank%s at %s%s (SIGINT or SIGTERM stops)\n", rv.scene.description.c_str(),
+              frames.ranks(), frames.ranks() > 1 ? "s" : "", viewer_url(o.serve, server.port(), config.token).c_str(),
+              o.serve.bind == "0.0.0.0" || o.serve.bind == "::" ? ", every interface" : "");
+  std::fflush(stdout);
+
+  long long seq = 0;
+  uint64_t rendered_version = 0;
+  bool shown_refined = false, first = true;
+  while (!interrupt.interrupted()) {
+    const SteeringInbox::Snapshot snap = first ? inbox.snapshot() : inbox.wait_for_change(rendered_version, kPoll);
+    const bool changed = first || snap.version != rendered_version;
+    const bool still = !snap.interacting || SteeringInbox::Clock::now() - snap.changed >= kRefineAfter;
+    if (!changed && (shown_refined || !still)) continue;
+    const bool refined = !snap.interacting || (!changed && still);
+    first = false;
+    const auto start = Clock::now();
+    FrameCommand c = command_for(snap.state, refined, o);
+    frames.broadcast(c);
+    FrameResult r = frames.render(c);
+    const auto encode_start = Clock::now();
+    add_background(r.image, o.output.background);
+    const std::vector<uint8_t> bytes =
+        o.serve.format == "png" ? encode_png(r.image, 8) : encode_jpeg(r.image, o.serve.jpeg_quality);
+    FrameReport report;
+    report.seq = seq++;
+    report.refined = refined;
+    report.width = c.width;
+    report.height = c.height;
+    report.ranks = frames.ranks();
+    report.format = o.serve.format;
+    report.bytes = bytes.size();
+    report.state = snap.state;
+    report.render_ms = r.render_ms;
+    report.readback_ms = r.readback_ms;
+    report.composite_ms = r.composite_ms;
+    report.setup_ms = r.setup_ms;
+    report.encode_ms = ms_since(encode_start);
+    report.frame_ms = ms_since(start);
+    server.publish(frame_message(report, presets.names), std::string(bytes.begin(), bytes.end()));
+    rendered_version = snap.version;
+    shown_refined = refined;
+  }
+  FrameCommand quit;
+  quit.quit = 1;
+  frames.broadcast(quit);
+  std::fprintf(stderr, "volren: stopped serving after %lld frames\n", seq);
+  return 0;
+}
+
+}  // namespace
+
+int run_serve(const Options& o, MpiSession* mpi) {
+  // Pre-integration reads further beyond a brick with fewer slices: cut the
+  // bricks for the fewest the viewer can ask for.
+  Options loading = o;
+  loading.render.slices_per_voxel =
+      std::min(o.render.slices_per_voxel, ViewerLimits::min_slices_per_voxel) * o.serve.interactive_slices;
+  RankVolume rv = mpi ? load_rank_volume(loading, *mpi) : whole_volume(loading);
+  const PresetList presets = presets_for(o.scene, rv.scene.tf);
+  FrameRenderer frames(o, mpi, std::move(rv), presets);
+  // Every rank: mpirun passes the signal on, and rank 0 ends the loop.
+  const InterruptGuard interrupt;
+  if (frames.rank() == 0) return lead(o, frames, presets, interrupt);
+  for (;;) {  // the other ranks render what rank 0 sends until it says quit
+    FrameCommand c;
+    frames.broadcast(c);
+    if (c.quit) return 0;
+    frames.render(c);
+  }
+}
+
+}  // namespace volren

@@ -1,0 +1,68 @@
+// web_server.h - the viewer's HTTP and WebSocket server (Boost.Beast).
+//
+// It serves exactly two things: the one embedded page at "/" and the frame
+// stream at "/stream" (a WebSocket). It never opens a file. Every request
+// must carry the token when one is set (?token=...), and a WebSocket's
+// Origin, when the browser sends one, must be this server, so another site
+// open in the same browser cannot steer it.
+//
+// Clients: the oldest connected one steers, the others watch; when the
+// steering client leaves, the next oldest steers. Each client gets the
+// newest frame only: while it is still receiving one, newer frames replace
+// the one waiting, so a slow client never slows the renderer or the others.
+//
+// The server runs on its own thread; publish() may be called from any.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace volren {
+
+struct WebServerConfig {
+  std::string bind = "127.0.0.1";
+  uint16_t port = 8080;  // 0: any free port (see WebServer::port)
+  std::string token;     // empty: none required
+  size_t max_clients = 16;
+  size_t max_message_bytes = 1024;
+};
+
+// What the server does with one client message.
+struct ClientReply {
+  enum class Action { none, notice, close } action = Action::none;
+  std::string text;  // the notice to send, or the close reason
+};
+
+struct WebServerHandlers {
+  // The first message a new client gets.
+  std::function<std::string(bool steering)> hello;
+  // The message telling a client that it steers now.
+  std::function<std::string(bool steering)> role;
+  // One text message of a client (binary ones close it); called on the
+  // server's thread.
+  std::function<ClientReply(const std::string& text, bool steering)> message;
+};
+
+class WebServer {
+ public:
+  // Binds and starts listening; throws InputError("--bind"/"--port", ...)
+  // when the address cannot be used.
+  WebServer(const WebServerConfig& config, std::string page, WebServerHandlers handlers);
+  ~WebServer();  // closes every connection and stops the thread
+  WebServer(const WebServer&) = delete;
+  WebServer& operator=(const WebServer&) = delete;
+
+  uint16_t port() const;  // the port bound
+  // Sends a frame to every client: its description (text), then its image
+  // (binary). New clients get the last frame published.
+  void publish(std::string description, std::string image);
+  size_t clients() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace volren
