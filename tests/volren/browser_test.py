@@ -37,11 +37,19 @@ def missing_tools():
 class BrowserTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        cls.server = viewer_client.Server(VOLREN, [*SCENE, "--token"], ranks=2, mpirun=MPIRUN,
+                                          env={"VOLREN_TOKEN": "browser-test-token"})
+        try:
+            cls.start_browser()
+        except Exception:
+            cls.server.stop()
+            raise
+
+    @classmethod
+    def start_browser(cls):
         from selenium import webdriver
         from selenium.webdriver.chrome.service import Service
 
-        cls.server = viewer_client.Server(VOLREN, [*SCENE, "--token"], ranks=2, mpirun=MPIRUN,
-                                          env={"VOLREN_TOKEN": "browser-test-token"})
         options = webdriver.ChromeOptions()
         cls.profile = tempfile.TemporaryDirectory(prefix="volren-chromium-")
         for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",

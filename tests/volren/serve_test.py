@@ -52,7 +52,11 @@ class ServeTest(unittest.TestCase):
     def setUpClass(cls):
         cls.server = viewer_client.Server(VOLREN, [*SCENE, "--token"], ranks=2, mpirun=MPIRUN,
                                           env={"VOLREN_TOKEN": TOKEN})
-        cls.steerer = cls.server.connect()
+        try:
+            cls.steerer = cls.server.connect()
+        except Exception:
+            cls.server.stop()
+            raise
 
     @classmethod
     def tearDownClass(cls):

@@ -335,7 +335,12 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
 
 void WebServer::Impl::accept() {
   acceptor_.async_accept(ioc_, [this](beast::error_code ec, tcp::socket s) {
-    if (!ec) std::make_shared<HttpSession>(*this, std::move(s))->read();
+    if (!ec) {
+      // A frame is two messages: without this, Nagle's algorithm holds the
+      // image back until the description's ACK, which is delayed (40 ms).
+      s.set_option(tcp::no_delay(true), ec);
+      std::make_shared<HttpSession>(*this, std::move(s))->read();
+    }
     if (acceptor_.is_open()) accept();
   });
 }
