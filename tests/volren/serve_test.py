@@ -90,6 +90,7 @@ class ServeTest(unittest.TestCase):
         self.steerer.view(100, interacting=True)
         meta, _ = self.steerer.next_frame(lambda m: m["state"]["azimuth"] == 100)
         self.assertEqual((meta["quality"], meta["width"], meta["height"]), ("interactive", 48, 40))
+        self.assertEqual(meta["slices_per_voxel"], 0.5 * meta["state"]["slices_per_voxel"])
         # Holding still refines without another message.
         meta, _ = self.steerer.next_frame()
         self.assertEqual((meta["quality"], meta["width"], meta["state"]["azimuth"]), ("refined", 96, 100))

@@ -125,11 +125,14 @@ TEST(ViewerProtocol, ServerMessagesAreJson) {
   r.seq = 7;
   r.refined = false;
   r.render_ms = 1.5;
+  r.slices_per_voxel = 0.25;
   r.state = s;
   const auto frame = nlohmann::json::parse(frame_message(r, kPresets));
   EXPECT_EQ(frame["quality"], "interactive");
   EXPECT_EQ(frame["seq"], 7);
   EXPECT_EQ(frame["stats"]["render_ms"], 1.5);
+  EXPECT_EQ(frame["slices_per_voxel"], 0.25);
+  EXPECT_EQ(frame["state"]["slices_per_voxel"], 1);
   EXPECT_EQ(nlohmann::json::parse(role_message(false))["role"], "watch");
   EXPECT_EQ(nlohmann::json::parse(notice_message("a \"quoted\"\nline"))["text"], "a \"quoted\"\nline");
 }

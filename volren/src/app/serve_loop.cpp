@@ -300,6 +300,7 @@ int lead(const Options& o, FrameRenderer& frames, const PresetList& presets, con
     report.format = o.serve.format;
     report.bytes = bytes.size();
     report.state = snap.state;
+    report.slices_per_voxel = c.slices_per_voxel;
     report.render_ms = r.render_ms;
     report.readback_ms = r.readback_ms;
     report.composite_ms = r.composite_ms;

@@ -149,6 +149,7 @@ std::string frame_message(const FrameReport& r, const std::vector<std::string>& 
               {"ranks", r.ranks},
               {"format", r.format},
               {"bytes", r.bytes},
+              {"slices_per_voxel", r.slices_per_voxel},
               {"state", state_json(r.state, presets)},
               {"stats", stats}}
       .dump();

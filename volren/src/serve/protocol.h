@@ -81,6 +81,7 @@ struct FrameReport {
   std::string format;  // "jpeg" or "png"
   size_t bytes = 0;
   ViewState state;
+  double slices_per_voxel = 1;  // rendered: fewer than the state's while interacting
   // Slowest rank's render and read-back, then compositing, encoding, and
   // the whole frame at rank 0; setup: renderers built for this frame.
   double render_ms = 0, readback_ms = 0, composite_ms = 0, encode_ms = 0, frame_ms = 0, setup_ms = 0;

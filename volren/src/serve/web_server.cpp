@@ -307,8 +307,8 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
   void upgrade(Request req) {
     auto refuse = [&](http::status status, const std::string& why) { respond(plain_response(req, status, why)); };
     if (path_of(req.target()) != "/stream") return refuse(http::status::not_found, "the frame stream is /stream");
-    const std::string origin(req[http::field::origin]);
-    if (!origin.empty() && origin != "http://" + std::string(req[http::field::host]))
+    const std::string origin(req[http::field::origin]), host(req[http::field::host]);
+    if (!origin.empty() && origin != "http://" + host && origin != "https://" + host)
       return refuse(http::status::forbidden, "a page of another origin may not connect");
     if (server_.streams_.size() >= server_.config_.max_clients)
       return refuse(http::status::service_unavailable, "too many clients");
