@@ -2,7 +2,7 @@
 # The whole test suite from a clean clone: install, configure, build, ctest,
 # then the same suite under AddressSanitizer and UndefinedBehaviorSanitizer,
 # then the fuzz smoke runs. This is the README's second command and what CI
-# runs (.ci/run). About 16 minutes on 2 cores from a fresh clone.
+# runs (.ci/run). About 20 minutes on 2 cores from a fresh clone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
