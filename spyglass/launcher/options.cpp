@@ -87,16 +87,21 @@ void add_globs(CLI::App &app, const std::string &name, std::vector<std::string> 
         ->check(kGlob);
 }
 
+// One value per option; given twice, the last one counts.
+template <typename T>
+void add_value(CLI::App &app, const std::string &name, T &value, const std::string &help, const std::string &type,
+               const CLI::Validator &check) {
+    app.add_option(name, value, help)->type_name(type)->check(check)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
 void define_options(CLI::App &app, Options &opts) {
     app.formatter(std::make_shared<Formatter>());
     app.prefix_command();
     app.set_version_flag("--version", kVersion, "Print the version and exit");
     app.footer("Example:\n  spyglass --output trace.txt --exclude 'glUniform*' -- ./app");
 
-    app.add_option("-o,--output", opts.output, "Write the trace to FILE (default: stderr); %r in FILE becomes the MPI rank")
-        ->type_name("FILE")
-        ->check(kNonEmptyPath)
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    add_value(app, "-o,--output", opts.output, "Write the trace to FILE (default: stderr); %r in FILE becomes the MPI rank",
+              "FILE", kNonEmptyPath);
     add_switch(app, "errors", opts.errors, "Report GL errors after every call (the default)",
                "Do not check for GL errors");
     add_flag(app, "--symbolize", opts.symbolize, "Symbolize the addresses in reports (function, file:line)");
@@ -105,17 +110,11 @@ void define_options(CLI::App &app, Options &opts) {
     add_globs(app, "--filter", opts.filter, "Trace only calls matching GLOB; repeatable");
     add_globs(app, "--exclude", opts.exclude, "Do not trace calls matching GLOB; repeatable");
     add_flag(app, "--stats", opts.stats, "Print call statistics at exit");
-    app.add_option("--frames", opts.frames, "Stop tracing after N frames (0: unlimited, the default)")
-        ->type_name("N")
-        ->check(kFrameCount)
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    add_value(app, "--frames", opts.frames, "Stop tracing after N frames (0: unlimited, the default)", "N", kFrameCount);
     add_flag(app, "--deterministic", opts.deterministic, "Make the trace the same from run to run");
     add_flag(app, "--no-follow", opts.no_follow, "Do not trace the programs PROGRAM starts");
     add_flag(app, "--no-trace", opts.no_trace, "Print no calls; --stats and error checks still run");
-    app.add_option("--shim", opts.shim, "Preload this libspyglass.so instead of the one found")
-        ->type_name("PATH")
-        ->check(kNonEmptyPath)
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    add_value(app, "--shim", opts.shim, "Preload this libspyglass.so instead of the one found", "PATH", kNonEmptyPath);
 }
 
 // CLI11 reads `--frames= 3` as `--frames 3`; here an empty `=` value is an error.
