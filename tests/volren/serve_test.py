@@ -152,11 +152,11 @@ class ServeTest(unittest.TestCase):
         type(self).steerer.close()
         takeover = watcher
         self.assertEqual(takeover.next_text("role")["role"], "steer")
-        for azimuth in (230, 240, 250):
+        for azimuth in (230, 240):
             takeover.view(azimuth)
-            takeover.ws.sock.shutdown(socket.SHUT_RDWR) if azimuth == 250 else None
-            if azimuth != 250:
-                takeover.next_frame(lambda m, a=azimuth: m["state"]["azimuth"] == a)
+            takeover.next_frame(lambda m, a=azimuth: m["state"]["azimuth"] == a)
+        takeover.view(250)
+        takeover.ws.sock.shutdown(socket.SHUT_RDWR)  # gone while its frame renders
         type(self).steerer = self.server.connect()
         self.assertEqual(self.steerer.hello["role"], "steer")
         self.steer_and_expect_frame(260)

@@ -8,7 +8,6 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include <atomic>
 #include <chrono>
 #include <deque>
 #include <exception>
@@ -115,7 +114,6 @@ class WebServer::Impl {
   }
 
   uint16_t port() const { return port_; }
-  size_t clients() const { return client_count_; }
 
   void publish(FramePtr frame);
 
@@ -140,7 +138,6 @@ class WebServer::Impl {
   uint16_t port_ = 0;
   std::list<std::shared_ptr<StreamSession>> streams_;  // oldest first: the first one steers
   FramePtr last_frame_;
-  std::atomic<size_t> client_count_{0};
   std::thread thread_;
 };
 
@@ -355,7 +352,6 @@ void WebServer::Impl::publish(FramePtr frame) {
 void WebServer::Impl::joined(const std::shared_ptr<StreamSession>& s) {
   s->set_steering(streams_.empty());
   streams_.push_back(s);
-  client_count_ = streams_.size();
   s->send_text(handlers_.hello(s->steering()));
   if (last_frame_) s->offer(last_frame_);
 }
@@ -363,7 +359,6 @@ void WebServer::Impl::joined(const std::shared_ptr<StreamSession>& s) {
 void WebServer::Impl::left(StreamSession* s) {
   const bool was_steering = s->steering();
   streams_.remove_if([s](const auto& p) { return p.get() == s; });
-  client_count_ = streams_.size();
   if (was_steering && !streams_.empty()) {
     streams_.front()->set_steering(true);
     streams_.front()->send_text(handlers_.role(true));
@@ -378,7 +373,6 @@ WebServer::WebServer(const WebServerConfig& config, std::string page, WebServerH
 WebServer::~WebServer() { impl_->stop(); }
 
 uint16_t WebServer::port() const { return impl_->port(); }
-size_t WebServer::clients() const { return impl_->clients(); }
 
 void WebServer::publish(std::string description, std::string image) {
   impl_->publish(std::make_shared<const Frame>(Frame{std::move(description), std::move(image)}));

@@ -58,7 +58,6 @@ class WebServer {
   // Sends a frame to every client: its description (text), then its image
   // (binary). New clients get the last frame published.
   void publish(std::string description, std::string image);
-  size_t clients() const;
 
  private:
   class Impl;
