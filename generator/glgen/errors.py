@@ -2,9 +2,10 @@
 
 
 def one_line(text):
-    """Control characters of registry text (a newline inside a name) escaped, so
-    the error stays on one line; found by generator/tests/fuzz_registry.py."""
-    return "".join(c if c >= " " and c != "\x7f" else repr(c)[1:-1] for c in text)
+    """Unprintable characters of registry text escaped (a newline, NEL or U+2028
+    inside a name), so the error stays on one line; found by
+    generator/tests/fuzz_registry.py."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 class GenError(Exception):

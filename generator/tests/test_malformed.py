@@ -411,18 +411,20 @@ class MalformedInProcessTest(MalformedBase):
 
     # --- selection -----------------------------------------------------------
 
-    def test_newline_inside_a_name_stays_on_one_line(self):
-        # Found by fuzz_registry.py: the name was printed as it was, over two lines.
-        path = self.file("split.xml", registry_text(BASIC_TYPES + """
-            <commands namespace="GL">
-                <command>
-                    <proto>void <name>glFoo</name></proto>
-                    <param><ptype>GLuin
-t</ptype> <name>x</name></param>
-                </command>
-            </commands>
-        """))
-        self.assertOneError(["--registry", path, "--api", "gl"], "split.xml:", "undefined type 'GLuin\\nt'")
+    def test_line_breaks_inside_a_name_stay_on_one_line(self):
+        # Found by fuzz_registry.py: the name was printed as it was, over two lines. Python's
+        # splitlines (and a terminal) also break at NEL and the Unicode line separators.
+        for brk, shown in [("\n", "\\n"), ("\x85", "\\x85"), ("\u2028", "\\u2028")]:
+            with self.subTest(shown=shown):
+                path = self.file("split.xml", registry_text(BASIC_TYPES + f"""
+                    <commands namespace="GL">
+                        <command>
+                            <proto>void <name>glFoo</name></proto>
+                            <param><ptype>GLuin{brk}t</ptype> <name>x</name></param>
+                        </command>
+                    </commands>
+                """))
+                self.assertOneError(["--registry", path, "--api", "gl"], "split.xml:", f"undefined type 'GLuin{shown}t'")
 
     def test_inner_elements_out_of_their_sections_are_skipped(self):
         # Found by fuzz_registry.py: a <command> straight under <registry> reached the
