@@ -50,6 +50,12 @@ function(preloaded_library_sanitizers target)
   endif()
 endfunction()
 
+# The tests' Python modules (websocket, selenium) are Debian packages
+# (scripts/install-deps.sh) that only the system interpreter sees; a pyenv or
+# venv python3 earlier on PATH lacks them. -DPython3_EXECUTABLE=... overrides.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the generator and the tests")
+endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
 find_package(Threads REQUIRED)
 

@@ -2,7 +2,7 @@
 """Frames per second of volren on the stent beside VTK, in the same run.
 
 volren: 512^2 and 1024^2, each target, 1 and 2 slices per voxel, with and
-without empty-space skipping. VTK (when /usr/bin/python3 has vtk): its CPU
+without empty-space skipping. VTK (when this interpreter has vtk, python3-vtk9): its CPU
 and GPU ray-cast mappers at the matching sample distances, 1 and 0.5 voxel,
 through vtk_peer.py. Medians over an orbit, the first frame excluded. Prints
 a CSV and a summary of volren's best against VTK's best as a ratio.
@@ -34,7 +34,7 @@ def volren_median(args, size, target, spv, skip):
 
 def vtk_rows(args):
     peer = os.path.join(HERE, "vtk_peer.py")
-    r = subprocess.run(["/usr/bin/python3", peer, "--input", args.stent, "--frames", str(args.frames),
+    r = subprocess.run([sys.executable, peer, "--input", args.stent, "--frames", str(args.frames),
                         "--sizes", ",".join(map(str, args.sizes)), "--sample-distances", "1.0,0.5"],
                        capture_output=True, text=True)
     if r.returncode != 0:
