@@ -5,10 +5,11 @@ Usage: serve_test.py MPIRUN VOLREN  (run by ctest, labels unit and mpi)
 Every client message is validated: malformed, out-of-bounds and oversized
 messages close that client only (1008, 1009), while the renderer and the
 other clients go on. A wrong token is refused on the page and the socket, a
-page of another origin may not connect, and nothing but the page and the
-stream is served. The oldest client steers, the others watch, and steering
-passes on when the steering client leaves, even mid-frame. Dragging gives
-small interactive frames; letting go, or holding still, a refined one.
+page of another origin may not connect, nothing but the page and the
+stream is served, and connections beyond 64 are closed at once. The oldest
+client steers, the others watch, and steering passes on when the steering
+client leaves, even mid-frame. Dragging gives small interactive frames;
+letting go, or holding still, a refined one.
 """
 import json
 import os
@@ -26,6 +27,7 @@ from viewer_client import http_get  # noqa: E402
 MPIRUN = VOLREN = None
 SCENE = ["--synthetic", "marschner-lobb", "--synthetic-size", "32", "--size", "96x80", "--view", "30,20"]
 TOKEN = "serve-test-token-0123"
+CONNECTION_LIMIT = 64  # WebServerConfig::max_connections
 
 MALFORMED = {
     "not JSON": "{view",
@@ -206,6 +208,40 @@ class ServeTest(unittest.TestCase):
                 junk.recv(100)
             self.assertEqual(http_get(host, port, f"/?token={TOKEN}")[0], 200)
             self.steer_and_expect_frame(340)
+
+    def test_connections_beyond_the_limit_are_closed_at_once(self):
+        host, port = self.server.host, self.server.port
+        idle = [socket.create_connection((host, port), timeout=30) for _ in range(CONNECTION_LIMIT + 16)]
+        try:
+            time.sleep(1)  # the server accepts them all, and closes those over the limit
+            held = [s for s in idle if not closed_by_server(s)]
+            # The steering client holds one connection; a client of an earlier test may still hold one.
+            self.assertLessEqual(len(held), CONNECTION_LIMIT - 1)
+            self.assertGreaterEqual(len(held), CONNECTION_LIMIT - 4)
+            self.steer_and_expect_frame(350)  # a stream already open goes on
+        finally:
+            for s in idle:
+                s.close()
+        self.assertTrue(viewer_client.wait_for(lambda: page_status(host, port) == 200, 10),
+                        "the page is still refused after the idle connections closed")
+
+
+def closed_by_server(s):
+    """Whether the server has closed this connection (nothing was sent on it)."""
+    s.setblocking(False)
+    try:
+        return s.recv(1) == b""
+    except BlockingIOError:
+        return False
+    except ConnectionResetError:
+        return True
+
+
+def page_status(host, port):
+    try:
+        return http_get(host, port, f"/?token={TOKEN}")[0]
+    except (OSError, IndexError):  # closed before a status line
+        return None
 
 
 class ServeCommandLineTest(unittest.TestCase):

@@ -130,6 +130,21 @@ class WebServer::Impl {
   void joined(const std::shared_ptr<StreamSession>& s);
   void left(StreamSession* s);
 
+  // Held by whichever session owns a connection's socket; counts it.
+  class ConnectionSlot {
+   public:
+    explicit ConnectionSlot(Impl& server) : server_(&server) { ++server_->connections_; }
+    ConnectionSlot(ConnectionSlot&& other) noexcept : server_(std::exchange(other.server_, nullptr)) {}
+    ConnectionSlot& operator=(ConnectionSlot&&) = delete;
+    ~ConnectionSlot() {
+      if (server_) --server_->connections_;
+    }
+
+   private:
+    Impl* server_;
+  };
+
+  size_t connections_ = 0;  // before ioc_: sessions still queued there end after it
   net::io_context ioc_{1};
   WebServerConfig config_;
   std::string page_;
@@ -144,7 +159,8 @@ class WebServer::Impl {
 // One client of the frame stream.
 class WebServer::Impl::StreamSession : public std::enable_shared_from_this<StreamSession> {
  public:
-  StreamSession(Impl& server, beast::tcp_stream&& stream) : server_(server), ws_(std::move(stream)) {}
+  StreamSession(Impl& server, beast::tcp_stream&& stream, ConnectionSlot&& slot)
+      : server_(server), slot_(std::move(slot)), ws_(std::move(stream)) {}
 
   void accept(Request req) {
     beast::get_lowest_layer(ws_).expires_never();  // the WebSocket's own timeouts (pings) take over
@@ -249,6 +265,7 @@ class WebServer::Impl::StreamSession : public std::enable_shared_from_this<Strea
   }
 
   Impl& server_;
+  ConnectionSlot slot_;
   websocket::stream<beast::tcp_stream> ws_;
   beast::flat_buffer in_;
   std::deque<std::string> texts_;
@@ -261,7 +278,7 @@ class WebServer::Impl::StreamSession : public std::enable_shared_from_this<Strea
 // One HTTP connection: the page, or the upgrade to the frame stream.
 class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(Impl& server, tcp::socket&& socket) : server_(server), stream_(std::move(socket)) {}
+  HttpSession(Impl& server, tcp::socket&& socket) : server_(server), slot_(server), stream_(std::move(socket)) {}
 
   void read() {
     parser_.emplace();
@@ -309,7 +326,7 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
       return refuse(http::status::forbidden, "a page of another origin may not connect");
     if (server_.streams_.size() >= server_.config_.max_clients)
       return refuse(http::status::service_unavailable, "too many clients");
-    std::make_shared<StreamSession>(server_, std::move(stream_))->accept(std::move(req));
+    std::make_shared<StreamSession>(server_, std::move(stream_), std::move(slot_))->accept(std::move(req));
   }
 
   void respond(http::response<http::string_body> res) {
@@ -325,6 +342,7 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
   }
 
   Impl& server_;
+  ConnectionSlot slot_;
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
@@ -332,7 +350,9 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
 
 void WebServer::Impl::accept() {
   acceptor_.async_accept(ioc_, [this](beast::error_code ec, tcp::socket s) {
-    if (!ec) {
+    if (!ec && connections_ >= config_.max_connections) {
+      s.close(ec);  // full: this one goes at once
+    } else if (!ec) {
       // A frame is two messages: without this, Nagle's algorithm holds the
       // image back until the description's ACK, which is delayed (40 ms).
       s.set_option(tcp::no_delay(true), ec);

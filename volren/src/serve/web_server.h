@@ -10,6 +10,8 @@
 // steering client leaves, the next oldest steers. Each client gets the
 // newest frame only: while it is still receiving one, newer frames replace
 // the one waiting, so a slow client never slows the renderer or the others.
+// Connections beyond max_connections are closed as they arrive, so idle
+// ones cannot use up the process's file descriptors.
 //
 // The server runs on its own thread; publish() may be called from any.
 #pragma once
@@ -25,7 +27,8 @@ struct WebServerConfig {
   std::string bind = "127.0.0.1";
   uint16_t port = 8080;  // 0: any free port (see WebServer::port)
   std::string token;     // empty: none required
-  size_t max_clients = 16;
+  size_t max_clients = 16;      // of the frame stream
+  size_t max_connections = 64;  // open TCP connections, streams included
   size_t max_message_bytes = 1024;
 };
 
