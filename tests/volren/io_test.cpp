@@ -295,7 +295,9 @@ TEST_F(IoTest, NrrdTruncatedRaw) {
 TEST_F(IoTest, NrrdHeaderSizesLargerThanData) {
   const std::string head = "NRRD0004\ntype: float\ndimension: 2\nsizes: 4 4\n";
   const std::string ascii = write_file("a.nrrd", head + "encoding: ascii\n\n1 2 3\n");
-  EXPECT_NE(nrrd_error(ascii).find("couldn't parse"), std::string::npos);
+  EXPECT_EQ(nrrd_error(ascii), "truncated: 6 bytes of ASCII data cannot hold 16 values of 4 bytes");
+  const std::string ascii_short = write_file("b.nrrd", head + "encoding: ascii\n\n" + std::string(31, '1') + "\n");
+  EXPECT_NE(nrrd_error(ascii_short).find("couldn't parse"), std::string::npos);  // enough bytes: Teem's error
 
   write_file("d.raw", std::string(12, '\0'));
   const std::string detached =
@@ -308,6 +310,34 @@ TEST_F(IoTest, NrrdHeaderSizesLargerThanData) {
   bytes.replace(bytes.find("sizes: 2 2"), 10, "sizes: 4 4");
   write_file("g.nrrd", bytes);
   EXPECT_NE(nrrd_error(gzip).find("expected 64 bytes"), std::string::npos);
+}
+
+// Sizes that the encoded data cannot hold are an error before Teem
+// allocates them: 150 bytes of gzip data asked for 1.2 GB (found by the
+// fuzzer). Deflate expands at most 1032 times, hex takes two characters a byte.
+TEST_F(IoTest, NrrdEncodedDataTooShortForItsSizesFailsBeforeAllocating) {
+  const std::string gzip = path("g.nrrd");
+  save_nrrd(gzip, nrrdTypeUShort, {2, 2, 2}, ramp(8, 0, 1), encoded(nrrdEncodingGzip));
+  std::string bytes = read_file(gzip);
+  bytes.replace(bytes.find("sizes: 2 2 2"), 12, "sizes: 3 27 7277777");
+  write_file("g.nrrd", bytes);
+  EXPECT_NE(nrrd_error(gzip).find("bytes of gzip data cannot hold 589499937 values of 2 bytes"), std::string::npos);
+
+  const std::string hex = write_file("h.nrrd", "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 2 2 2\n"
+                                               "endian: little\nencoding: hex\n\n" + std::string(30, '0') + "\n");
+  EXPECT_EQ(nrrd_error(hex), "truncated: 31 bytes of hex data cannot hold 8 values of 2 bytes");
+}
+
+// All zeros compress close to deflate's limit, and still read: the bound
+// above is deflate's, not a guess.
+TEST_F(IoTest, NrrdGzipNearDeflatesLimitStillReads) {
+  const std::string zeros = path("zeros.nrrd");
+  save_nrrd(zeros, nrrdTypeUChar, {256, 256, 64}, std::vector<double>(256 * 256 * 64, 0.0), encoded(nrrdEncodingGzip));
+  const double ratio = 256.0 * 256 * 64 / static_cast<double>(fs::file_size(zeros));
+  EXPECT_GT(ratio, 900) << "not near deflate's limit of 1032";
+  const Volume v = read_nrrd(zeros);
+  EXPECT_EQ(v.values.size(), 256u * 256 * 64);
+  EXPECT_EQ(*std::max_element(v.values.begin(), v.values.end()), 0.0f);
 }
 
 TEST_F(IoTest, NrrdAbsurdSizesFailFastWithoutAllocating) {
@@ -732,6 +762,17 @@ TEST_F(IoTest, NrrdDataFilePatternMustHoldOneIntegerConversion) {
     const std::string p = write_file("pattern.nhdr", std::string("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 1 2\n"
                                                                  "encoding: raw\ndata file: ") + pattern + " 2\n");
     EXPECT_NE(nrrd_error(p).find("one integer conversion"), std::string::npos) << pattern;
+  }
+}
+
+// The range of a pattern is bounded before the loop: a step of LONG_MAX
+// overflowed the index (found by the fuzzer), and LONG_MIN overflows labs.
+TEST_F(IoTest, NrrdDataFileRangeOutOfBoundsIsOneError) {
+  for (const char* range : {"2 9 9223372036854775807", "2 9 99999999999999999999", "-9223372036854775808 0 1",
+                            "0 2199023255553 1", "0 9 -1", "0 9 0", "0 2000000 1"}) {
+    const std::string p = write_file("range.nhdr", std::string("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 1 2\n"
+                                                               "encoding: raw\ndata file: s_%02d.raw ") + range + " 2\n");
+    EXPECT_NE(nrrd_error(p).find("data file: bad range"), std::string::npos) << range;
   }
 }
 

@@ -90,21 +90,41 @@ NrrdShape describe(const Nrrd* nrrd, const std::string& path) {
   return shape;
 }
 
+// Whether `found` bytes of encoded data can hold `elements` values of `size`
+// bytes each. Raw data holds them as they are, hex in two characters a byte,
+// and ascii in at least two characters a value (a digit and a separator).
+// Deflate expands at most 1032 times (zlib's FAQ). bzip2 can expand over a
+// million times, so it has no useful bound.
+bool may_hold(const NrrdEncoding* encoding, uint64_t found, uint64_t elements, uint64_t size) {
+  using Wide = unsigned __int128;  // elements * size may not fit 64 bits
+  const Wide bytes = Wide{elements} * size;
+  if (encoding == nrrdEncodingRaw) return found >= bytes;
+  if (encoding == nrrdEncodingHex) return found >= 2 * bytes;
+  if (encoding == nrrdEncodingAscii) return Wide{found} + 1 >= 2 * Wide{elements};
+  if (encoding == nrrdEncodingGzip) return (Wide{found} + 1) * 1032 >= bytes;
+  return true;
+}
+
 // With a single data file Teem leaves it open after the header, positioned at
-// the data: it must be a regular file and, for raw data, hold enough bytes.
+// the data: it must be a regular file and hold enough bytes for the sizes,
+// checked before Teem allocates what the sizes say (a 150-byte gzip file
+// asked for 1.2 GB; found by the fuzzer).
 void check_data_file(const TeemLoad& header, const std::string& path) {
   std::FILE* file = header.nio->dataFile;
   if (!file) return;
   struct stat st {};
   if (fstat(fileno(file), &st) != 0 || !S_ISREG(st.st_mode))
     throw InputError(path, "the data file is not a regular file");
-  if (header.nio->encoding != nrrdEncodingRaw) return;
   const long start = std::ftell(file);
   const uint64_t found = start < 0 || start > st.st_size ? 0 : st.st_size - start;
-  const uint64_t expected = nrrdElementNumber(header.nrrd) * nrrdElementSize(header.nrrd);
-  if (found < expected)
-    throw InputError(path, "truncated: expected " + std::to_string(expected) +
-                               " bytes of data, found " + std::to_string(found));
+  const uint64_t elements = nrrdElementNumber(header.nrrd), size = nrrdElementSize(header.nrrd);
+  if (may_hold(header.nio->encoding, found, elements, size)) return;
+  if (header.nio->encoding == nrrdEncodingRaw)
+    throw InputError(path, "truncated: expected " + std::to_string(elements * size) + " bytes of data, found " +
+                               std::to_string(found));
+  throw InputError(path, "truncated: " + std::to_string(found) + " bytes of " + header.nio->encoding->name +
+                             " data cannot hold " + std::to_string(elements) + " values of " +
+                             std::to_string(size) + " bytes");
 }
 
 // Teem would also take PNG, PNM, VTK and plain text (any "1 2 3" file would
@@ -169,8 +189,11 @@ std::vector<std::string> detached_file_names(const std::string& path) {
                                    printable(first) + "'");
       long lo = 0, hi = -1, step = 1;
       value >> lo >> hi >> step;
+      // Bounded so that neither the count nor the loop below can overflow (a
+      // step of LONG_MAX did; no labs: it overflows on LONG_MIN).
       constexpr long kMaxFiles = 1 << 20, kMaxIndex = 1L << 40;
-      if (step == 0 || std::labs(lo) > kMaxIndex || std::labs(hi) > kMaxIndex || (hi - lo) / step >= kMaxFiles ||
+      const auto bounded = [](long v) { return v >= -kMaxIndex && v <= kMaxIndex; };
+      if (step == 0 || !bounded(lo) || !bounded(hi) || !bounded(step) || (hi - lo) / step >= kMaxFiles ||
           (hi - lo) / step < 0)
         throw InputError(path, "data file: bad range in '" + printable(line) + "'");
       for (long i = lo; step > 0 ? i <= hi : i >= hi; i += step) {
