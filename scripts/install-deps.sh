@@ -14,8 +14,9 @@ packages=(
   libglx-mesa0 xvfb xauth
   # command lines
   libcli11-dev
-  # volren: NRRD volumes (Teem), PNG images, MPI, the study's plot
-  libteem-dev libpng-dev openmpi-bin libopenmpi-dev gnuplot-nox
+  # volren: NRRD volumes (Teem; libbz2 to size its bzip2 data), PNG images, MPI,
+  # the study's plot
+  libteem-dev libbz2-dev libpng-dev openmpi-bin libopenmpi-dev gnuplot-nox
   # volren --serve: the web server (Boost.Beast), its messages, JPEG frames
   libboost-dev nlohmann-json3-dev libturbojpeg0-dev
   # tests and benchmarks (the viewer's: a WebSocket client, headless Chromium)

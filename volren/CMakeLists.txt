@@ -8,6 +8,7 @@ if(NOT TEEM_INCLUDE_DIR OR NOT TEEM_LIBRARY)
   message(FATAL_ERROR "Teem not found: install the Debian package libteem-dev")
 endif()
 find_package(PNG REQUIRED)
+find_package(BZip2 REQUIRED)  # counts what bzip2 data decodes to before Teem allocates it
 find_package(libjpeg-turbo REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 
@@ -24,6 +25,7 @@ add_library(volren_core STATIC
   src/core/input_file.cpp
   src/core/image_metrics.cpp
   src/io/nrrd_reader.cpp
+  src/io/decoded_size.cpp
   src/io/raw_reader.cpp
   src/io/volume_checks.cpp
   src/io/image_writer.cpp
@@ -47,7 +49,7 @@ add_library(volren_core STATIC
 )
 set_source_files_properties(src/composite/over_kernels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(volren_core PUBLIC src ${TEEM_INCLUDE_DIR})
-target_link_libraries(volren_core PUBLIC ${TEEM_LIBRARY} PNG::PNG libjpeg-turbo::turbojpeg Threads::Threads)
+target_link_libraries(volren_core PUBLIC ${TEEM_LIBRARY} PNG::PNG BZip2::BZip2 libjpeg-turbo::turbojpeg Threads::Threads)
 target_compile_options(volren_core PRIVATE ${PROJECT_WARNINGS})
 
 # The GL renderer, through the subset loader and a run-time chosen context.

@@ -316,12 +316,17 @@ TEST_F(IoTest, NrrdHeaderSizesLargerThanData) {
 // allocates them: 150 bytes of gzip data asked for 1.2 GB (found by the
 // fuzzer). Deflate expands at most 1032 times, hex takes two characters a byte.
 TEST_F(IoTest, NrrdEncodedDataTooShortForItsSizesFailsBeforeAllocating) {
-  const std::string gzip = path("g.nrrd");
-  save_nrrd(gzip, nrrdTypeUShort, {2, 2, 2}, ramp(8, 0, 1), encoded(nrrdEncodingGzip));
-  std::string bytes = read_file(gzip);
-  bytes.replace(bytes.find("sizes: 2 2 2"), 12, "sizes: 3 27 7277777");
-  write_file("g.nrrd", bytes);
-  EXPECT_NE(nrrd_error(gzip).find("bytes of gzip data cannot hold 589499937 values of 2 bytes"), std::string::npos);
+  for (const NrrdEncoding* encoding : {nrrdEncodingGzip, nrrdEncodingBzip2}) {
+    const std::string file = path("c.nrrd");
+    save_nrrd(file, nrrdTypeUShort, {2, 2, 2}, ramp(8, 0, 1), encoded(encoding));
+    std::string bytes = read_file(file);
+    bytes.replace(bytes.find("sizes: 2 2 2"), 12, "sizes: 3 27 7277777");
+    write_file("c.nrrd", bytes);
+    EXPECT_NE(nrrd_error(file).find(std::string("bytes of ") + encoding->name +
+                                    " data cannot hold 589499937 values of 2 bytes"),
+              std::string::npos)
+        << encoding->name;
+  }
 
   const std::string hex = write_file("h.nrrd", "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 2 2 2\n"
                                                "endian: little\nencoding: hex\n\n" + std::string(30, '0') + "\n");
@@ -329,15 +334,17 @@ TEST_F(IoTest, NrrdEncodedDataTooShortForItsSizesFailsBeforeAllocating) {
 }
 
 // All zeros compress close to deflate's limit, and still read: the bound
-// above is deflate's, not a guess.
-TEST_F(IoTest, NrrdGzipNearDeflatesLimitStillReads) {
-  const std::string zeros = path("zeros.nrrd");
-  save_nrrd(zeros, nrrdTypeUChar, {256, 256, 64}, std::vector<double>(256 * 256 * 64, 0.0), encoded(nrrdEncodingGzip));
-  const double ratio = 256.0 * 256 * 64 / static_cast<double>(fs::file_size(zeros));
-  EXPECT_GT(ratio, 900) << "not near deflate's limit of 1032";
-  const Volume v = read_nrrd(zeros);
-  EXPECT_EQ(v.values.size(), 256u * 256 * 64);
-  EXPECT_EQ(*std::max_element(v.values.begin(), v.values.end()), 0.0f);
+// above is deflate's, not a guess. bzip2 compresses them far past it, and
+// they still read: past the bound its data is counted, not refused.
+TEST_F(IoTest, NrrdZerosCompressedToTheExtremeStillRead) {
+  for (const auto& [encoding, least_ratio] : {std::pair{nrrdEncodingGzip, 900.0}, std::pair{nrrdEncodingBzip2, 1032.0}}) {
+    const std::string zeros = path("zeros.nrrd");
+    save_nrrd(zeros, nrrdTypeUChar, {256, 256, 64}, std::vector<double>(256 * 256 * 64, 0.0), encoded(encoding));
+    EXPECT_GT(256.0 * 256 * 64 / static_cast<double>(fs::file_size(zeros)), least_ratio) << encoding->name;
+    const Volume v = read_nrrd(zeros);
+    EXPECT_EQ(v.values.size(), 256u * 256 * 64);
+    EXPECT_EQ(*std::max_element(v.values.begin(), v.values.end()), 0.0f);
+  }
 }
 
 TEST_F(IoTest, NrrdAbsurdSizesFailFastWithoutAllocating) {

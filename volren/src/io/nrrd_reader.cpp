@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/decoded_size.h"
 #include "io/raw_reader.h"
 #include "io/volume_checks.h"
 
@@ -90,18 +91,23 @@ NrrdShape describe(const Nrrd* nrrd, const std::string& path) {
   return shape;
 }
 
-// Whether `found` bytes of encoded data can hold `elements` values of `size`
-// bytes each. Raw data holds them as they are, hex in two characters a byte,
-// and ascii in at least two characters a value (a digit and a separator).
-// Deflate expands at most 1032 times (zlib's FAQ). bzip2 can expand over a
-// million times, so it has no useful bound.
-bool may_hold(const NrrdEncoding* encoding, uint64_t found, uint64_t elements, uint64_t size) {
+// Whether the `found` bytes of encoded data at `file`'s position can hold
+// `elements` values of `size` bytes each. Raw data holds them as they are,
+// hex in two characters a byte, and ascii in at least two characters a
+// value (a digit and a separator). Deflate expands at most 1032 times (zlib's
+// FAQ). bzip2 can expand over a million times: within deflate's bound it is
+// taken on trust too, and past it the data is decoded once, without keeping
+// it, to count.
+bool may_hold(std::FILE* file, const NrrdEncoding* encoding, uint64_t found, uint64_t elements, uint64_t size) {
   using Wide = unsigned __int128;  // elements * size may not fit 64 bits
   const Wide bytes = Wide{elements} * size;
+  const bool within_deflate = (Wide{found} + 1) * 1032 >= bytes;
   if (encoding == nrrdEncodingRaw) return found >= bytes;
   if (encoding == nrrdEncodingHex) return found >= 2 * bytes;
   if (encoding == nrrdEncodingAscii) return Wide{found} + 1 >= 2 * Wide{elements};
-  if (encoding == nrrdEncodingGzip) return (Wide{found} + 1) * 1032 >= bytes;
+  if (encoding == nrrdEncodingGzip) return within_deflate;
+  if (encoding == nrrdEncodingBzip2)
+    return within_deflate || (bytes <= UINT64_MAX && bzip2_decoded_bytes(file, static_cast<uint64_t>(bytes)) >= bytes);
   return true;
 }
 
@@ -118,7 +124,7 @@ void check_data_file(const TeemLoad& header, const std::string& path) {
   const long start = std::ftell(file);
   const uint64_t found = start < 0 || start > st.st_size ? 0 : st.st_size - start;
   const uint64_t elements = nrrdElementNumber(header.nrrd), size = nrrdElementSize(header.nrrd);
-  if (may_hold(header.nio->encoding, found, elements, size)) return;
+  if (may_hold(file, header.nio->encoding, found, elements, size)) return;
   if (header.nio->encoding == nrrdEncodingRaw)
     throw InputError(path, "truncated: expected " + std::to_string(elements * size) + " bytes of data, found " +
                                std::to_string(found));
