@@ -28,6 +28,7 @@ MPIRUN = VOLREN = None
 SCENE = ["--synthetic", "marschner-lobb", "--synthetic-size", "32", "--size", "96x80", "--view", "30,20"]
 TOKEN = "serve-test-token-0123"
 CONNECTION_LIMIT = 64  # WebServerConfig::max_connections
+CLIENT_LIMIT = 16  # WebServerConfig::max_clients
 
 MALFORMED = {
     "not JSON": "{view",
@@ -224,6 +225,27 @@ class ServeTest(unittest.TestCase):
                 s.close()
         self.assertTrue(viewer_client.wait_for(lambda: page_status(host, port) == 200, 10),
                         "the page is still refused after the idle connections closed")
+
+    def test_clients_beyond_the_limit_get_503_even_in_a_burst(self):
+        # Sent together, so that several handshakes may be in flight at once: the
+        # server counts a stream from the start of its handshake, not its end.
+        host, port = self.server.host, self.server.port
+        request = (f"GET /stream?token={TOKEN} HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\n"
+                   "Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+                   "Sec-WebSocket-Version: 13\r\n\r\n").encode()
+        burst = [socket.create_connection((host, port), timeout=30) for _ in range(CLIENT_LIMIT + 8)]
+        try:
+            for s in burst:
+                s.sendall(request)
+            statuses = [int(s.recv(4096).split(b" ", 2)[1]) for s in burst]
+            accepted = statuses.count(101)
+            # The steering client is one of the 16.
+            self.assertLessEqual(accepted, CLIENT_LIMIT - 1, statuses)
+            self.assertEqual(statuses.count(503), len(burst) - accepted, statuses)
+        finally:
+            for s in burst:
+                s.close()
+        self.steer_and_expect_frame(355)
 
 
 def closed_by_server(s):

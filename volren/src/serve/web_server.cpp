@@ -144,7 +144,9 @@ class WebServer::Impl {
     Impl* server_;
   };
 
-  size_t connections_ = 0;  // before ioc_: sessions still queued there end after it
+  // Before ioc_: sessions still queued there end after it.
+  size_t connections_ = 0;
+  size_t stream_sessions_ = 0;  // streams joined or in their handshake
   net::io_context ioc_{1};
   WebServerConfig config_;
   std::string page_;
@@ -159,8 +161,13 @@ class WebServer::Impl {
 // One client of the frame stream.
 class WebServer::Impl::StreamSession : public std::enable_shared_from_this<StreamSession> {
  public:
+  // Counted from here, before the handshake completes, so that a burst of
+  // upgrades cannot pass the client limit together.
   StreamSession(Impl& server, beast::tcp_stream&& stream, ConnectionSlot&& slot)
-      : server_(server), slot_(std::move(slot)), ws_(std::move(stream)) {}
+      : server_(server), slot_(std::move(slot)), ws_(std::move(stream)) {
+    ++server_.stream_sessions_;
+  }
+  ~StreamSession() { --server_.stream_sessions_; }
 
   void accept(Request req) {
     beast::get_lowest_layer(ws_).expires_never();  // the WebSocket's own timeouts (pings) take over
@@ -324,7 +331,7 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
     const std::string origin(req[http::field::origin]), host(req[http::field::host]);
     if (!origin.empty() && origin != "http://" + host && origin != "https://" + host)
       return refuse(http::status::forbidden, "a page of another origin may not connect");
-    if (server_.streams_.size() >= server_.config_.max_clients)
+    if (server_.stream_sessions_ >= server_.config_.max_clients)
       return refuse(http::status::service_unavailable, "too many clients");
     std::make_shared<StreamSession>(server_, std::move(stream_), std::move(slot_))->accept(std::move(req));
   }
