@@ -130,22 +130,22 @@ class WebServer::Impl {
   void joined(const std::shared_ptr<StreamSession>& s);
   void left(StreamSession* s);
 
-  // Held by whichever session owns a connection's socket; counts it.
-  class ConnectionSlot {
+  // One in a count for as long as it lives (moved: the new owner holds it).
+  class Counted {
    public:
-    explicit ConnectionSlot(Impl& server) : server_(&server) { ++server_->connections_; }
-    ConnectionSlot(ConnectionSlot&& other) noexcept : server_(std::exchange(other.server_, nullptr)) {}
-    ConnectionSlot& operator=(ConnectionSlot&&) = delete;
-    ~ConnectionSlot() {
-      if (server_) --server_->connections_;
+    explicit Counted(size_t& count) : count_(&count) { ++*count_; }
+    Counted(Counted&& other) noexcept : count_(std::exchange(other.count_, nullptr)) {}
+    Counted& operator=(Counted&&) = delete;
+    ~Counted() {
+      if (count_) --*count_;
     }
 
    private:
-    Impl* server_;
+    size_t* count_;
   };
 
   // Before ioc_: sessions still queued there end after it.
-  size_t connections_ = 0;
+  size_t connections_ = 0;      // held by whichever session owns the socket
   size_t stream_sessions_ = 0;  // streams joined or in their handshake
   net::io_context ioc_{1};
   WebServerConfig config_;
@@ -163,11 +163,8 @@ class WebServer::Impl::StreamSession : public std::enable_shared_from_this<Strea
  public:
   // Counted from here, before the handshake completes, so that a burst of
   // upgrades cannot pass the client limit together.
-  StreamSession(Impl& server, beast::tcp_stream&& stream, ConnectionSlot&& slot)
-      : server_(server), slot_(std::move(slot)), ws_(std::move(stream)) {
-    ++server_.stream_sessions_;
-  }
-  ~StreamSession() { --server_.stream_sessions_; }
+  StreamSession(Impl& server, beast::tcp_stream&& stream, Counted&& connection)
+      : server_(server), connection_(std::move(connection)), ws_(std::move(stream)) {}
 
   void accept(Request req) {
     beast::get_lowest_layer(ws_).expires_never();  // the WebSocket's own timeouts (pings) take over
@@ -272,7 +269,7 @@ class WebServer::Impl::StreamSession : public std::enable_shared_from_this<Strea
   }
 
   Impl& server_;
-  ConnectionSlot slot_;
+  Counted connection_, client_{server_.stream_sessions_};  // in both limits
   websocket::stream<beast::tcp_stream> ws_;
   beast::flat_buffer in_;
   std::deque<std::string> texts_;
@@ -285,7 +282,8 @@ class WebServer::Impl::StreamSession : public std::enable_shared_from_this<Strea
 // One HTTP connection: the page, or the upgrade to the frame stream.
 class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(Impl& server, tcp::socket&& socket) : server_(server), slot_(server), stream_(std::move(socket)) {}
+  HttpSession(Impl& server, tcp::socket&& socket)
+      : server_(server), connection_(server.connections_), stream_(std::move(socket)) {}
 
   void read() {
     parser_.emplace();
@@ -333,7 +331,7 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
       return refuse(http::status::forbidden, "a page of another origin may not connect");
     if (server_.stream_sessions_ >= server_.config_.max_clients)
       return refuse(http::status::service_unavailable, "too many clients");
-    std::make_shared<StreamSession>(server_, std::move(stream_), std::move(slot_))->accept(std::move(req));
+    std::make_shared<StreamSession>(server_, std::move(stream_), std::move(connection_))->accept(std::move(req));
   }
 
   void respond(http::response<http::string_body> res) {
@@ -349,7 +347,7 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
   }
 
   Impl& server_;
-  ConnectionSlot slot_;
+  Counted connection_;
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
