@@ -17,6 +17,19 @@ target_compile_options(loader_context_test PRIVATE ${PROJECT_WARNINGS})
 gtest_discover_tests(loader_context_test TEST_PREFIX "loader." NO_PRETTY_VALUES
   PROPERTIES LABELS unit ENVIRONMENT "DISPLAY=${TEST_X_DISPLAY}" FIXTURES_REQUIRED xvfb)
 
+# The loader against an oracle it did not produce: gl.xml, glx.xml and egl.xml
+# read with xml.etree, and the context asked directly, in 18 cells (OSMesa, EGL,
+# GLX x compatibility, core 3.3, core 4.5 x glewExperimental off and on).
+add_executable(loader_oracle_probe loader/oracle/context_probe.c)
+target_link_libraries(loader_oracle_probe PRIVATE glcontext ${CMAKE_DL_LIBS})
+target_compile_options(loader_oracle_probe PRIVATE ${PROJECT_WARNINGS})
+add_test(NAME loader.oracle
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/loader/oracle/loader_oracle_test.py
+          --probe $<TARGET_FILE:loader_oracle_probe> --libglew $<TARGET_FILE:GLEW>
+          --gl-xml ${KHRONOS_REGISTRY_DIR}/gl.xml --glx-xml ${KHRONOS_REGISTRY_DIR}/glx.xml
+          --egl-xml ${PROJECT_SOURCE_DIR}/registry/egl.xml)
+set_tests_properties(loader.oracle PROPERTIES LABELS unit)
+
 add_subdirectory(headers)
 add_subdirectory(abi)
 add_subdirectory(consumer)

@@ -51,6 +51,23 @@ static int version_at_least(int major, int minor, const struct glew_unit *u) {
   return major > u->major || (major == u->major && minor >= u->minor);
 }
 
+/* Looks up a unit's entry points; whether every one its flag needs resolved. */
+static int load_unit(const struct glew_unit *u, glew_getproc_fn getproc, int core_profile) {
+  int complete = 1;
+  for (unsigned j = 0; j < u->nall; ++j) {
+    unsigned k = glew_unit_commands[u->first + j];
+    const struct glew_command *c = &glew_commands[k];
+    if (core_profile && c->compat_only)
+      continue;
+    /* Units share entry points; the cache asks the getter once for each. */
+    if (!*c->slot && getproc)
+      *c->slot = lookup(getproc, k);
+    if (j < u->nflag && *c->slot == NULL)
+      complete = 0;
+  }
+  return complete;
+}
+
 void glew_load_api(int api, glew_getproc_fn getproc, const unsigned char *reported, int major,
                    int minor, int core_profile) {
   if (getproc)
@@ -64,21 +81,18 @@ void glew_load_api(int api, glew_getproc_fn getproc, const unsigned char *report
     if (u->api != api)
       continue;
     int on = u->is_feature ? version_at_least(major, minor, u) : reported[i];
-    /* glewExperimental loads the entry points of unreported extensions too,
-       but never turns their flags on. */
-    int load = on || (glewExperimental && !u->is_feature);
-    int complete = 1;
-    for (unsigned j = 0; j < u->nall; ++j) {
-      unsigned k = glew_unit_commands[u->first + j];
-      const struct glew_command *c = &glew_commands[k];
-      if (core_profile && c->compat_only)
-        continue;
-      /* Units share entry points; the cache asks the getter once for each. */
-      if (load && !*c->slot && getproc)
-        *c->slot = lookup(getproc, k);
-      if (j < u->nflag && *c->slot == NULL)
-        complete = 0;
-    }
-    *u->flag = (GLboolean)(on && complete && !u->undeclared);
+    *u->flag = (GLboolean)(on && load_unit(u, getproc, core_profile) && !u->undeclared);
+  }
+  /* glewExperimental loads the entry points of unreported extensions too, but
+     never turns their flags on. Only after every supported unit: OSMesa's
+     getter hands out 255 dynamic stubs for names outside its static table,
+     and once unreported names have used them up it answers NULL for real
+     functions too (GL 4.5's glGetnTexImage). */
+  if (!glewExperimental)
+    return;
+  for (unsigned i = 0; i < glew_unit_count; ++i) {
+    const struct glew_unit *u = &glew_units[i];
+    if (u->api == api && !u->is_feature && !reported[i])
+      load_unit(u, getproc, core_profile);
   }
 }

@@ -1,0 +1,79 @@
+"""The registry read independently of glgen: per version and extension, the
+commands a context of one profile needs for it. Only xml.etree; no code of the
+generator. Used by the loader oracle.
+
+Rules, from the registry's schema (readme.pdf of the Khronos registry):
+- a <feature> requires its own commands; <remove profile="core"> takes commands
+  out of a core context from that version on, and a later <require> may bring
+  them back (GL 4.3 restores glGetPointerv);
+- a <require>/<remove> with api= or profile= applies only to that API/profile;
+- an <extension> belongs to the APIs its supported="a|b" names ("glcore" is
+  the GL core profile);
+- a <require> whose comment says it is "supported only if" another extension
+  is present (or "depends on" one) is part of that other extension's support,
+  not of this one's, so it does not decide this one.
+"""
+import re
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+
+PROFILE_NAMES = {"compat": "compatibility", "core": "core"}
+_CONDITIONAL = re.compile(r"supported only if|depends on", re.IGNORECASE)
+
+
+@dataclass
+class Unit:
+    name: str
+    api: str
+    version: tuple | None          # (major, minor) for a feature, None for an extension
+    commands: list = field(default_factory=list)
+
+
+def _applies(element, api, profile):
+    return (element.get("api") in (None, api)
+            and element.get("profile") in (None, PROFILE_NAMES[profile]))
+
+
+def _commands(block):
+    return [c.get("name") for c in block.findall("command")]
+
+
+def read_units(path, api, profile, context_version):
+    """Units of `api` ("gl", "glx", "egl") for a context of `profile`
+    ("compat"|"core") and `context_version`, each with the commands its flag
+    needs in such a context."""
+    root = ET.parse(path).getroot()
+    units = {}
+    features = sorted((f for f in root.iter("feature") if f.get("api") == api),
+                      key=lambda f: tuple(int(x) for x in f.get("number").split(".")))
+
+    # What a context of this version and profile has: requires add, removes take away.
+    present = set()
+    for f in features:
+        if tuple(int(x) for x in f.get("number").split(".")) > context_version:
+            break
+        for block in f:
+            if block.tag in ("require", "remove") and _applies(block, api, profile):
+                names = set(_commands(block))
+                present = present | names if block.tag == "require" else present - names
+
+    for f in features:
+        version = tuple(int(x) for x in f.get("number").split("."))
+        own = []
+        for block in f.findall("require"):
+            if _applies(block, api, profile):
+                own += [c for c in _commands(block) if c not in own]
+        if version <= context_version:
+            own = [c for c in own if c in present]
+        units[f.get("name")] = Unit(f.get("name"), api, version, own)
+
+    tags = {"gl": {"gl", "glcore"}}.get(api, {api})
+    for ext in root.iter("extension"):
+        if not tags & set((ext.get("supported") or "").split("|")):
+            continue
+        own = []
+        for block in ext.findall("require"):
+            if _applies(block, api, profile) and not _CONDITIONAL.search(block.get("comment") or ""):
+                own += [c for c in _commands(block) if c not in own]
+        units[ext.get("name")] = Unit(ext.get("name"), api, None, own)
+    return units
