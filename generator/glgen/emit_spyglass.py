@@ -190,7 +190,7 @@ class SpyglassEmitter:
             out.append(f"  const spy_arg args[{len(params)}] = {{{values}}};")
         args = "args" if params else "NULL"
         out.append(f"  struct spy_call call;")
-        out.append(f"  spy_begin(&call, {index}, {args});")
+        out.append(f"  spy_begin(&call, {index}, {args}, SPY_CALLER());")
         if ret == "void":
             out.append(f"  {call};")
             out.append("  spy_end(&call, NULL);")

@@ -114,6 +114,8 @@ void define_options(CLI::App &app, Options &opts) {
     add_flag(app, "--deterministic", opts.deterministic, "Make the trace the same from run to run");
     add_flag(app, "--no-follow", opts.no_follow, "Do not trace the programs PROGRAM starts");
     add_flag(app, "--no-trace", opts.no_trace, "Print no calls; --stats and error checks still run");
+    add_flag(app, "--nested", opts.nested,
+             "Also print the calls a GL library makes inside a traced call, marked '// nested'");
     add_value(app, "--shim", opts.shim, "Preload this libspyglass.so instead of the one found", "PATH", kNonEmptyPath);
 }
 

@@ -23,6 +23,7 @@ struct Options {
     bool deterministic = false;
     bool no_follow = false;
     bool no_trace = false;
+    bool nested = false;
     std::string shim;
     std::vector<std::string> command;  // PROGRAM ARGS...
 };

@@ -65,6 +65,7 @@ EnvVars spyglass_environment(const Options &opts) {
         {"SPYGLASS_DETERMINISTIC", flag(opts.deterministic)},
         {"SPYGLASS_FOLLOW", flag(!opts.no_follow)},
         {"SPYGLASS_TRACE", flag(!opts.no_trace)},
+        {"SPYGLASS_NESTED", flag(opts.nested)},
         // The shim's own bookkeeping: empty starts a new traced session.
         {"SPYGLASS_OWNER_PID", ""},
         {"SPYGLASS_STARTED", ""},

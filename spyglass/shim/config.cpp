@@ -53,6 +53,7 @@ void load_config() {
   c.deterministic = flag("SPYGLASS_DETERMINISTIC", false);
   c.follow = flag("SPYGLASS_FOLLOW", true);
   c.trace = flag("SPYGLASS_TRACE", true);
+  c.nested = flag("SPYGLASS_NESTED", false);
   c.breaks = globs("SPYGLASS_BREAK");
   c.filters = globs("SPYGLASS_FILTER");
   c.excludes = globs("SPYGLASS_EXCLUDE");
@@ -63,6 +64,7 @@ void load_config() {
 // Decided once per command, so a wrapper tests one byte per call.
 void apply_states() {
   const Config &c = the_config;
+  bool any_chosen = false;
   for (unsigned i = 0; i < spy_command_count; ++i) {
     const char *name = spy_commands[i].name;
     unsigned char state = 0;
@@ -77,8 +79,16 @@ void apply_states() {
     }
     if (matches_any(c.breaks, name))
       state |= SPY_S_BREAK;
+    // A call left out by a filter is still seen, so that what the library
+    // calls inside it is not taken for the program's (below, when any is chosen).
+    if (!chosen)
+      state |= SPY_S_DEPTH;
+    any_chosen |= chosen && (state & ~(SPY_S_DEPTH | SPY_S_BREAK));
     spy_state[i] = state;
   }
+  if (!any_chosen)  // nothing is printed or counted: no call needs to be seen
+    for (unsigned i = 0; i < spy_command_count; ++i)
+      spy_state[i] &= static_cast<unsigned char>(~SPY_S_DEPTH);
 }
 
 void stop_tracing() { std::memset(spy_state, 0, spy_command_count); }

@@ -290,6 +290,12 @@ void format_result(Line &line, unsigned command, const spy_arg &result) {
   if (c.result.kind == SPY_K_VOID)
     return;
   line.put(" = ");
+  // A returned string is the driver's (vendor, version, extensions): it
+  // changes with every driver update, so a reproducible trace names it.
+  if (c.result.kind == SPY_K_STRING && config().deterministic && result.u) {
+    line.put("<driver string>");
+    return;
+  }
   format_value(line, c.result, c.ns, &result, 0);
 }
 

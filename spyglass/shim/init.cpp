@@ -24,6 +24,7 @@ void finish() {
   if (finished)
     return;
   finished = true;
+  close_open_line_for_signal(0);  // an exit from inside a call (a callback's)
   if (config().stats)
     print_stats();
   flush_output();

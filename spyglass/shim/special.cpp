@@ -8,13 +8,13 @@ using proc = void (*)(void);
 using getter_fn = void *(*)(const char *);
 
 // The real getter's answer, traced; a known name gets the shim's wrapper back.
-proc wrap_getter(int self, unsigned ns, const char *name) {
+proc wrap_getter(int self, unsigned ns, const char *name, const void *caller) {
   auto real = reinterpret_cast<getter_fn>(spy::real_getter(ns));
   spy_arg args[1] = {{.u = static_cast<uint64_t>(reinterpret_cast<uintptr_t>(name))}};
   spy_call call;
   bool traced = self >= 0 && spy_state[self] != 0;
   if (traced)
-    spy_begin(&call, static_cast<unsigned>(self), args);
+    spy_begin(&call, static_cast<unsigned>(self), args, caller);
   void *p = real && name ? real(name) : nullptr;
   void *handed = p;
   if (p) {
@@ -41,12 +41,14 @@ extern "C" {
 
 unsigned int spy_wrapper_glGetError(void) {
   static const int self = spy::find_command("glGetError");
-  unsigned error = 0;
-  bool pending = spy::take_pending_error(&error);
-  bool traced = self >= 0 && (spy_state[self] & SPY_S_PRINT);
+  bool traced = self >= 0 && spy_state[self] != 0;
   spy_call call;
   if (traced)
-    spy_begin(&call, static_cast<unsigned>(self), nullptr);
+    spy_begin(&call, static_cast<unsigned>(self), nullptr, SPY_CALLER());
+  // The errors the shim read belong to the program, not to a library asking
+  // from inside another call.
+  unsigned error = 0;
+  bool pending = !(traced && call.nested) && spy::take_pending_error(&error);
   if (!pending) {
     using fn = unsigned (*)(void);
     error = reinterpret_cast<fn>(SPY_REAL(self))();
@@ -60,19 +62,19 @@ unsigned int spy_wrapper_glGetError(void) {
 
 proc spy_wrapper_glXGetProcAddressARB(const unsigned char *name) {
   static const int self = spy::find_command("glXGetProcAddressARB");
-  return wrap_getter(self, SPY_NS_GLX, reinterpret_cast<const char *>(name));
+  return wrap_getter(self, SPY_NS_GLX, reinterpret_cast<const char *>(name), SPY_CALLER());
 }
 proc spy_wrapper_glXGetProcAddress(const unsigned char *name) {
   static const int self = spy::find_command("glXGetProcAddress");
-  return wrap_getter(self, SPY_NS_GLX, reinterpret_cast<const char *>(name));
+  return wrap_getter(self, SPY_NS_GLX, reinterpret_cast<const char *>(name), SPY_CALLER());
 }
 proc spy_wrapper_eglGetProcAddress(const char *name) {
   static const int self = spy::find_command("eglGetProcAddress");
-  return wrap_getter(self, SPY_NS_EGL, name);
+  return wrap_getter(self, SPY_NS_EGL, name, SPY_CALLER());
 }
 proc spy_wrapper_OSMesaGetProcAddress(const char *name) {
   static const int self = spy::find_command("OSMesaGetProcAddress");
-  return wrap_getter(self, SPY_NS_OSMESA, name);
+  return wrap_getter(self, SPY_NS_OSMESA, name, SPY_CALLER());
 }
 
 // Exported under the real names.

@@ -15,7 +15,7 @@ namespace spy {
 struct Config {
   std::string output;  // empty: stderr
   bool errors = true, symbolize = false, break_on_error = false, stats = false;
-  bool deterministic = false, follow = true, trace = true;
+  bool deterministic = false, follow = true, trace = true, nested = false;
   std::vector<std::string> breaks, filters, excludes;
   long frames = 0;     // 0: unlimited
 };
@@ -64,7 +64,7 @@ void print_stats();
 void enable_stats();
 double tick_ns();
 bool take_pending_error(unsigned *error);
-void close_open_line_for_signal(int sig);
+void close_open_line_for_signal(int sig);  // sig 0: an exit inside a call
 
 // signals.cpp: flush on the signals that end a process, keep the application's handlers
 void install_signal_handlers();

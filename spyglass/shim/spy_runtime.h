@@ -82,17 +82,24 @@ extern const unsigned spy_group_count;
 extern const struct spy_enum spy_gl_enums[]; /* every GL enum, sorted by value */
 extern const unsigned spy_gl_enum_count;
 
-enum spy_state_bit { SPY_S_PRINT = 1, SPY_S_STATS = 2, SPY_S_ERRORS = 4, SPY_S_BREAK = 8 };
+/* SPY_S_DEPTH: neither printed nor counted, but seen, so that the calls a
+   library makes inside it are known as the library's (with --filter). */
+enum spy_state_bit { SPY_S_PRINT = 1, SPY_S_STATS = 2, SPY_S_ERRORS = 4, SPY_S_BREAK = 8, SPY_S_DEPTH = 16 };
 
 /* What spy_begin leaves for spy_end. */
 struct spy_call {
   unsigned command;
   const spy_arg *args;
   uint64_t start_ticks;
+  int line;           /* its line among the thread's pending lines, -1: none */
+  unsigned char state;  /* what is done for this call: spy_state, less what nesting rules out */
+  unsigned char nested; /* made by a GL library inside another traced call */
 };
 
 SPY_HIDDEN void *spy_resolve(unsigned command);
-SPY_HIDDEN void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args);
+/* caller: the wrapper's return address, which tells the program's calls from
+   those a GL library makes while inside another traced call. */
+SPY_HIDDEN void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, const void *caller);
 SPY_HIDDEN void spy_end(struct spy_call *call, const spy_arg *result);
 
 /* Hand-written wrappers (special.cpp), exported under the real names by
@@ -105,6 +112,7 @@ SPY_HIDDEN void (*spy_wrapper_OSMesaGetProcAddress(const char *name))(void);
 
 #define SPY_REAL(i) (spy_real[i] ? spy_real[i] : spy_resolve(i))
 #define SPY_FAST(i) (__builtin_expect(spy_state[i] == 0, 1))
+#define SPY_CALLER() __builtin_extract_return_addr(__builtin_return_address(0))
 
 #ifdef __cplusplus
 }

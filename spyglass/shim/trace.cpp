@@ -21,14 +21,24 @@ namespace {
 constexpr int kMaxPending = 8;
 
 // Per thread: its number, whether it is inside glBegin/glEnd, the errors the
-// shim read that the application has not asked for yet, and the line.
+// shim read that the application has not asked for yet, and the lines of the
+// traced calls in progress. A call made inside another one waits with its line
+// until the outermost call returns, so the lines come out in the order the calls
+// began and none overwrites another's.
 struct ThreadState {
   int id = 0;
   bool in_begin_end = false;
   unsigned pending[kMaxPending];
   int npending = 0;
-  Line line;
-  bool line_open = false;
+  int depth = 0;                    // traced calls in progress
+  const void *outer_caller = nullptr;  // who made the outermost one
+  const void *outer_object = nullptr;  // its object, found when first needed
+  struct PendingLine {
+    Line text;
+    bool open;
+  };
+  std::vector<PendingLine> lines;  // grows only while calls are nested
+  size_t nlines = 0;
 };
 thread_local ThreadState thread_state;
 
@@ -39,6 +49,42 @@ struct CommandStats {
   std::atomic<uint64_t> calls{0}, ticks{0};
 };
 CommandStats *command_stats;  // spy_command_count entries, with --stats
+
+const void *object_of(const void *address) {
+  Dl_info info;
+  return address && dladdr(address, &info) ? info.dli_fbase : nullptr;
+}
+
+// A call made while another traced call is in progress on the thread, by
+// another object than the one that made the outer call: the GL library's own
+// business (Mesa's glFinish calls OSMesaGetCurrentContext). A call from the
+// program's own object, say from its debug callback, is the program's.
+bool made_by_library(ThreadState &t, const void *caller) {
+  if (t.depth == 0)
+    return false;
+  if (!t.outer_object)
+    t.outer_object = object_of(t.outer_caller);
+  return object_of(caller) != t.outer_object;
+}
+
+// A new line at the end of the thread's pending ones; its index.
+size_t add_line(ThreadState &t) {
+  if (t.nlines == t.lines.size())
+    t.lines.emplace_back();
+  ThreadState::PendingLine &p = t.lines[t.nlines];
+  p.text.size = 0;
+  p.open = true;
+  thread_prefix(p.text);
+  return t.nlines++;
+}
+
+// The thread's lines, in the order their calls began, once the outermost
+// call has returned.
+void write_pending_lines(ThreadState &t) {
+  for (size_t i = 0; i < t.nlines; ++i)
+    write_line(t.lines[i].text);
+  t.nlines = 0;
+}
 
 ThreadState &current() {
   ThreadState &t = thread_state;
@@ -121,8 +167,8 @@ void check_error(ThreadState &t, unsigned command, const spy_arg *args) {
     return;
   if (t.npending < kMaxPending)
     t.pending[t.npending++] = error;  // handed back by the glGetError wrapper
-  Line line;
-  thread_prefix(line);
+  Line &line = t.lines[add_line(t)].text;  // after the call's line
+  t.lines[t.nlines - 1].open = false;
   line.put("Error: ");
   const char *name = group_name_of(spy_commands[find_command("glGetError")].result.group, error);
   if (name)
@@ -131,9 +177,11 @@ void check_error(ThreadState &t, unsigned command, const spy_arg *args) {
     line.put_hex(error);
   put_stack(line);
   line.put('\n');
-  write_line(line);
-  if (config().break_on_error)
+  if (config().break_on_error) {
+    if (t.depth == 0)
+      write_pending_lines(t);  // the debugger's stop shows the call and its error
     breakpoint("error", command, args);
+  }
 }
 
 void end_frame() {
@@ -168,16 +216,23 @@ double tick_ns() {
   return elapsed ? (now_ns() - start_ns_value) / static_cast<double>(elapsed) : 0.0;
 }
 
-// From a fatal-signal handler: the call that never returned still gets its line.
+// From a fatal-signal handler or an exit inside a call: the calls that never
+// returned still get their lines.
 void close_open_line_for_signal(int sig) {
   ThreadState &t = thread_state;
-  if (!t.line_open)
-    return;
-  t.line.put("; // did not return: signal ");
-  t.line.put_int(sig);
-  t.line.put('\n');
-  t.line_open = false;
-  write_line(t.line);
+  for (size_t i = 0; i < t.nlines; ++i) {
+    ThreadState::PendingLine &p = t.lines[i];
+    if (!p.open)
+      continue;
+    p.text.put("; // did not return");
+    if (sig) {
+      p.text.put(": signal ");
+      p.text.put_int(sig);
+    }
+    p.text.put('\n');
+    p.open = false;
+  }
+  write_pending_lines(t);
 }
 
 void thread_prefix(Line &line) {
@@ -188,7 +243,7 @@ void thread_prefix(Line &line) {
   }
 }
 
-void output_after_fork_child() { thread_state.line_open = false; }
+void output_after_fork_child() { thread_state.nlines = 0; }
 
 // Errors the shim read and the application has not asked for yet.
 bool take_pending_error(unsigned *error) {
@@ -256,27 +311,45 @@ void enable_stats() {
 
 extern "C" {
 
-void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args) {
+void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, const void *caller) {
   using namespace spy;
+  ThreadState &t = current();
   unsigned char state = spy_state[command];
+  call->nested = state != SPY_S_DEPTH && made_by_library(t, caller);
+  if (call->nested) {
+    // Not the program's call: never counted, checked or stopped at (reading
+    // the error would take it from the library); printed with --nested only.
+    state = config().nested && (state & SPY_S_PRINT) ? SPY_S_PRINT : 0;
+  }
+  if (t.depth++ == 0) {
+    t.outer_caller = caller;
+    t.outer_object = nullptr;
+  }
+  call->state = state;
+  if (state == SPY_S_DEPTH)  // left out by a filter: only seen
+    return;
   call->command = command;
   call->args = args;
+  call->line = -1;
   if (state & SPY_S_BREAK)
     breakpoint("--break", command, args);
   if (state & SPY_S_PRINT) {
-    ThreadState &t = current();
-    t.line.size = 0;
-    thread_prefix(t.line);
-    format_call(t.line, command, args);
-    t.line_open = true;
+    call->line = static_cast<int>(add_line(t));
+    format_call(t.lines[call->line].text, command, args);
   }
   call->start_ticks = (state & SPY_S_STATS) ? ticks() : 0;
 }
 
 void spy_end(struct spy_call *call, const spy_arg *result) {
   using namespace spy;
+  unsigned char state = call->state;
+  if (state == SPY_S_DEPTH) {
+    ThreadState &t = thread_state;
+    if (t.depth > 0)
+      --t.depth;
+    return;
+  }
   unsigned command = call->command;
-  unsigned char state = spy_state[command];
   if (state & SPY_S_STATS) {
     uint64_t spent = ticks() - call->start_ticks;
     command_stats[command].calls.fetch_add(1, std::memory_order_relaxed);
@@ -284,20 +357,29 @@ void spy_end(struct spy_call *call, const spy_arg *result) {
   }
   const spy_command &c = spy_commands[command];
   ThreadState &t = current();
-  if ((state & SPY_S_PRINT) && t.line_open) {
+  if (call->line >= 0 && static_cast<size_t>(call->line) < t.nlines && t.lines[call->line].open) {
+    Line &line = t.lines[call->line].text;
     if (result)
-      format_result(t.line, command, *result);
-    t.line.put(";\n");
-    t.line_open = false;
-    write_line(t.line);
+      format_result(line, command, *result);
+    line.put(call->nested ? "; // nested\n" : ";\n");
+    t.lines[call->line].open = false;
   }
+  if (t.depth > 0)
+    --t.depth;
+  if (call->nested)
+    return;
   if (c.flags & SPY_F_BEGIN)
     t.in_begin_end = true;
   if (c.flags & SPY_F_END)
     t.in_begin_end = false;
-  // Asking glGetError between glBegin and glEnd is itself an error.
-  if ((state & SPY_S_ERRORS) && c.ns == SPY_NS_GL && !t.in_begin_end && !(c.flags & SPY_F_NO_ERROR_CHECK))
+  // Asking glGetError between glBegin and glEnd is itself an error. Inside
+  // another call (the program's debug callback) the error is the outer call's,
+  // which is checked when it returns.
+  if ((state & SPY_S_ERRORS) && c.ns == SPY_NS_GL && !t.in_begin_end && t.depth == 0 &&
+      !(c.flags & SPY_F_NO_ERROR_CHECK))
     check_error(t, command, call->args);
+  if (t.depth == 0)
+    write_pending_lines(t);
   if (c.flags & SPY_F_FRAME)
     end_frame();
 }

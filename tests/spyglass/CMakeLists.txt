@@ -2,12 +2,15 @@
 # by spy_test.py; golden traces live in tests/golden/.
 add_subdirectory(programs)
 
-set(spy_cases osmesa_golden value_formats transparent_errors symbolize crash threads fork exec
+set(spy_cases osmesa_golden osmesa_record nested value_formats transparent_errors symbolize crash threads fork exec
     breakpoint breakpoint_without_debugger filter stats glx egl no_gl launcher_errors killed own_handlers
     cancelled_thread)
 set(spy_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.py
     --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs
     --golden ${PROJECT_SOURCE_DIR}/tests/golden --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+foreach(file IN LISTS GLGEN_REGISTRY_FILES)
+  list(APPEND spy_runner --registry ${file})
+endforeach()
 foreach(case IN LISTS spy_cases)
   add_test(NAME spyglass.${case} COMMAND ${spy_runner} ${case})
   set_tests_properties(spyglass.${case} PROPERTIES LABELS unit)

@@ -15,6 +15,10 @@ import signal
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracle"))
+import registry  # noqa: E402
+import trace_record  # noqa: E402
+
 LINE = re.compile(r"^(\[T\d+\] )?([A-Za-z_][A-Za-z0-9_]*\(.*\)( = .*)?;|Error: .*|// .*)$")
 
 
@@ -51,32 +55,107 @@ class Runner:
         with open(path, encoding="utf-8", errors="replace") as f:
             return result, f.read()
 
+    def trace_and_record(self, argv, options=(), **kw):
+        """The trace, and the program's own record of its calls (spy_record.h)."""
+        record = self.trace_path("record.txt")
+        if os.path.exists(record):
+            os.remove(record)
+        result, text = self.trace(argv, options, env=dict(os.environ, SPY_RECORD=record), **kw)
+        with open(record, encoding="utf-8") as f:
+            return result, text, f.read()
 
-def golden_compare(r, name, text):
+    def enums(self):
+        if not hasattr(self, "_enums"):
+            self._enums = registry.read_enum_values(*self.args.registry)
+        return self._enums
+
+
+def check_against_record(r, record, text, what="the trace"):
+    """Oracle 1: the calls in the trace are the calls the program says it made."""
+    differences = trace_record.compare(record, text, r.enums())
+    check(not differences, f"{what} differs from the program's own record:\n  " + "\n  ".join(differences))
+
+
+# Strings a driver returns (vendor, renderer, version) differ from one Mesa to
+# the next; --deterministic names them instead, so a golden file holds none.
+DRIVER_STRINGS = re.compile(r'^.*\) = ".*$', re.M)
+
+
+def golden_compare(r, name, text, must_hold):
+    """The trace equals the golden file, and both pass must_hold(text), the
+    check of what the trace must contain. --update prints the diff and writes
+    the file, unless the new trace fails that check."""
     path = os.path.join(r.args.golden, name + ".trace")
+    want = ""
+    if os.path.exists(path):
+        with open(path, encoding="utf-8") as f:
+            want = f.read()
+    diff = "".join(difflib.unified_diff(want.splitlines(True), text.splitlines(True),
+                                        "golden/" + name, "traced", n=2))
+    check(not DRIVER_STRINGS.search(text), f"a driver's string in the trace: {DRIVER_STRINGS.search(text)}")
+    try:
+        must_hold(text)
+    except Failure as e:
+        raise Failure(f"the new trace fails its check, so {path} is not written: {e}" if r.args.update else str(e))
     if r.args.update:
+        print(diff or f"spy_test: {path} unchanged")
         with open(path, "w", encoding="utf-8") as f:
             f.write(text)
         print(f"spy_test: wrote {path}")
         return
-    check(os.path.exists(path), f"no golden trace {path}; run tests/golden/regenerate.sh")
-    with open(path, encoding="utf-8") as f:
-        want = f.read()
+    check(os.path.exists(path), f"no golden trace {path}; build the target update-golden-traces")
+    try:
+        must_hold(want)
+    except Failure as e:
+        raise Failure(f"{path} fails its check: {e}")
     if want != text:
-        diff = "".join(difflib.unified_diff(want.splitlines(True), text.splitlines(True),
-                                            "golden/" + name, "traced", n=2))
         raise Failure(f"trace differs from {path}:\n{diff}")
 
 
 # --- cases -------------------------------------------------------------------
 
 def case_osmesa_golden(r):
-    """Both call paths under OSMesa, byte-identical to the golden trace."""
-    result, text = r.trace([r.program("osmesa_calls")], ["--deterministic"])
+    """Both call paths under OSMesa, byte-identical to the golden trace, whose
+    calls are the ones the program recorded."""
+    result, text, record = r.trace_and_record([r.program("osmesa_calls")], ["--deterministic"])
     check(result.returncode == 0, f"program failed: {result.stderr}")
     _, again = r.trace([r.program("osmesa_calls")], ["--deterministic"])
     check(text == again, "two --deterministic runs differ")
-    golden_compare(r, "osmesa_calls", text)
+    golden_compare(r, "osmesa_calls", text, lambda t: check_against_record(r, record, t))
+
+
+def case_osmesa_record(r):
+    """Oracle 1 without --deterministic: every call osmesa_calls makes, once, in order."""
+    result, text, record = r.trace_and_record([r.program("osmesa_calls")])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    check_against_record(r, record, text)
+
+
+def case_nested(r):
+    """Calls made inside a traced call: the library's are left out (--nested shows
+    them, marked); the program's own, from its debug callback, are traced."""
+    result, text, record = r.trace_and_record([r.program("debug_callback")])
+    check(result.returncode == 0, f"program failed: {result.stdout}{result.stderr}")
+    check_against_record(r, record, text)
+    check("// nested" not in text, "a nested call printed without --nested")
+    lines = text.splitlines()
+    i = lines.index("glEnable(0x0 /* invalid EnableCap */);")
+    check(lines[i + 1].startswith("glGetString(GL_RENDERER) = ") and
+          lines[i + 2] == "glIsEnabled(GL_DEBUG_OUTPUT) = GL_TRUE;" and
+          lines[i + 3].startswith("Error: GL_INVALID_ENUM"),
+          f"the callback's calls and then glEnable(0)'s error do not follow it: {lines[i:i + 4]}")
+    result, text, record = r.trace_and_record([r.program("osmesa_calls")], ["--nested"])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    check_against_record(r, record, text)
+    lines = text.splitlines()
+    i = lines.index("glFinish();")
+    check(re.fullmatch(r"OSMesaGetCurrentContext\(\) = 0x[0-9a-f]+; // nested", lines[i + 1]),
+          f"--nested: no nested OSMesaGetCurrentContext after glFinish: {lines[i:i + 3]}")
+    # glFinish filtered out: what Mesa calls inside it is still not the program's.
+    result, text = r.trace([r.program("osmesa_calls")], ["--filter", "OSMesa*"])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    check("OSMesaGetCurrentContext" not in text, "--filter OSMesa*: Mesa's call inside glFinish traced")
+    check(len(re.findall(r"^OSMesaGetProcAddress\(", text, re.M)) == 8, "--filter OSMesa*: getter calls lost")
 
 
 def case_value_formats(r):
@@ -154,6 +233,10 @@ def case_threads(r):
             per_thread[m.group(2)] += 1
     check(sorted(per_thread.values()) == [calls] * threads,
           f"glClearColor per thread: {dict(per_thread)}")
+    # Oracle 1 on a smaller run: each thread's calls and arguments, in its order.
+    result, text, record = r.trace_and_record([r.program("threads"), "4", "2000"])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    check_against_record(r, record, text)
 
 
 def case_fork(r):
@@ -340,6 +423,8 @@ def main():
     p.add_argument("--programs", required=True)
     p.add_argument("--golden", required=True)
     p.add_argument("--work", required=True)
+    p.add_argument("--registry", action="append", required=True,
+                   help="a registry XML file whose enums name values (repeatable)")
     p.add_argument("--update", action="store_true", help="rewrite golden traces")
     p.add_argument("case", choices=sorted(CASES))
     args = p.parse_args()

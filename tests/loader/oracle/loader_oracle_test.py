@@ -2,7 +2,7 @@
 """The loader against an oracle it did not produce.
 
 For each cell (platform x context x glewExperimental) the registry is read
-here (registry_units.py, xml.etree only), the context is asked directly by
+here (tests/oracle/registry.py, xml.etree only), the context is asked directly by
 context_probe (version, profile, extensions, and for each command whether the
 platform library exports it and what its getter answers), and libGLEW's flags
 are read by name from the same process after glewInit. A unit's expected flag:
@@ -22,9 +22,8 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-from registry_units import read_units  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "oracle"))
+from registry import read_units  # noqa: E402
 from xserver import PrivateXvfb  # noqa: E402
 
 CONTEXTS = {"compat": ("compat", 0, 0), "core33": ("core", 3, 3), "core45": ("core", 4, 5)}

@@ -5,6 +5,7 @@
  * when it answers GetProcAddress). Every printed value is one the tracer
  * could disturb: the error the program itself reads back, returned ids and
  * query results. Nothing printed depends on the driver's version strings.
+ * Every call is RECORDED, the program's own list that the trace must equal.
  */
 #define SPY_WITH_OSMESA
 #include "spy_common.h"
@@ -37,7 +38,7 @@ static const char *const fragment_source =
 typedef void (*generic_fn)(void);
 
 static generic_fn proc(const char *name) {
-  generic_fn p = (generic_fn)OSMesaGetProcAddress(name);
+  generic_fn p = (generic_fn)RECORDED(OSMesaGetProcAddress, "s", name);
   if (!p)
     spy_die("OSMesaGetProcAddress(\"%s\") returned NULL", name);
   return p;
@@ -61,51 +62,51 @@ int main(int argc, char **argv) {
   PFNGLDELETEBUFFERSPROC delete_buffers = (PFNGLDELETEBUFFERSPROC)proc("glDeleteBuffers");
 
   /* Floats, a bitmask of two named bits, an enum, and immediate mode. */
-  glClearColor(0.5f, 0.5f, 0.5f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glBegin(GL_POINTS);
-  glVertex2f(0.25f, -0.5f);
-  glEnd();
+  RECORDED(glClearColor, "ffff", 0.5f, 0.5f, 0.5f, 1.0f);
+  RECORDED(glClear, "u", GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  RECORDED(glBegin, "u", GL_POINTS);
+  RECORDED(glVertex2f, "ff", 0.25f, -0.5f);
+  RECORDED0(glEnd);
 
   /* GL_ZERO shares the value 0 with GL_NONE, GL_FALSE, GL_POINTS... */
-  blend_func(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
-  glDrawBuffer(GL_NONE);
+  RECORDED_AS("glBlendFunc", blend_func, "uu", GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+  RECORDED(glDrawBuffer, "u", GL_NONE);
   /* OSMesa starts on GL_FRONT (it is single-buffered), but Mesa accepts
    * GL_BACK without an error, which keeps glEnable(0)'s error the first. */
-  glDrawBuffer(GL_BACK);
+  RECORDED(glDrawBuffer, "u", GL_BACK);
 
   /* Booleans, then the all-bits mask and a mask with a bit no name covers. */
-  glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
-  glPushAttrib(GL_ALL_ATTRIB_BITS);
-  glPopAttrib();
-  glPushAttrib(GL_CURRENT_BIT | UNNAMED_ATTRIB_BIT);
-  glPopAttrib();
+  RECORDED(glColorMask, "uuuu", GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
+  RECORDED(glPushAttrib, "u", GL_ALL_ATTRIB_BITS);
+  RECORDED0(glPopAttrib);
+  RECORDED(glPushAttrib, "u", GL_CURRENT_BIT | UNNAMED_ATTRIB_BIT);
+  RECORDED0(glPopAttrib);
 
   /* A tracer that polls glGetError must hand this error back to us. */
-  glEnable(0);
-  printf("glGetError after glEnable(0): 0x%04x\n", (unsigned)glGetError());
+  RECORDED(glEnable, "u", 0);
+  printf("glGetError after glEnable(0): 0x%04x\n", (unsigned)RECORDED0(glGetError));
 
-  glEnable(GL_BLEND);
-  printf("glIsEnabled(GL_BLEND): %u\n", (unsigned)glIsEnabled(GL_BLEND));
-  printf("glGetString(GL_VENDOR) non-NULL: %s\n", glGetString(GL_VENDOR) ? "yes" : "no");
+  RECORDED(glEnable, "u", GL_BLEND);
+  printf("glIsEnabled(GL_BLEND): %u\n", (unsigned)RECORDED(glIsEnabled, "u", GL_BLEND));
+  printf("glGetString(GL_VENDOR) non-NULL: %s\n", RECORDED(glGetString, "u", GL_VENDOR) ? "yes" : "no");
 
-  GLuint shader = create_shader(GL_FRAGMENT_SHADER);
+  GLuint shader = RECORDED_AS("glCreateShader", create_shader, "u", GL_FRAGMENT_SHADER);
   printf("glCreateShader(GL_FRAGMENT_SHADER): %u\n", shader);
-  shader_source(shader, 1, &fragment_source, NULL);
-  compile_shader(shader);
+  RECORDED_AS("glShaderSource", shader_source, "uipp", shader, 1, &fragment_source, NULL);
+  RECORDED_AS("glCompileShader", compile_shader, "u", shader);
   GLint compiled = 0;
-  get_shaderiv(shader, GL_COMPILE_STATUS, &compiled);
+  RECORDED_AS("glGetShaderiv", get_shaderiv, "uup", shader, GL_COMPILE_STATUS, &compiled);
   printf("GL_COMPILE_STATUS: %d\n", compiled);
-  delete_shader(shader);
+  RECORDED_AS("glDeleteShader", delete_shader, "u", shader);
 
   GLuint buffer = 0;
-  gen_buffers(1, &buffer);
+  RECORDED_AS("glGenBuffers", gen_buffers, "ip", 1, &buffer);
   printf("glGenBuffers: %u\n", buffer);
-  delete_buffers(1, &buffer);
+  RECORDED_AS("glDeleteBuffers", delete_buffers, "ip", 1, &buffer);
 
-  glFinish();
-  printf("final glGetError: 0x%04x\n", (unsigned)glGetError());
+  RECORDED0(glFinish);
+  printf("final glGetError: 0x%04x\n", (unsigned)RECORDED0(glGetError));
 
-  OSMesaDestroyContext(ctx);
+  RECORDED(OSMesaDestroyContext, "p", ctx);
   return 0;
 }

@@ -1,15 +1,22 @@
 /*
- * Shared by the spyglass test programs: the one-line error convention and an
- * OSMesa context. Everything here is static, so each program stays a single
+ * Shared by the spyglass test programs: the one-line error convention, the
+ * program's own record of its calls (spy_record.h) and an OSMesa context. Everything here is static, so each program stays a single
  * translation unit that links only system libraries.
  */
 #ifndef SPY_COMMON_H
 #define SPY_COMMON_H
 
+/* POSIX for the record's open(2) and write(2): the programs are C11 without extensions. */
+#ifndef _POSIX_C_SOURCE
+#define _POSIX_C_SOURCE 200809L
+#endif
+
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "spy_record.h"
 
 /* Set from argv[0] in main, so a failure names the binary that was run. */
 static const char *spy_progname = "program";
@@ -57,11 +64,11 @@ static inline OSMesaContext spy_osmesa_context(void *pixels, int width, int heig
     OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
     0
   };
-  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, NULL);
+  OSMesaContext ctx = RECORDED(OSMesaCreateContextAttribs, "pp", attribs, NULL);
   if (!ctx)
     return NULL;
-  if (!OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
-    OSMesaDestroyContext(ctx);
+  if (!RECORDED(OSMesaMakeCurrent, "ppuii", ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
+    RECORDED(OSMesaDestroyContext, "p", ctx);
     return NULL;
   }
   return ctx;

@@ -30,9 +30,9 @@ static void *work(void *arg) {
   pthread_barrier_wait(&start_line);
   if (ctx) {
     for (long i = 0; i < w->calls; i++)
-      glClearColor((float)(i % 256) / 255.0f, (float)w->index, 0.0f, 1.0f);
-    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
-    OSMesaDestroyContext(ctx);
+      RECORDED(glClearColor, "ffff", (float)(i % 256) / 255.0f, (float)w->index, 0.0f, 1.0f);
+    RECORDED(OSMesaMakeCurrent, "ppuii", NULL, NULL, 0, 0, 0);
+    RECORDED(OSMesaDestroyContext, "p", ctx);
   }
   free(pixels);
   return NULL;

@@ -1,6 +1,7 @@
-"""The registry read independently of glgen: per version and extension, the
-commands a context of one profile needs for it. Only xml.etree; no code of the
-generator. Used by the loader oracle.
+"""The registry read independently of glgen, with xml.etree only and no code of
+the generator: per version and extension, the commands a context of one
+profile needs for it (the loader oracle), and the value of each enum name (the
+trace oracles).
 
 Rules, from the registry's schema (readme.pdf of the Khronos registry):
 - a <feature> requires its own commands; <remove profile="core"> takes commands
@@ -77,3 +78,17 @@ def read_units(path, api, profile, context_version):
                 own += [c for c in _commands(block) if c not in own]
         units[ext.get("name")] = Unit(ext.get("name"), api, None, own)
     return units
+
+
+def read_enum_values(*paths):
+    """Every <enum name= value=> of the given registry files: name -> int."""
+    values = {}
+    for path in paths:
+        for enum in ET.parse(path).getroot().iter("enum"):
+            name, value = enum.get("name"), enum.get("value")
+            if name and value:
+                try:
+                    values.setdefault(name, int(value, 0))
+                except ValueError:
+                    pass  # a value written as an expression (none in use)
+    return values
