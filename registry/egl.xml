@@ -126,7 +126,11 @@ EGL version added, following the version blocks of egl.h.
         <enum value="0x300C"        name="EGL_BAD_PARAMETER"                        group="ErrorCode"/>
         <enum value="0x300D"        name="EGL_BAD_SURFACE"                          group="ErrorCode"/>
         <enum value="0x300E"        name="EGL_CONTEXT_LOST"                         group="ErrorCode"/>
+        <enum value="0x321B"        name="EGL_BAD_STREAM_KHR"                       group="ErrorCode"/>
+        <enum value="0x321C"        name="EGL_BAD_STATE_KHR"                        group="ErrorCode"/>
         <enum value="0x322B"        name="EGL_BAD_DEVICE_EXT"                       group="ErrorCode"/>
+        <enum value="0x322D"        name="EGL_BAD_OUTPUT_LAYER_EXT"                 group="ErrorCode"/>
+        <enum value="0x322E"        name="EGL_BAD_OUTPUT_PORT_EXT"                  group="ErrorCode"/>
     </enums>
 
     <enums namespace="EGL" group="ConfigAttribute" comment="Frame buffer configuration attributes (eglChooseConfig, eglGetConfigAttrib)">
@@ -301,10 +305,17 @@ EGL version added, following the version blocks of egl.h.
 
     <enums namespace="EGL" group="Platform" comment="eglGetPlatformDisplay platforms and their display attributes">
         <enum value="0x313F"        name="EGL_PLATFORM_DEVICE_EXT"                  group="Platform"/>
+        <enum value="0x3141"        name="EGL_PLATFORM_ANDROID_KHR"                 group="Platform"/>
         <enum value="0x31D5"        name="EGL_PLATFORM_X11_KHR"                     group="Platform"/>
         <enum value="0x31D5"        name="EGL_PLATFORM_X11_EXT"                     group="Platform"/>
         <enum value="0x31D6"        name="EGL_PLATFORM_X11_SCREEN_KHR"              group="PlatformDisplayAttribute"/>
         <enum value="0x31D6"        name="EGL_PLATFORM_X11_SCREEN_EXT"              group="PlatformDisplayAttribute"/>
+        <enum value="0x31D7"        name="EGL_PLATFORM_GBM_KHR"                     group="Platform"/>
+        <enum value="0x31D7"        name="EGL_PLATFORM_GBM_MESA"                    group="Platform"/>
+        <enum value="0x31D8"        name="EGL_PLATFORM_WAYLAND_KHR"                 group="Platform"/>
+        <enum value="0x31D8"        name="EGL_PLATFORM_WAYLAND_EXT"                 group="Platform"/>
+        <enum value="0x31DC"        name="EGL_PLATFORM_XCB_EXT"                     group="Platform"/>
+        <enum value="0x31DE"        name="EGL_PLATFORM_XCB_SCREEN_EXT"              group="PlatformDisplayAttribute"/>
         <enum value="0x31DD"        name="EGL_PLATFORM_SURFACELESS_MESA"            group="Platform"/>
         <enum value="0x333C"        name="EGL_DRM_MASTER_FD_EXT"                    group="PlatformDisplayAttribute" comment="Attribute for EGL_PLATFORM_DEVICE_EXT displays"/>
     </enums>

@@ -30,6 +30,17 @@ add_test(NAME loader.oracle
           --egl-xml ${PROJECT_SOURCE_DIR}/registry/egl.xml)
 set_tests_properties(loader.oracle PROPERTIES LABELS unit)
 
+# The supplement specs against the system headers: names, values, commands, and
+# the open groups (platforms, error codes, client APIs) complete.
+find_file(SYSTEM_EGL_H EGL/egl.h REQUIRED)
+find_file(SYSTEM_EGLEXT_H EGL/eglext.h REQUIRED)
+find_file(SYSTEM_OSMESA_H GL/osmesa.h REQUIRED)
+add_test(NAME registry.supplements_match_headers
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/registry/supplement_headers_test.py
+          --spec ${PROJECT_SOURCE_DIR}/registry/egl.xml --header ${SYSTEM_EGL_H} --header ${SYSTEM_EGLEXT_H}
+          --spec ${PROJECT_SOURCE_DIR}/registry/osmesa.xml --header ${SYSTEM_OSMESA_H})
+set_tests_properties(registry.supplements_match_headers PROPERTIES LABELS unit)
+
 add_subdirectory(headers)
 add_subdirectory(abi)
 add_subdirectory(consumer)

@@ -3,7 +3,7 @@
 add_subdirectory(programs)
 
 set(spy_cases osmesa_golden osmesa_record nested value_formats transparent_errors symbolize crash threads fork exec
-    breakpoint breakpoint_without_debugger filter stats glx egl no_gl launcher_errors killed own_handlers
+    breakpoint breakpoint_without_debugger filter stats glx egl eglinfo no_gl launcher_errors killed own_handlers
     cancelled_thread)
 set(spy_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.py
     --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs

@@ -335,6 +335,24 @@ def case_egl(r):
         check(re.search(pattern, text, re.M), f"no line matching {pattern}")
 
 
+def case_eglinfo(r):
+    """Mesa's eglinfo (mesa-utils), which nobody here wrote: every platform it asks
+    for has its name, and no value is called invalid."""
+    eglinfo = shutil.which("eglinfo")
+    check(eglinfo, "eglinfo is not installed (apt-get install mesa-utils)")
+    env = dict(os.environ, DISPLAY="")
+    plain = r.run([eglinfo], traced=False, env=env)
+    result, text = r.trace([eglinfo], env=env)
+    # Some platforms (Wayland, X11) have no server here; eglinfo says so in its status.
+    check(result.returncode == plain.returncode >= 0,
+          f"eglinfo exit {result.returncode} traced, {plain.returncode} plain: {result.stderr[-300:]}")
+    platforms = re.findall(r"^eglGetPlatformDisplay(?:EXT)?\(([^,]+),", text, re.M)
+    check(len(platforms) >= 4, f"eglinfo asked for {platforms}")
+    check(all(p.startswith("EGL_PLATFORM_") for p in platforms), f"unnamed platforms: {platforms}")
+    invalid = [l for l in text.splitlines() if "/* invalid" in l]
+    check(not invalid, f"values called invalid: {invalid[:5]}")
+
+
 def case_no_gl(r):
     """A program that uses no GL is unaffected, and its trace is empty."""
     plain = r.run([r.program("no_gl")], traced=False)
