@@ -2,10 +2,12 @@
 // and making sure the trace is complete however the process ends (exit,
 // _exit, exec, or a fatal signal), without changing how it handles signals.
 #include <dlfcn.h>
+#include <pthread.h>
 #include <signal.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdarg>
 #include <cstdlib>
 #include <cstring>
@@ -18,17 +20,12 @@ namespace spy {
 
 namespace {
 
-bool finished = false;
+std::atomic<bool> finished{false};
+pid_t image_pid;  // this process's; a vfork child runs on our memory with its own
 
-void finish() {
-  if (finished)
-    return;
-  finished = true;
-  close_open_line_for_signal(0);  // an exit from inside a call (a callback's)
-  if (config().stats)
-    print_stats();
-  flush_output();
-}
+void after_fork_in_child() { image_pid = getpid(); }
+
+void finish() { finish_trace(); }
 
 // With --no-follow, programs this one executes do not load the shim.
 void strip_self_from(std::string &preload) {
@@ -63,58 +60,49 @@ void apply_follow() {
     setenv("LD_PRELOAD", value.c_str(), 1);
 }
 
+}  // namespace
+
+void finish_trace() {
+  // A vfork child that exits shares the parent's trace state: leave it alone.
+  if (getpid() != image_pid || finished.exchange(true))
+    return;
+  close_open_line_for_signal(0);  // an exit from inside a call (a callback's)
+  if (config().stats)
+    print_stats();
+  flush_output();
+}
+
+namespace {
+
 __attribute__((constructor)) void start() {
+  image_pid = getpid();
+  pthread_atfork(nullptr, nullptr, after_fork_in_child);
   load_config();
   apply_states();
   if (config().stats)
     enable_stats();
   open_output();
   install_signal_handlers();
+  ensure_signal_stack();
   apply_follow();
   std::atexit(finish);
 }
 
 __attribute__((destructor)) void stop() { finish(); }
 
-template <typename T> T next(const char *name) { return reinterpret_cast<T>(dlsym(RTLD_NEXT, name)); }
-
 }  // namespace
 
 }  // namespace spy
 
-// _exit skips atexit; exec replaces the image. Both flush first.
+// _exit skips atexit, so it finishes the trace first (exec: exec.cpp).
 extern "C" {
 
 SPY_EXPORT void _exit(int status) {
-  spy::finish();
+  spy::finish_trace();
   syscall(SYS_exit_group, status);
   __builtin_unreachable();
 }
 
 SPY_EXPORT void _Exit(int status) { _exit(status); }
-
-SPY_EXPORT int execve(const char *path, char *const argv[], char *const envp[]) {
-  spy::flush_output();
-  static auto real = spy::next<int (*)(const char *, char *const[], char *const[])>("execve");
-  return real(path, argv, envp);
-}
-
-SPY_EXPORT int execv(const char *path, char *const argv[]) {
-  spy::flush_output();
-  static auto real = spy::next<int (*)(const char *, char *const[])>("execv");
-  return real(path, argv);
-}
-
-SPY_EXPORT int execvp(const char *file, char *const argv[]) {
-  spy::flush_output();
-  static auto real = spy::next<int (*)(const char *, char *const[])>("execvp");
-  return real(file, argv);
-}
-
-SPY_EXPORT int execvpe(const char *file, char *const argv[], char *const envp[]) {
-  spy::flush_output();
-  static auto real = spy::next<int (*)(const char *, char *const[], char *const[])>("execvpe");
-  return real(file, argv, envp);
-}
 
 }  // extern "C"

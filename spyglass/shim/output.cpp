@@ -3,8 +3,12 @@
 // line enters the buffer whole, so threads never tear each other's lines.
 #include <fcntl.h>
 #include <pthread.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -42,8 +46,56 @@ class OutputLock {
   int cancel_state_ = PTHREAD_CANCEL_ENABLE;
 };
 
+// The trace file's path and identity, to find it again if the program closes
+// its descriptor (programs that close every descriptor before they go on).
+std::string file_path;
+dev_t file_dev;
+ino_t file_ino;
+
+// A high descriptor, out of the way of the program's own (they start low).
+void move_out_of_the_way() {
+  struct rlimit limit;
+  long target = getrlimit(RLIMIT_NOFILE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY
+                    ? static_cast<long>(std::min<rlim_t>(limit.rlim_cur, 1024)) - 8
+                    : 1016;
+  int high = fcntl(fd, F_DUPFD_CLOEXEC, std::max(target, 3L));
+  if (high >= 0) {
+    ::close(fd);
+    fd = high;
+  }
+  struct stat st;
+  if (fstat(fd, &st) == 0) {
+    file_dev = st.st_dev;
+    file_ino = st.st_ino;
+  }
+}
+
+// Whether fd is still the trace file; if the program closed it (or put another
+// file in its place), it is opened again for appending, never truncated.
+bool still_the_trace_file() {
+  if (file_path.empty())
+    return fd >= 0;  // stderr: nothing to reopen
+  struct stat st;
+  if (fd >= 0 && fstat(fd, &st) == 0 && st.st_dev == file_dev && st.st_ino == file_ino)
+    return true;
+  static bool said;
+  fd = ::open(file_path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) {
+    if (!said) {
+      said = true;
+      std::fprintf(stderr, "spyglass: error: %s: the program closed the trace and it cannot be reopened: %s\n",
+                   file_path.c_str(), std::strerror(errno));
+    }
+    return false;
+  }
+  move_out_of_the_way();
+  return true;
+}
+
 void write_all(const char *data, size_t n) {
-  while (n > 0 && fd >= 0) {
+  if (n == 0 || !still_the_trace_file())
+    return;
+  while (n > 0) {
     ssize_t w = ::write(fd, data, n);
     if (w < 0 && errno == EINTR)
       continue;
@@ -108,6 +160,10 @@ void open_path(bool truncate) {
     std::fprintf(stderr, "spyglass: error: %s: %s; tracing to stderr\n", path.c_str(),
                  std::strerror(errno));
     fd = STDERR_FILENO;
+    file_path.clear();
+  } else {
+    file_path = path;
+    move_out_of_the_way();
   }
   setenv("SPYGLASS_STARTED", "1", 1);
 }
@@ -120,7 +176,7 @@ void parent_after_fork() { pthread_mutex_unlock(&lock); }
 void child_after_fork() {
   pthread_mutex_init(&lock, nullptr);
   used = 0;
-  if (fd >= 0 && fd != STDERR_FILENO)
+  if (fd >= 0 && !file_path.empty())
     ::close(fd);
   open_path(true);
   output_after_fork_child();
@@ -133,27 +189,43 @@ void open_output() {
   pthread_atfork(prepare_fork, parent_after_fork, child_after_fork);
 }
 
+// While a signal handler writes the trace's last words, everything goes
+// straight to the file: the interrupted code may hold the lock, and the
+// buffer was written out first.
+std::atomic<bool> writing_for_signal{false};
+
 void write_line(const Line &line) {
+  if (writing_for_signal.load(std::memory_order_relaxed))
+    return write_all(line.text, line.size);
   OutputLock held;
   append_locked(line.text, line.size);
 }
 
 void write_text(const char *text) {
+  if (writing_for_signal.load(std::memory_order_relaxed))
+    return write_all(text, std::strlen(text));
   OutputLock held;
   append_locked(text, std::strlen(text));
 }
 
 void flush_output() {
+  if (writing_for_signal.load(std::memory_order_relaxed))
+    return;  // the buffer was written when the handler began
   OutputLock held;
   flush_locked();
 }
 
-// A thread may hold the lock when the signal arrives; writing what the buffer
-// holds is still better than losing it, and the process is about to die.
-void flush_for_signal() {
-  bool locked = pthread_mutex_trylock(&lock) == 0;
+// A thread may hold the lock when the signal arrives (this one, even); writing
+// what the buffer holds is still better than losing it, and the process is
+// probably about to die. No lock is waited for, so the handler cannot hang.
+SignalOutput::SignalOutput() : locked_(pthread_mutex_trylock(&lock) == 0) {
   flush_locked();
-  if (locked)
+  writing_for_signal.store(true, std::memory_order_relaxed);
+}
+
+SignalOutput::~SignalOutput() {
+  writing_for_signal.store(false, std::memory_order_relaxed);
+  if (locked_)
     pthread_mutex_unlock(&lock);
 }
 

@@ -31,10 +31,31 @@ SigactionFn real_sigaction() {
 
 bool is_watched(int sig) { return sig > 0 && sig < NSIG && watching[sig]; }
 
+// Whether the application's action runs a handler of its own (or ignores a
+// sent signal): then the process may well go on.
+bool application_handles(const struct sigaction &app, const siginfo_t *info) {
+  if (app.sa_flags & SA_SIGINFO)
+    return app.sa_sigaction != nullptr;
+  if (app.sa_handler == SIG_IGN)
+    return info->si_code <= 0;
+  return app.sa_handler != SIG_DFL;
+}
+
 void on_signal(int sig, siginfo_t *info, void *context) {
-  close_open_line_for_signal(sig);
-  flush_for_signal();
-  const struct sigaction &app = app_action[sig];
+  struct sigaction app = app_action[sig];
+  bool handled = application_handles(app, info);
+  {
+    SignalOutput out;
+    close_open_line_for_signal(sig);
+    if (!handled)
+      finish_trace();  // the statistics too: the default action ends the process
+  }
+  if (handled && (app.sa_flags & SA_RESETHAND)) {
+    // What the kernel would have done before running the handler: next time,
+    // the default action, and sigaction reports SIG_DFL.
+    std::memset(&app_action[sig], 0, sizeof app_action[sig]);
+    app_action[sig].sa_handler = SIG_DFL;
+  }
   if (app.sa_flags & SA_SIGINFO) {
     if (app.sa_sigaction)
       return app.sa_sigaction(sig, info, context);
@@ -59,9 +80,11 @@ struct sigaction our_action(const struct sigaction &app) {
   sa.sa_sigaction = on_signal;
   // The application's mask and restart behaviour, on its alternate stack if it has one.
   sa.sa_mask = app.sa_mask;
-  sa.sa_flags = SA_SIGINFO | SA_NODEFER | SA_ONSTACK | (app.sa_flags & SA_RESTART);
+  sa.sa_flags = SA_SIGINFO | SA_ONSTACK | (app.sa_flags & (SA_RESTART | SA_NODEFER));
+  // SA_RESETHAND is done by on_signal, which must stay installed for the flush.
   return sa;
 }
+
 
 void watch(int sig) {
   struct sigaction current;

@@ -55,8 +55,19 @@ void open_output();
 void write_line(const Line &line);
 void write_text(const char *text);
 void flush_output();
-void flush_for_signal();  // best effort, from a fatal-signal handler
 void output_after_fork_child();
+// In a signal handler: the buffer is written, and until this ends every line
+// goes straight to the file, without waiting for the lock.
+class SignalOutput {
+ public:
+  SignalOutput();
+  ~SignalOutput();
+  SignalOutput(const SignalOutput &) = delete;
+  SignalOutput &operator=(const SignalOutput &) = delete;
+
+ private:
+  bool locked_;
+};
 
 // trace.cpp
 void thread_prefix(Line &line);
@@ -68,6 +79,12 @@ void close_open_line_for_signal(int sig);  // sig 0: an exit inside a call
 
 // signals.cpp: flush on the signals that end a process, keep the application's handlers
 void install_signal_handlers();
+
+// signal_stack.cpp: this thread's alternate stack, so that a stack overflow is caught
+void ensure_signal_stack();
+
+// init.cpp: the statistics and the last flush, once, whichever way the process ends
+void finish_trace();
 
 // resolve.cpp
 void *real_getter(unsigned ns);   // the real OSMesa/EGL/GLX getter, or null

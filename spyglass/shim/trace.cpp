@@ -88,8 +88,10 @@ void write_pending_lines(ThreadState &t) {
 
 ThreadState &current() {
   ThreadState &t = thread_state;
-  if (t.id == 0)
+  if (t.id == 0) {
     t.id = thread_count.fetch_add(1, std::memory_order_relaxed) + 1;
+    ensure_signal_stack();
+  }
   return t;
 }
 
@@ -184,13 +186,38 @@ void check_error(ThreadState &t, unsigned command, const spy_arg *args) {
   }
 }
 
+// OSMesa has no swap: once OSMesaMakeCurrent has made a context current, a
+// frame ends at the glFinish or glFlush that follows drawing.
+std::atomic<bool> osmesa_current{false};
+std::atomic<bool> drawn_since_frame{false};
+
+bool ends_osmesa_frame(unsigned command, const spy_arg *result) {
+  static const int make_current = find_command("OSMesaMakeCurrent");
+  static const int finish = find_command("glFinish");
+  static const int flush = find_command("glFlush");
+  const int c = static_cast<int>(command);
+  if (c == make_current) {
+    if (result && result->u)
+      osmesa_current.store(true, std::memory_order_relaxed);
+    return false;
+  }
+  if (c != finish && c != flush) {
+    if (spy_commands[command].ns == SPY_NS_GL && !drawn_since_frame.load(std::memory_order_relaxed))
+      drawn_since_frame.store(true, std::memory_order_relaxed);
+    return false;
+  }
+  return osmesa_current.load(std::memory_order_relaxed) && drawn_since_frame.exchange(false);
+}
+
 void end_frame() {
   long frame = frame_count.fetch_add(1, std::memory_order_relaxed) + 1;
-  Line line;
-  line.put("// frame ");
-  line.put_int(frame);
-  line.put(" end\n");
-  write_line(line);
+  if (config().trace) {  // --no-trace: only the statistics
+    Line line;
+    line.put("// frame ");
+    line.put_int(frame);
+    line.put(" end\n");
+    write_line(line);
+  }
   if (config().frames > 0 && frame >= config().frames)
     stop_tracing();
 }
@@ -326,9 +353,9 @@ void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, con
     t.outer_object = nullptr;
   }
   call->state = state;
+  call->command = command;
   if (state == SPY_S_DEPTH)  // left out by a filter: only seen
     return;
-  call->command = command;
   call->args = args;
   call->line = -1;
   if (state & SPY_S_BREAK)
@@ -343,10 +370,12 @@ void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, con
 void spy_end(struct spy_call *call, const spy_arg *result) {
   using namespace spy;
   unsigned char state = call->state;
-  if (state == SPY_S_DEPTH) {
+  if (state == SPY_S_DEPTH) {  // left out by a filter, but frames still end
     ThreadState &t = thread_state;
     if (t.depth > 0)
       --t.depth;
+    if (t.depth == 0 && ((spy_commands[call->command].flags & SPY_F_FRAME) || ends_osmesa_frame(call->command, result)))
+      end_frame();
     return;
   }
   unsigned command = call->command;
@@ -380,7 +409,7 @@ void spy_end(struct spy_call *call, const spy_arg *result) {
     check_error(t, command, call->args);
   if (t.depth == 0)
     write_pending_lines(t);
-  if (c.flags & SPY_F_FRAME)
+  if ((c.flags & SPY_F_FRAME) || ends_osmesa_frame(command, result))
     end_frame();
 }
 

@@ -101,8 +101,8 @@ def same_argument(kind, want, token, enums):
     if kind == "p":
         return True
     try:
-        if kind == "f":
-            return as_float32(float(token)) == as_float32(want)
+        if kind == "f":  # a double exactly, or a float (the record cannot tell which)
+            return float(token) == want or as_float32(float(token)) == as_float32(want)
         if kind == "s":
             # A string the tracer cut ("...") matches on what it printed.
             shown = token[1:-1] if token.startswith('"') else token

@@ -305,12 +305,38 @@ def case_filter(r):
     check(result.returncode == 0 and not [l for l in text.splitlines() if "(" in l], "excluded calls printed")
 
 
+def stats_rows(text):
+    """{function: calls} of a --stats table."""
+    return {m.group(1): int(m.group(2))
+            for m in re.finditer(r"^// (\w+) +(\d+) +(?:[0-9.]+|<time>) +(?:[0-9.]+|<time>)$", text, re.M)}
+
+
 def case_stats(r):
-    """--stats prints calls per function at exit."""
+    """--stats prints calls per function at exit, and calls per frame; with
+    --no-trace nothing else, not even frame markers."""
     _, text = r.trace([r.program("threads"), "2", "1000"], ["--stats", "--no-trace"])
-    m = re.search(r"^// glClearColor +(\d+) +[0-9.]+ +[0-9.]+$", text, re.M)
-    check(m and int(m.group(1)) == 2000, f"no glClearColor row with 2000 calls:\n{text[-800:]}")
+    check(stats_rows(text).get("glClearColor") == 2000, f"no glClearColor row with 2000 calls:\n{text[-800:]}")
     check(not [l for l in text.splitlines() if not l.startswith("//")], "--no-trace printed calls")
+    # osmesa_calls: one frame (OSMesa's frames end at glFinish); the program's record counts the calls.
+    result, text, record = r.trace_and_record([r.program("osmesa_calls")], ["--stats", "--no-trace"])
+    check(result.returncode == 0, f"program failed: {result.stderr}")
+    calls = len(record.splitlines())
+    check(sum(stats_rows(text).values()) == calls, f"the table counts {sum(stats_rows(text).values())} calls, "
+                                                   f"the program made {calls}")
+    check(re.search(rf"^// {calls} calls, 1 frames, {calls:.1f} calls per frame$", text, re.M),
+          f"no '{calls} calls, 1 frames, {calls:.1f} calls per frame' line:\n{text[-300:]}")
+    check("// frame" not in text, "--no-trace wrote frame markers")
+
+
+def case_osmesa_frames(r):
+    """OSMesa has no swap: a frame ends at the glFinish or glFlush after
+    drawing, so --frames works there too."""
+    _, text = r.trace([r.program("osmesa_calls")])
+    lines = text.splitlines()
+    check(lines.count("// frame 1 end") == 1 and lines[lines.index("// frame 1 end") - 1] == "glFinish();",
+          "no frame marker after glFinish")
+    _, text = r.trace([r.program("robustness"), "child", "5"], ["--frames", "1"])
+    check("// frame" not in text, f"a frame without glFinish: {text[-200:]}")
 
 
 def case_glx(r):
@@ -351,6 +377,32 @@ def case_eglinfo(r):
     check(all(p.startswith("EGL_PLATFORM_") for p in platforms), f"unnamed platforms: {platforms}")
     invalid = [l for l in text.splitlines() if "/* invalid" in l]
     check(not invalid, f"values called invalid: {invalid[:5]}")
+
+
+def case_robustness(r):
+    """What a program may do that must not cost the trace a line: each case
+    traced, and the trace compared with the program's own record."""
+    n = 300
+    expected = {  # mode: (exit status, stdout)
+        "overflow": (-signal.SIGSEGV, ""),
+        "overflow-own": (-signal.SIGSEGV, ""),
+        # The handler runs once; sigaction then says SIG_DFL, and the second fault kills.
+        "resethand": (-signal.SIGSEGV, "handled 1\nreset\n"),
+        "closefds": (0, ""),
+        "vfork": (0, ""),
+        "execl": (0, ""), "execlp": (0, ""), "execle": (0, ""), "execv": (0, ""), "fexecve": (0, ""),
+    }
+    failures = []
+    for mode, (status, stdout) in expected.items():
+        result, text, record = r.trace_and_record([r.program("robustness"), mode, str(n)])
+        if (result.returncode, result.stdout) != (status, stdout):
+            failures.append(f"{mode}: exit {result.returncode}, stdout {result.stdout!r}; "
+                            f"expected {status}, {stdout!r}")
+            continue
+        differences = trace_record.compare(record, text, r.enums())
+        if differences:
+            failures.append(f"{mode}: the trace differs from the program's record: {differences[0]}")
+    check(not failures, "\n  " + "\n  ".join(failures))
 
 
 def case_no_gl(r):
@@ -396,6 +448,27 @@ def case_killed(r):
         with open(path, encoding="utf-8") as f:
             calls = clear_color_lines(f.read())
         check(len(calls) == n, f"{sig.name}: {len(calls)} glClearColor lines of {n}")
+
+
+def case_killed_stats(r):
+    """--stats ended by SIGTERM, SIGINT, SIGHUP or SIGQUIT still writes the table, once."""
+    n = 3000
+    for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGQUIT):
+        path = r.trace_path(f"stats-{sig.name}.txt")
+        p = subprocess.Popen([r.args.launcher, "--stats", "--no-trace", "--output", path, "--",
+                              r.program("signals"), "wait", str(n)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=r.work)
+        try:
+            check(p.stdout.readline() == "ready\n", "the program did not start")
+            p.send_signal(sig)
+            p.wait(timeout=30)
+        finally:
+            p.kill()
+        check(p.returncode == -sig, f"{sig.name}: exit {p.returncode}")
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        check(text.count("// spyglass statistics") == 1, f"{sig.name}: {text.count('// spyglass statistics')} tables")
+        check(stats_rows(text).get("glClearColor") == n, f"{sig.name}: no glClearColor row with {n} calls")
 
 
 def case_own_handlers(r):

@@ -29,6 +29,7 @@ endfunction()
 
 spy_program(osmesa_calls PkgConfig::OSMESA)
 spy_program(debug_callback PkgConfig::OSMESA)
+spy_program(robustness PkgConfig::OSMESA)
 spy_program(crash_after PkgConfig::OSMESA)
 spy_program(threads PkgConfig::OSMESA Threads::Threads)
 spy_program(forker PkgConfig::OSMESA)

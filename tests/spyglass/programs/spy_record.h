@@ -32,11 +32,14 @@ static int spy_record_fd = -2; /* -2: not opened yet, -1: no record */
 static int spy_record_threads;
 static _Thread_local int spy_record_thread;
 
+static int spy_record_open(void) {
+  const char *path = getenv("SPY_RECORD");
+  return path && *path ? open(path, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644) : -1;
+}
+
 __attribute__((unused)) static void spy_record(const char *name, const char *types, ...) {
-  if (spy_record_fd == -2) {
-    const char *path = getenv("SPY_RECORD");
-    spy_record_fd = path && *path ? open(path, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644) : -1;
-  }
+  if (spy_record_fd == -2)
+    spy_record_fd = spy_record_open();
   if (spy_record_fd < 0)
     return;
   if (!spy_record_thread)
@@ -49,7 +52,7 @@ __attribute__((unused)) static void spy_record(const char *name, const char *typ
     switch (*t) {
     case 'i': n += snprintf(line + n, sizeof line - (size_t)n, " %d", va_arg(ap, int)); break;
     case 'u': n += snprintf(line + n, sizeof line - (size_t)n, " %u", va_arg(ap, unsigned)); break;
-    case 'f': n += snprintf(line + n, sizeof line - (size_t)n, " %.9g", va_arg(ap, double)); break;
+    case 'f': n += snprintf(line + n, sizeof line - (size_t)n, " %.17g", va_arg(ap, double)); break;
     case 's': {
       /* Percent-encoded, so that one argument stays one word. */
       const char *s = va_arg(ap, const char *);
@@ -69,8 +72,11 @@ __attribute__((unused)) static void spy_record(const char *name, const char *typ
   line[n < (int)sizeof line - 1 ? n : (int)sizeof line - 2] = '\0';
   n = (int)strlen(line);
   line[n++] = '\n';
-  /* One write per line: whole lines, whatever the threads and forks do. */
-  if (write(spy_record_fd, line, (size_t)n) != n)
+  /* One write per line: whole lines, whatever the threads and forks do. A
+     program that closed every descriptor (robustness closefds) closed this
+     one too: it is opened again. */
+  if (write(spy_record_fd, line, (size_t)n) != n &&
+      ((spy_record_fd = spy_record_open()) < 0 || write(spy_record_fd, line, (size_t)n) != n))
     abort();
 }
 
