@@ -28,11 +28,11 @@ the gl.xml groups of the same name.
     </enums>
 
     <enums namespace="OSMesa" group="OSMesaFormat" comment="Color buffer formats; three of them are the GL tokens of the same meaning">
-        <enum value="GL_COLOR_INDEX" name="OSMESA_COLOR_INDEX"                      group="OSMesaFormat"/>
-        <enum value="GL_RGBA"       name="OSMESA_RGBA"                              group="OSMesaFormat"/>
+        <enum value="0x1900"        name="OSMESA_COLOR_INDEX"                       group="OSMesaFormat" comment="GL_COLOR_INDEX"/>
+        <enum value="0x1908"        name="OSMESA_RGBA"                              group="OSMesaFormat" comment="GL_RGBA"/>
         <enum value="0x1"           name="OSMESA_BGRA"                              group="OSMesaFormat"/>
         <enum value="0x2"           name="OSMESA_ARGB"                              group="OSMesaFormat"/>
-        <enum value="GL_RGB"        name="OSMESA_RGB"                               group="OSMesaFormat"/>
+        <enum value="0x1907"        name="OSMESA_RGB"                               group="OSMesaFormat" comment="GL_RGB"/>
         <enum value="0x4"           name="OSMESA_BGR"                               group="OSMesaFormat"/>
         <enum value="0x5"           name="OSMESA_RGB_565"                           group="OSMesaFormat"/>
     </enums>

@@ -24,8 +24,9 @@ packages=(
   python3-websocket python3-selenium chromium chromium-driver
   # the fuzz targets (libFuzzer is clang's) and sanitizer reports' symbols
   clang libclang-rt-14-dev llvm
-  # peers measured by the benchmarks (never linked into the product)
-  libglew-dev apitrace apitrace-tracers python3-vtk9
+  # peers measured by the benchmarks and used as oracles by the tests (never
+  # linked into the product): glxinfo, glxgears and eglinfo are mesa-utils'
+  libglew-dev apitrace apitrace-tracers python3-vtk9 mesa-utils
 )
 
 if [ "$(id -u)" -ne 0 ]; then

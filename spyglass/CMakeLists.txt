@@ -14,7 +14,7 @@ set(SPYGLASS_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/shim/signal_stack.cpp
   "${gen}/spy_wrappers.c" "${gen}/spy_enums.c" CACHE INTERNAL "")
 set(SPYGLASS_GENERATED_DIR "${gen}" CACHE INTERNAL "")
-add_library(spyglass_shim SHARED ${SPYGLASS_CORE_SOURCES} shim/init.cpp shim/exec.cpp shim/signals.cpp)
+add_library(spyglass_shim SHARED ${SPYGLASS_CORE_SOURCES} shim/init.cpp shim/exec.cpp shim/dl.cpp shim/signals.cpp)
 add_dependencies(spyglass_shim spyglass_generate)
 preloaded_library_sanitizers(spyglass_shim)
 target_include_directories(spyglass_shim PRIVATE shim "${gen}")

@@ -35,10 +35,11 @@ set_tests_properties(loader.oracle PROPERTIES LABELS unit)
 find_file(SYSTEM_EGL_H EGL/egl.h REQUIRED)
 find_file(SYSTEM_EGLEXT_H EGL/eglext.h REQUIRED)
 find_file(SYSTEM_OSMESA_H GL/osmesa.h REQUIRED)
+find_file(SYSTEM_GL_H GL/gl.h REQUIRED)
 add_test(NAME registry.supplements_match_headers
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/registry/supplement_headers_test.py
           --spec ${PROJECT_SOURCE_DIR}/registry/egl.xml --header ${SYSTEM_EGL_H} --header ${SYSTEM_EGLEXT_H}
-          --spec ${PROJECT_SOURCE_DIR}/registry/osmesa.xml --header ${SYSTEM_OSMESA_H})
+          --spec ${PROJECT_SOURCE_DIR}/registry/osmesa.xml --header ${SYSTEM_OSMESA_H} --header ${SYSTEM_GL_H})
 set_tests_properties(registry.supplements_match_headers PROPERTIES LABELS unit)
 
 add_subdirectory(headers)

@@ -5,7 +5,9 @@ registry/egl.xml and registry/osmesa.xml were written by hand from the
 specifications; the headers (EGL/egl.h, EGL/eglext.h, GL/osmesa.h) are what
 programs compile against. Checked here, with xml.etree and a regex over the
 headers:
-- every enum of a spec is #defined by its headers, with the same value;
+- every enum of a spec is #defined by its headers, with the same value, and
+  written as a number (OSMESA_RGBA as GL_RGBA left it out of the tracer's
+  OSMesaFormat table, so the value printed as invalid);
 - every command of a spec is declared by its headers;
 - a group whose values the specification leaves open to extensions holds
   every value the headers define for it: eglGetPlatformDisplay's platforms are
@@ -42,12 +44,18 @@ def check_spec(spec, headers):
     defines = {}
     for name, value in DEFINE.findall(text):
         defines.setdefault(name, number(value))
+    for name, value in defines.items():  # OSMESA_RGBA is GL_RGBA: the number it names
+        if isinstance(value, str) and isinstance(defines.get(value), int):
+            defines[name] = defines[value]
     root = ET.parse(spec).getroot()
     problems = []
     groups = {}
     for enum in (e for block in root.iter("enums") for e in block.iter("enum")):
         name, value = enum.get("name"), number(enum.get("value"))
-        if name not in defines:
+        if isinstance(value, str) and isinstance(defines.get(value), int):
+            # A value written as another name leaves the tracer's tables without it.
+            problems.append(f"{name}: written as {value}; the tables need the number {defines[value]:#x}")
+        elif name not in defines:
             problems.append(f"{name}: not defined by the headers")
         elif defines[name] != value:
             problems.append(f"{name}: {enum.get('value')} here, {defines[name]} in the headers")

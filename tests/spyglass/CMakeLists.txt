@@ -2,7 +2,7 @@
 # by spy_test.py; golden traces live in tests/golden/.
 add_subdirectory(programs)
 
-set(spy_cases osmesa_golden osmesa_record nested value_formats transparent_errors symbolize crash threads fork exec
+set(spy_cases osmesa_golden osmesa_record nested dlopen value_formats transparent_errors symbolize crash threads fork exec
     breakpoint breakpoint_without_debugger filter stats osmesa_frames glx egl eglinfo no_gl launcher_errors killed killed_stats own_handlers
     robustness    cancelled_thread)
 set(spy_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.py
@@ -22,3 +22,11 @@ set_tests_properties(spyglass.glx PROPERTIES FIXTURES_REQUIRED xvfb ENVIRONMENT 
 add_custom_target(update-golden-traces
   COMMAND ${spy_runner} --update osmesa_golden
   DEPENDS spyglass_launcher spyglass_shim spy_osmesa_calls)
+
+# Oracle 2: the same programs under apitrace (a peer), and glretrace, which
+# loads GL with dlopen, replaying under spyglass. Starts its own Xvfb.
+add_test(NAME spyglass.apitrace
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apitrace_test.py
+          --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs
+          --work ${CMAKE_CURRENT_BINARY_DIR}/work/apitrace)
+set_tests_properties(spyglass.apitrace PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)

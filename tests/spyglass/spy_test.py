@@ -349,6 +349,7 @@ def case_glx(r):
     check(re.search(r"^glGenBuffers\(1, 0x[0-9a-f]+\);$", text, re.M), "call through the GLX pointer")
     _, text = r.trace([r.program("glx_frames"), "4"], ["--frames", "2"])
     check(len(re.findall(r"^glXSwapBuffers\(", text, re.M)) == 2, "--frames 2 did not stop the trace")
+    check_dlopen_program(r, "glx")
 
 
 def case_egl(r):
@@ -359,6 +360,23 @@ def case_egl(r):
                     r'^eglGetProcAddress\("glGenBuffers"\) = 0x', r"^glGenBuffers\(1, 0x",
                     r"^// frame 2 end$"):
         check(re.search(pattern, text, re.M), f"no line matching {pattern}")
+
+
+def check_dlopen_program(r, platform):
+    """dlopen_gl PLATFORM: every call it makes through dlsym'd pointers is traced, once, in order."""
+    plain = r.run([r.program("dlopen_gl"), platform], traced=False)
+    result, text, record = r.trace_and_record([r.program("dlopen_gl"), platform])
+    check(plain.returncode == 0 and plain.stdout == "done\n", f"{platform}: fails untraced: {plain.stderr}")
+    check(result.returncode == 0 and result.stdout == "done\n", f"{platform}: fails traced: {result.stderr}")
+    check(len(record.splitlines()) >= 7, f"{platform}: the program recorded only {len(record.splitlines())} calls")
+    check_against_record(r, record, text, f"the {platform} trace")
+
+
+def case_dlopen(r):
+    """Programs that load GL with dlopen and dlsym (RTLD_LOCAL, opened twice,
+    closed twice), under OSMesa and EGL; GLX in the glx case."""
+    for platform in ("osmesa", "egl"):
+        check_dlopen_program(r, platform)
 
 
 def case_eglinfo(r):

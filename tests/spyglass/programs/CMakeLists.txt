@@ -30,6 +30,8 @@ endfunction()
 spy_program(osmesa_calls PkgConfig::OSMESA)
 spy_program(debug_callback PkgConfig::OSMESA)
 spy_program(robustness PkgConfig::OSMESA)
+# Loads GL with dlopen only: X11 is its one GL-free link.
+spy_program(dlopen_gl X11::X11 ${CMAKE_DL_LIBS})
 spy_program(crash_after PkgConfig::OSMESA)
 spy_program(threads PkgConfig::OSMESA Threads::Threads)
 spy_program(forker PkgConfig::OSMESA)

@@ -27,6 +27,7 @@
 #define RECORDED(fn, types, ...) (spy_record(#fn, types, __VA_ARGS__), fn(__VA_ARGS__))
 #define RECORDED0(fn) (spy_record(#fn, ""), fn())
 #define RECORDED_AS(name, pointer, types, ...) (spy_record(name, types, __VA_ARGS__), pointer(__VA_ARGS__))
+#define RECORDED0_AS(name, pointer) (spy_record(name, ""), pointer())
 
 static int spy_record_fd = -2; /* -2: not opened yet, -1: no record */
 static int spy_record_threads;
