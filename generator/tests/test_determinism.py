@@ -26,6 +26,9 @@ class DeterminismTest(unittest.TestCase):
         cls.walls = []
         for out, seed in zip(cls.out, SEEDS):
             cls.generate(out, seed)
+        # A figure, not a limit: the machine may be shared with a build, and a
+        # test does not pass or fail on time.
+        sys.stderr.write(f"\nglgen: full generation wall time {', '.join(f'{w:.2f}' for w in cls.walls)} s\n")
 
     @classmethod
     def generate(cls, out, seed="0", *extra):
@@ -112,14 +115,6 @@ class DeterminismTest(unittest.TestCase):
         self.assertIn("GL_ACTIVE_PROGRAM_EXT/gles2", model["enums"])
         self.assertIn("eglGetDisplay", model["commands"])
         self.assertTrue(any(f["name"] == "GL_VERSION_4_6" for f in model["features"]))
-
-    def test_generation_is_quick(self):
-        # A generous sanity check only (this may share the machine with a
-        # build); the figure that matters is the one measured and reported.
-        best = min(self.walls)
-        sys.stderr.write(f"\n  full generation wall time: best {best:.2f} s of "
-                         f"{', '.join(f'{w:.2f}' for w in self.walls)} s ... ")
-        self.assertLess(best, 2.0)
 
 
 if __name__ == "__main__":

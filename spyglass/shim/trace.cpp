@@ -191,6 +191,23 @@ void check_error(ThreadState &t, unsigned command, const spy_arg *args) {
 std::atomic<bool> osmesa_current{false};
 std::atomic<bool> drawn_since_frame{false};
 
+// Commands that draw into the framebuffer (glClear but not glClearColor).
+bool is_drawing(unsigned command) {
+  static const std::vector<bool> drawing = [] {
+    static const char *const prefixes[] = {"glDraw", "glMultiDraw", "glBegin", "glCallList", "glBlitFramebuffer",
+                                           "glDispatchCompute"};
+    std::vector<bool> table(spy_command_count);
+    for (unsigned i = 0; i < spy_command_count; ++i) {
+      const char *name = spy_commands[i].name;
+      table[i] = std::strcmp(name, "glClear") == 0;
+      for (const char *p : prefixes)
+        table[i] = table[i] || std::strncmp(name, p, std::strlen(p)) == 0;
+    }
+    return table;
+  }();
+  return drawing[command];
+}
+
 bool ends_osmesa_frame(unsigned command, const spy_arg *result) {
   static const int make_current = find_command("OSMesaMakeCurrent");
   static const int finish = find_command("glFinish");
@@ -202,7 +219,7 @@ bool ends_osmesa_frame(unsigned command, const spy_arg *result) {
     return false;
   }
   if (c != finish && c != flush) {
-    if (spy_commands[command].ns == SPY_NS_GL && !drawn_since_frame.load(std::memory_order_relaxed))
+    if (is_drawing(command) && !drawn_since_frame.load(std::memory_order_relaxed))
       drawn_since_frame.store(true, std::memory_order_relaxed);
     return false;
   }

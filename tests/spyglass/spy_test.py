@@ -330,13 +330,17 @@ def case_stats(r):
 
 def case_osmesa_frames(r):
     """OSMesa has no swap: a frame ends at the glFinish or glFlush after
-    drawing, so --frames works there too."""
+    drawing (glClear, glDraw*, glBegin...), so --frames works there too."""
     _, text = r.trace([r.program("osmesa_calls")])
     lines = text.splitlines()
     check(lines.count("// frame 1 end") == 1 and lines[lines.index("// frame 1 end") - 1] == "glFinish();",
           "no frame marker after glFinish")
-    _, text = r.trace([r.program("robustness"), "child", "5"], ["--frames", "1"])
-    check("// frame" not in text, f"a frame without glFinish: {text[-200:]}")
+    # debug_callback calls glFinish without drawing anything: no frame.
+    _, text = r.trace([r.program("debug_callback")])
+    check("glFinish();" in text.splitlines() and "// frame" not in text, "a frame without drawing")
+    # --frames 1 stops after osmesa_calls's glFinish: nothing after it is traced.
+    _, text = r.trace([r.program("osmesa_calls")], ["--frames", "1"])
+    check(text.splitlines()[-2:] == ["glFinish();", "// frame 1 end"], f"--frames 1: {text.splitlines()[-3:]}")
 
 
 def case_glx(r):

@@ -130,8 +130,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
                  "rgba32f (16 bytes) (default: rgba8 with --target rgba8, else rgba32f)")
       ->check(CLI::IsMember({"rgba8", "rgba32f"}));
   app.add_option("--stats-json", o.stats_json,
-                 "under mpirun: write each frame's render, readback, sync wait, transport, blend, collect "
-                 "times and bytes sent, per rank, as JSON");
+                 "under mpirun: write the partition (volume, rank grid, ghost, each rank's brick and texture "
+                 "region) and each frame's render, readback, sync wait, transport, blend, collect times, bytes "
+                 "sent and read-back rectangle, per rank, as JSON");
 
   app.add_option("-o,--output", o.output.png, "write the image as PNG (a printf pattern such as f_%03d.png: every frame)");
   app.add_option("--png-bits", o.output.png_bits, "PNG bits per channel: 8|16")

@@ -28,7 +28,35 @@ constexpr const char* kColumnNames[kColumns] = {"step_upload_ms", "render_ms", "
                                                 "transport_ms",   "blend_ms",  "collect_ms",  "bytes_sent"};
 struct FrameBreakdown {
   std::vector<double> columns[kColumns];
+  std::vector<double> readback[4];  // per rank: the screen rectangle read back, x0 y0 x1 y1
 };
+
+// What each rank rendered, for checks that compare a trace with the run:
+// the partition (volume, grid, each brick's voxels and texture region).
+void write_partition_json(std::FILE* f, const Index3& dims, const Index3& grid, int ghost,
+                          const std::vector<Brick>& bricks) {
+  auto triple = [&](const Index3& v) {
+    std::fprintf(f, "[%lld, %lld, %lld]", static_cast<long long>(v[0]), static_cast<long long>(v[1]),
+                 static_cast<long long>(v[2]));
+  };
+  std::fprintf(f, "\"volume\": ");
+  triple(dims);
+  std::fprintf(f, ", \"grid\": ");
+  triple(grid);
+  std::fprintf(f, ", \"ghost\": %d, \"bricks\": [", ghost);
+  for (size_t r = 0; r < bricks.size(); ++r) {
+    std::fprintf(f, "%s\n  {\"lo\": ", r ? "," : "");
+    triple(bricks[r].lo);
+    std::fprintf(f, ", \"hi\": ");
+    triple(bricks[r].hi);
+    std::fprintf(f, ", \"tex_lo\": ");
+    triple(bricks[r].tex_lo);
+    std::fprintf(f, ", \"tex_hi\": ");
+    triple(bricks[r].tex_hi);
+    std::fprintf(f, "}");
+  }
+  std::fprintf(f, "], ");
+}
 
 // "min/mean/max" of one column over the ranks.
 std::string spread(const std::vector<double>& v) {
@@ -45,11 +73,13 @@ void print_breakdown(int frame, const FrameBreakdown& fb) {
   for (int i = 0; i < kColumns; ++i) std::printf(" %s %s%s", kColumnNames[i], spread(fb.columns[i]).c_str(), i + 1 < kColumns ? "," : "\n");
 }
 
-void write_stats_json(const Options& o, int ranks, const std::vector<FrameBreakdown>& frames) {
+void write_stats_json(const Options& o, int ranks, const RankVolume& rv, const std::vector<FrameBreakdown>& frames) {
   OutputFile out(o.stats_json);
   std::FILE* f = out.file();
-  std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"composite_pixels\": \"%s\", \"frames\": [",
+  std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"composite_pixels\": \"%s\", ",
                ranks, composite_strategy_name(o.composite), o.composite_threads, o.composite_rgba8 ? "rgba8" : "rgba32f");
+  write_partition_json(f, rv.whole.dims, rv.grid, rv.settings.ghost_voxels(), rv.bricks);
+  std::fprintf(f, "\"frames\": [");
   for (size_t n = 0; n < frames.size(); ++n) {
     std::fprintf(f, "%s\n  {", n ? "," : "");
     for (int i = 0; i < kColumns; ++i) {
@@ -58,7 +88,11 @@ void write_stats_json(const Options& o, int ranks, const std::vector<FrameBreakd
         std::fprintf(f, "%s%.4f", r ? ", " : "", frames[n].columns[i][r]);
       std::fprintf(f, "]");
     }
-    std::fprintf(f, "}");
+    std::fprintf(f, ", \"readback\": [");
+    for (size_t r = 0; r < frames[n].readback[0].size(); ++r)
+      std::fprintf(f, "%s[%.0f, %.0f, %.0f, %.0f]", r ? ", " : "", frames[n].readback[0][r], frames[n].readback[1][r],
+                   frames[n].readback[2][r], frames[n].readback[3][r]);
+    std::fprintf(f, "]}");
   }
   std::fprintf(f, "\n]}\n");
   out.commit();
@@ -132,12 +166,14 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
                               cs.transport_ms, cs.blend_ms, cs.collect_ms, static_cast<double>(cs.bytes_sent)};
     FrameBreakdown fb;
     for (int i = 0; i < kColumns; ++i) fb.columns[i] = mpi.gather(figures[i]);
+    const int corners[4] = {rect.x0, rect.y0, rect.x1, rect.y1};
+    for (int i = 0; i < 4; ++i) fb.readback[i] = mpi.gather(corners[i]);
     if (root && o.output.stats) print_breakdown(f, fb);
     if (root) frames.push_back(std::move(fb));
     if (root && (f == 0 || writes_every_frame(o))) write_outputs(o, std::move(result), f);
     finished = f + 1;
   }
-  if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), frames);
+  if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), rv, frames);
   if (signal_number) return root ? report_interrupt(o, finished, signal_number) : interrupted_exit_status(signal_number);
   return 0;
 }
