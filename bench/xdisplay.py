@@ -1,19 +1,28 @@
-"""An X display for a benchmark: $DISPLAY if set, else a private Xvfb for the run."""
+"""An X display for a benchmark: a private Xvfb for the run, on a display
+number the server picks itself (-displayfd), so no other program's server is
+ever used. Without Xvfb the environment has no DISPLAY, and GLX is skipped."""
 import contextlib
 import os
-import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "oracle"))
+from xserver import PrivateXvfb, XvfbError  # noqa: E402
 
 
 @contextlib.contextmanager
-def x_display(xvfb_script, display):
-    """Yields an environment with DISPLAY set when one is available (else without)."""
+def x_display():
+    """Yields an environment with DISPLAY set to a private Xvfb (else without DISPLAY)."""
     env = dict(os.environ)
-    started = False
-    if "DISPLAY" not in env and subprocess.run([xvfb_script, "start", display]).returncode == 0:
-        env["DISPLAY"] = display
-        started = True
-    try:
-        yield env
-    finally:
-        if started:
-            subprocess.run([xvfb_script, "stop", display])
+    env.pop("DISPLAY", None)
+    with tempfile.TemporaryDirectory(prefix="bench-xvfb-") as tmp:
+        try:
+            xvfb = PrivateXvfb(tmp)
+        except XvfbError:
+            yield env
+            return
+        try:
+            env["DISPLAY"] = xvfb.display
+            yield env
+        finally:
+            xvfb.stop()

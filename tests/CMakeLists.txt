@@ -3,19 +3,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# GLX tests run against an Xvfb server that this fixture starts and stops.
-set(TEST_X_DISPLAY ":93" CACHE STRING "X display the GLX tests start Xvfb on")
-add_test(NAME xvfb.start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh start ${TEST_X_DISPLAY})
-add_test(NAME xvfb.stop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh stop ${TEST_X_DISPLAY})
-set_tests_properties(xvfb.start PROPERTIES FIXTURES_SETUP xvfb LABELS unit)
-set_tests_properties(xvfb.stop PROPERTIES FIXTURES_CLEANUP xvfb LABELS unit)
+# run_checked.py: the exit status checked beside the output (ctest's
+# PASS_REGULAR_EXPRESSION ignores it), and for GLX tests a private Xvfb on a
+# display it picks itself (-displayfd), never a server another program holds.
+set(RUN_CHECKED ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_checked.py CACHE INTERNAL "")
+set(WITH_XVFB ${RUN_CHECKED} --xvfb -- CACHE INTERNAL "")
 
 add_executable(loader_context_test loader/loader_context_test.cpp)
 target_link_libraries(loader_context_test PRIVATE GLEW_static glcontext GTest::gtest_main ${CMAKE_DL_LIBS})
 target_include_directories(loader_context_test PRIVATE ${PROJECT_SOURCE_DIR}/glew/src)
 target_compile_options(loader_context_test PRIVATE ${PROJECT_WARNINGS})
-gtest_discover_tests(loader_context_test TEST_PREFIX "loader." NO_PRETTY_VALUES
-  PROPERTIES LABELS unit ENVIRONMENT "DISPLAY=${TEST_X_DISPLAY}" FIXTURES_REQUIRED xvfb)
+# Each test, and the listing of them, runs with an Xvfb of its own.
+set_target_properties(loader_context_test PROPERTIES CROSSCOMPILING_EMULATOR "${WITH_XVFB}")
+gtest_discover_tests(loader_context_test TEST_PREFIX "loader." NO_PRETTY_VALUES PROPERTIES LABELS unit)
 
 # The loader against an oracle it did not produce: gl.xml, glx.xml and egl.xml
 # read with xml.etree, and the context asked directly, in 18 cells (OSMesa, EGL,
@@ -58,21 +58,22 @@ add_library(hide_entry_points SHARED loader/hide_entry_points.c)
 target_link_libraries(hide_entry_points PRIVATE ${CMAKE_DL_LIBS})
 preloaded_library_sanitizers(hide_entry_points)
 add_test(NAME glewinfo.reported_but_missing_entry_point
-  COMMAND ${CMAKE_COMMAND} -E env LD_PRELOAD=$<TARGET_FILE:hide_entry_points>
+  COMMAND ${RUN_CHECKED} --regex "GL_VERSION_4_3: +MISSING.*glDebugMessageCallback: +MISSING.*GL_KHR_debug: +MISSING \\[reported by the driver, entry points missing\\]"
+          -- ${CMAKE_COMMAND} -E env LD_PRELOAD=$<TARGET_FILE:hide_entry_points>
           HIDE_ENTRY_POINTS=glDebugMessageCallback $<TARGET_FILE:glewinfo> -platform osmesa)
-set_tests_properties(glewinfo.reported_but_missing_entry_point PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "GL_VERSION_4_3: +MISSING.*glDebugMessageCallback: +MISSING.*GL_KHR_debug: +MISSING \\[reported by the driver, entry points missing\\]")
-add_test(NAME glewinfo.osmesa COMMAND glewinfo -platform osmesa)
-set_tests_properties(glewinfo.osmesa PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "GLEW version 2.2.0.*OpenGL version 4.5.*GL_KHR_debug: +OK")
-add_test(NAME glewinfo.bad_option COMMAND glewinfo -platform vulkan)
-set_tests_properties(glewinfo.bad_option PROPERTIES LABELS unit WILL_FAIL TRUE)
-add_test(NAME glewinfo.bad_option_message COMMAND glewinfo -version x.y)
-set_tests_properties(glewinfo.bad_option_message PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "^glewinfo: error: -version: expected MAJOR.MINOR such as 3.3\n$")
-add_test(NAME visualinfo.egl COMMAND visualinfo -platform egl)
-set_tests_properties(visualinfo.egl PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "OpenGL renderer string: .+[0-9]+ configs")
-add_test(NAME visualinfo.glx COMMAND visualinfo -platform glx -display ${TEST_X_DISPLAY})
-set_tests_properties(visualinfo.glx PROPERTIES LABELS unit FIXTURES_REQUIRED xvfb
-  PASS_REGULAR_EXPRESSION "[0-9]+ FBConfigs")
+add_test(NAME glewinfo.osmesa
+  COMMAND ${RUN_CHECKED} --regex "GLEW version 2.2.0.*OpenGL version 4.5.*GL_KHR_debug: +OK"
+          -- $<TARGET_FILE:glewinfo> -platform osmesa)
+add_test(NAME glewinfo.bad_option
+  COMMAND ${RUN_CHECKED} --status 2 --regex "^glewinfo: error: -platform: [^\n]*\n$"
+          -- $<TARGET_FILE:glewinfo> -platform vulkan)
+add_test(NAME glewinfo.bad_option_message
+  COMMAND ${RUN_CHECKED} --status 2 --regex "^glewinfo: error: -version: expected MAJOR.MINOR such as 3.3\n$"
+          -- $<TARGET_FILE:glewinfo> -version x.y)
+add_test(NAME visualinfo.egl
+  COMMAND ${RUN_CHECKED} --regex "OpenGL renderer string: .+[0-9]+ configs" -- $<TARGET_FILE:visualinfo> -platform egl)
+add_test(NAME visualinfo.glx
+  COMMAND ${RUN_CHECKED} --xvfb --regex "[0-9]+ FBConfigs"
+          -- $<TARGET_FILE:visualinfo> -platform glx -display @DISPLAY@)
+set_tests_properties(glewinfo.reported_but_missing_entry_point glewinfo.osmesa glewinfo.bad_option
+  glewinfo.bad_option_message visualinfo.egl visualinfo.glx PROPERTIES LABELS unit)

@@ -32,7 +32,7 @@ endif()
 get_target_property(full_dir GLEW GLEW_GENERATED_DIR)
 
 set(runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_glewinit.py
-           --bin-dir ${CMAKE_CURRENT_BINARY_DIR} --tables ${full_dir}/src/glew_tables.c --xvfb ${PROJECT_SOURCE_DIR}/tests/xvfb.sh)
+           --bin-dir ${CMAKE_CURRENT_BINARY_DIR} --tables ${full_dir}/src/glew_tables.c)
 add_custom_target(bench-glewinit COMMAND ${runner} --processes 15 --repeats 200
                   DEPENDS ${glewinit_targets} USES_TERMINAL)
 add_dependencies(bench bench-glewinit)

@@ -18,7 +18,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from xdisplay import x_display  # noqa: E402
 
 LOADERS = ("stock", "full", "subset")
-DISPLAY = ":94"
 
 
 def run(binary, platform, repeats, env):
@@ -33,13 +32,12 @@ def run(binary, platform, repeats, env):
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--bin-dir", required=True)
-    p.add_argument("--xvfb", required=True, help="the tests' xvfb.sh")
     p.add_argument("--tables", required=True, help="the full loader's glew_tables.c (names)")
     p.add_argument("--processes", type=int, default=15)
     p.add_argument("--repeats", type=int, default=200)
     args = p.parse_args()
 
-    with x_display(args.xvfb, DISPLAY) as env:
+    with x_display() as env:
         rows = {}
         for platform in ("osmesa", "egl", "glx"):
             for loader in LOADERS:

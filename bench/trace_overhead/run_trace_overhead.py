@@ -17,7 +17,6 @@ import tempfile
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from xdisplay import x_display  # noqa: E402
 
-DISPLAY = ":92"
 
 
 def ns_per_call(cmd, env):
@@ -32,14 +31,13 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--program", required=True, help="spy_uniform_loop")
     p.add_argument("--launcher", required=True, help="spyglass")
-    p.add_argument("--xvfb", required=True, help="the tests' xvfb.sh")
     p.add_argument("--calls", type=int, default=1000000)
     p.add_argument("--runs", type=int, default=5)
     args = p.parse_args()
 
     apitrace = shutil.which("apitrace")
     rows = []
-    with x_display(args.xvfb, DISPLAY) as env, tempfile.TemporaryDirectory() as tmp:
+    with x_display() as env, tempfile.TemporaryDirectory() as tmp:
         trace = os.path.join(tmp, "trace.txt")
         settings = [
             ("native", []),

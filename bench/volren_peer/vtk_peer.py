@@ -24,9 +24,7 @@ sys.path.insert(0, os.path.join(HERE, ".."))
 from xdisplay import x_display  # noqa: E402
 
 PROG = "vtk_peer"
-DISPLAY = ":95"  # the other benches use :92 and :94, the tests :93
 DEFAULT_INPUT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "stent.nrrd"))
-DEFAULT_XVFB = os.path.normpath(os.path.join(HERE, "..", "..", "tests", "xvfb.sh"))
 CSV_COLUMNS = "peer,mapper,width,height,sample_distance,frames,median_ms,min_ms"
 
 # volren's ct-bone preset: normalized value v = data / DATA_MAX, straight (not premultiplied)
@@ -396,9 +394,6 @@ def parse_args(argv):
     p.add_argument("--png-dir", metavar="DIR", help="save each configuration's warm-up frame")
     p.add_argument("--reader", choices=("auto", "vtk", "stdlib"), default="auto",
                    help="vtkNrrdReader, the standard-library parser, or the first that works")
-    p.add_argument("--xvfb", default=DEFAULT_XVFB, metavar="SCRIPT",
-                   help="the tests' xvfb.sh, used when $DISPLAY is unset (default: %(default)s)")
-    p.add_argument("--display", default=DISPLAY, help="private Xvfb display (default: %(default)s)")
     args = p.parse_args(argv)
     if args.frames < 2:
         p.error("--frames must be at least 2 (the first one is not timed)")
@@ -414,10 +409,9 @@ def main(argv=None):
         peer = f"vtk-{mods.core.vtkVersion.GetVTKVersion()}"
         out = open(args.csv, "w") if args.csv else sys.stdout
         progress = make_progress()
-        with x_display(args.xvfb, args.display) as env:
+        with x_display() as env:
             if "DISPLAY" not in env:
-                raise PeerError("X display", f"$DISPLAY is unset and {args.xvfb} could not start "
-                                             f"Xvfb on {args.display}")
+                raise PeerError("X display", "could not start a private Xvfb (apt-get install xvfb)")
             os.environ["DISPLAY"] = env["DISPLAY"]  # VTK opens the display in this process
             print(CSV_COLUMNS, file=out, flush=True)
             ren_win = make_render_window(mods.render)

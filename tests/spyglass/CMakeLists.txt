@@ -4,7 +4,7 @@ add_subdirectory(programs)
 
 set(spy_cases osmesa_golden osmesa_record nested dlopen value_formats transparent_errors symbolize crash threads fork exec
     breakpoint breakpoint_without_debugger filter stats osmesa_frames glx egl eglinfo no_gl launcher_errors killed killed_stats own_handlers
-    robustness    cancelled_thread)
+    robustness cancelled_thread)
 set(spy_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.py
     --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs
     --golden ${PROJECT_SOURCE_DIR}/tests/golden --work ${CMAKE_CURRENT_BINARY_DIR}/work)
@@ -12,11 +12,14 @@ foreach(file IN LISTS GLGEN_REGISTRY_FILES)
   list(APPEND spy_runner --registry ${file})
 endforeach()
 foreach(case IN LISTS spy_cases)
-  add_test(NAME spyglass.${case} COMMAND ${spy_runner} ${case})
+  set(launcher "")
+  if(case STREQUAL "glx")
+    set(launcher ${WITH_XVFB})  # on an Xvfb of its own
+  endif()
+  add_test(NAME spyglass.${case} COMMAND ${launcher} ${spy_runner} ${case})
   set_tests_properties(spyglass.${case} PROPERTIES LABELS unit)
 endforeach()
 set_tests_properties(spyglass.osmesa_golden PROPERTIES LABELS golden)
-set_tests_properties(spyglass.glx PROPERTIES FIXTURES_REQUIRED xvfb ENVIRONMENT "DISPLAY=${TEST_X_DISPLAY}")
 
 # cmake --build build --target update-golden-traces rewrites them after a deliberate change.
 add_custom_target(update-golden-traces
