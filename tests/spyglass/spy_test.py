@@ -427,6 +427,32 @@ def case_robustness(r):
     check(not failures, "\n  " + "\n  ".join(failures))
 
 
+def case_claims(r):
+    """What the README says the tracer does, each checked once."""
+    n = 50
+    # A call that never returns still gets its line.
+    result, text = r.trace([r.program("robustness"), "inside", str(n)])
+    check(result.returncode == -signal.SIGSEGV, f"inside: exit {result.returncode}")
+    check(re.search(r"^glGetIntegerv\(GL_VIEWPORT, 0x10\); // did not return: signal 11$", text, re.M),
+          f"no 'did not return' line: {text.splitlines()[-2:]}")
+    # The flush on each listed signal: every call before it is in the trace, and the signal still kills.
+    for name in ("abrt", "bus", "fpe", "ill", "segv", "term", "int", "hup", "quit"):
+        sig = getattr(signal, "SIG" + name.upper())
+        result, text = r.trace([r.program("robustness"), "raise-" + name, str(n)])
+        check(result.returncode == -sig, f"raise-{name}: exit {result.returncode}")
+        check(len(re.findall(r"^glClearColor\(", text, re.M)) == n, f"raise-{name}: calls lost")
+    # --break-on-error without a debugger: a breakpoint line, and the program goes on.
+    result, text = r.trace([r.program("osmesa_calls")], ["--break-on-error"])
+    check(result.returncode == 0, "--break-on-error: the program did not go on")
+    check("// breakpoint (error, no debugger attached): glEnable(0x0 /* invalid EnableCap */)" in text,
+          "--break-on-error: no breakpoint line")
+    # A name outside the registry: said once, passed through.
+    result, text = r.trace([r.program("robustness"), "untraced", "1"])
+    check(result.returncode == 0, f"untraced: exit {result.returncode}")
+    check(text.count("// spyglass: untraced: glNoSuchFunctionInAnyRegistry is not in the registry") == 1,
+          "no untraced note")
+
+
 def case_no_gl(r):
     """A program that uses no GL is unaffected, and its trace is empty."""
     plain = r.run([r.program("no_gl")], traced=False)

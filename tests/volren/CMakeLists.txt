@@ -21,15 +21,19 @@ volren_test(volren_bricking_test bricking_test.cpp)
 volren_test(volren_geometry_test geometry_test.cpp)
 
 add_test(NAME volren.cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:volren>)
-set_tests_properties(volren.cli PROPERTIES LABELS unit)
+set_tests_properties(volren.cli PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 volren_test(volren_over_kernels_test over_kernels_test.cpp)
 volren_test(volren_strategies_test strategies_test.cpp)
 volren_test(volren_sort_last_test sort_last_test.cpp)
 
 # mpirun: N ranks and each compositing strategy against one rank.
 add_test(NAME volren.mpi COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.py
-         ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren> ${PROJECT_SOURCE_DIR}/../shared/data/stent.nrrd)
+         ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren> ${PROJECT_SOURCE_DIR}/../shared/data/stent.nrrd synthetic)
 set_tests_properties(volren.mpi PROPERTIES LABELS mpi TIMEOUT 900)
+# The stent alone: skipped (exit 77), visibly, where ../shared/data/stent.nrrd is absent.
+add_test(NAME volren.mpi_stent COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.py
+         ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren> ${PROJECT_SOURCE_DIR}/../shared/data/stent.nrrd stent)
+set_tests_properties(volren.mpi_stent PROPERTIES LABELS mpi TIMEOUT 900 SKIP_RETURN_CODE 77)
 volren_test(volren_partition_test partition_test.cpp)
 
 # Golden GL traces of 1 and 2 ranks under spyglass; update-golden-traces

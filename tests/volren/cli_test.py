@@ -11,6 +11,9 @@ import sys
 import tempfile
 import unittest
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracle"))
+from images import worst_difference  # noqa: E402
+
 VOLREN = None
 
 
@@ -172,7 +175,7 @@ class CommandLineTest(unittest.TestCase):
                 images[context] = floats(out)
             self.assertEqual(len(images["osmesa"]), 96 * 64 * 4)
             for context in images:
-                worst = max(abs(a - b) for a, b in zip(images["osmesa"], images[context]))
+                worst = worst_difference(images["osmesa"], images[context])
                 self.assertLessEqual(worst * 255, 1.0, context)
                 self.assertGreater(max(images[context]), 0.1, f"{context}: the demo is not empty")
 
@@ -188,4 +191,6 @@ class CommandLineTest(unittest.TestCase):
 
 if __name__ == "__main__":
     VOLREN = sys.argv.pop(1)
-    unittest.main(verbosity=2)
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    import unittest_main
+    unittest_main.main(sys.modules[__name__])

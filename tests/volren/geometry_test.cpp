@@ -1,9 +1,12 @@
 // Camera, slice polygons, bricks and visibility order: no GL needed.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/bricks.h"
+#include "core/image_metrics.h"
 #include "render/camera.h"
 #include "render/slicing.h"
 #include "render/visibility.h"
@@ -159,6 +162,21 @@ TEST(Visibility, FrontToBackOrderHoldsAlongEveryRay) {
       }
     }
   }
+}
+
+// The image comparison every accuracy test relies on must be able to fail.
+TEST(ImageMetrics, ANaNASizeMismatchOrAnEmptyImageNeverPasses) {
+  Image a(2, 2), b(2, 2);
+  EXPECT_EQ(compare_images(a, b).max_lsb, 0.0);
+  b.rgba[5] = 1.0f / 255;
+  EXPECT_NEAR(compare_images(a, b).max_lsb, 1.0, 1e-6);
+  // A NaN after a larger difference: std::max alone would keep the 1 LSB.
+  b.rgba[7] = std::numeric_limits<float>::quiet_NaN();
+  const ImageError e = compare_images(a, b);
+  EXPECT_TRUE(std::isnan(e.max_lsb) && std::isnan(e.rms_lsb));
+  EXPECT_FALSE(e.max_lsb <= 1000.0);
+  EXPECT_THROW(compare_images(Image(2, 2), Image(2, 3)), std::invalid_argument);
+  EXPECT_THROW(compare_images(Image(0, 0), Image(0, 0)), std::invalid_argument);
 }
 
 }  // namespace

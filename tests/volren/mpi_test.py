@@ -22,6 +22,9 @@ import tempfile
 import time
 import unittest
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracle"))
+from images import worst_difference  # noqa: E402
+
 MPIRUN = VOLREN = STENT = None
 MPI_FLAGS = ["--allow-run-as-root", "--oversubscribe"]
 
@@ -59,7 +62,7 @@ class MpiTest(unittest.TestCase):
                     image = floats(self.render(n, [*scene, "--composite", strategy, "--composite-pixels", pixels],
                                                f"{name}-{n}-{strategy}"))
                     if pixels == "rgba32f":
-                        worst = max(abs(a - b) for a, b in zip(image, single))
+                        worst = worst_difference(image, single)
                         self.assertLessEqual(worst, 1e-5, f"{n} ranks, {strategy}")
                         continue
                     lsb = [abs(round(a * 255) - round(min(max(b, 0.0), 1.0) * 255)) for a, b in zip(image, single)]
@@ -175,7 +178,7 @@ class MpiTest(unittest.TestCase):
                 with self.subTest(sequence=name, ranks=ranks):
                     frames = self.render_frames(ranks, args, f"{name}-{ranks}", 4)
                     for f in range(4):
-                        worst = max(abs(a - b) for a, b in zip(frames[f], single[f]))
+                        worst = worst_difference(frames[f], single[f])
                         self.assertLessEqual(worst, 1e-5, f"frame {f}")
 
     def test_tcp_transport_gives_the_same_bytes_as_shared_memory(self):
@@ -218,10 +221,10 @@ class MpiTest(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("input: rank 0 read the whole volume and sent each rank its brick", r.stdout)
 
-    def expect_one_error_line(self, args, fragment, ranks=3):
+    def expect_one_error_line(self, args, fragment, ranks=3, prefix=()):
         start = time.monotonic()
-        r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", str(ranks), VOLREN, *args], capture_output=True, text=True,
-                           timeout=120)
+        r = subprocess.run([*prefix, MPIRUN, *MPI_FLAGS, "-np", str(ranks), VOLREN, *args], capture_output=True,
+                           text=True, timeout=120)
         self.assertLess(time.monotonic() - start, 60, "every rank ends within seconds")
         self.assertNotEqual(r.returncode, 0)
         ours = [line for line in r.stderr.splitlines() if line.startswith("volren:")]
@@ -244,8 +247,11 @@ class MpiTest(unittest.TestCase):
         with open(unreadable, "wb") as f:
             f.write(b"NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n" + bytes(64))
         os.chmod(unreadable, 0)
-        if os.geteuid() != 0:  # root reads it anyway
-            self.expect_one_error_line(["--input", unreadable], "unreadable.nrrd")
+        # Root reads it anyway: stay root (as CI is), without the capabilities
+        # that let root read what its mode forbids.
+        without_override = ["setpriv", "--inh-caps=-dac_override,-dac_read_search",
+                            "--bounding-set=-dac_override,-dac_read_search", "--"] if os.geteuid() == 0 else []
+        self.expect_one_error_line(["--input", unreadable], "unreadable.nrrd", prefix=without_override)
 
     def test_too_many_ranks_is_a_clean_error(self):
         r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, "--synthetic", "sphere", "--synthetic-size", "4",
@@ -257,7 +263,12 @@ class MpiTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
+    # mpi_test.py MPIRUN VOLREN STENT [stent|synthetic]: the stent's test alone
+    # (a ctest of its own, skipped where the volume is absent), or the others.
     MPIRUN, VOLREN = sys.argv[1], sys.argv[2]
     STENT = sys.argv[3] if len(sys.argv) > 3 else None
-    del sys.argv[1:4]
-    unittest.main(verbosity=2)
+    part = sys.argv[4] if len(sys.argv) > 4 else None
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    import unittest_main
+    unittest_main.main(sys.modules[__name__],
+                       lambda name: part is None or name.endswith(".test_stent") == (part == "stent"))

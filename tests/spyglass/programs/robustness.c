@@ -13,7 +13,10 @@
  *                    fexecve with an environment of PATH and SPY_RECORD
  *                    alone), which makes its own context
  *                    and N glClearDepth calls;
- *   child            that second image.
+ *   child            that second image;
+ *   inside           faults inside a GL call (glGetIntegerv into address 16);
+ *   raise-SIG        raises SIG (abrt, bus, fpe, ill, segv, term, int, hup, quit);
+ *   untraced         asks OSMesaGetProcAddress for a name no registry has.
  * Every call is RECORDED (spy_record.h).
  */
 #define _GNU_SOURCE
@@ -122,6 +125,23 @@ int main(int argc, char **argv) {
       fault();
     printf("handled %d\n", (int)handled); /* only if the handler ran again */
     return 1;
+  }
+  if (strcmp(mode, "inside") == 0) {
+    RECORDED(glGetIntegerv, "up", GL_VIEWPORT, (GLint *)16);
+    return 1;
+  }
+  if (strncmp(mode, "raise-", 6) == 0) {
+    static const struct { const char *name; int sig; } sigs[] = {
+      {"abrt", SIGABRT}, {"bus", SIGBUS}, {"fpe", SIGFPE}, {"ill", SIGILL}, {"segv", SIGSEGV},
+      {"term", SIGTERM}, {"int", SIGINT}, {"hup", SIGHUP}, {"quit", SIGQUIT}};
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+      if (strcmp(mode + 6, sigs[i].name) == 0)
+        raise(sigs[i].sig);
+    spy_die("unknown signal in '%s'", mode);
+  }
+  if (strcmp(mode, "untraced") == 0) {
+    RECORDED(OSMesaGetProcAddress, "s", "glNoSuchFunctionInAnyRegistry");
+    return 0;
   }
   if (strcmp(mode, "closefds") == 0) {
     for (int fd = 0; fd < 1024; fd++)

@@ -11,7 +11,8 @@ struct ImageError {
   double psnr_db = 0;   // 20 log10(1 / rms), rms in [0,1] units; inf when equal
 };
 
-// Both images premultiplied, same size (throws std::invalid_argument if not).
+// Both images premultiplied, same size and not empty (throws std::invalid_argument
+// if not). A NaN in either makes every figure NaN, so no bound passes.
 ImageError compare_images(const Image& test, const Image& reference);
 
 }  // namespace volren
