@@ -165,10 +165,20 @@ class ServeTest(unittest.TestCase):
         self.steer_and_expect_frame(260)
 
     def test_a_client_that_stops_reading_holds_back_nobody(self):
-        stalled = self.server.connect()  # never reads again
-        for azimuth in range(300, 330, 3):
-            self.steer_and_expect_frame(azimuth)
-        stalled.ws.sock.close()
+        # A 4 KiB receive buffer that never empties: after a few frames, every
+        # write to this client would block. A watcher must still get each frame.
+        stalled = self.server.connect(sockopt=((socket.SOL_SOCKET, socket.SO_RCVBUF, 4096),))
+        watcher = self.server.connect()
+        try:
+            sent = 0
+            for azimuth in range(300, 420, 2):
+                meta = self.steer_and_expect_frame(azimuth)
+                sent += len(watcher.next_frame(lambda m: m["seq"] == meta["seq"])[1])
+            # More than the stalled client and its server-side buffer can have taken.
+            self.assertGreater(sent, 64 * 1024, "too few frame bytes to fill the stalled client's buffers")
+        finally:
+            watcher.close()
+            stalled.ws.sock.close()
 
     def test_wrong_or_missing_token_is_refused(self):
         host, port = self.server.host, self.server.port
