@@ -116,6 +116,23 @@ class FaultTest(unittest.TestCase):
                 self.assertRegex(err, r"volren: interrupted: \d+ of 100000 frames finished, each written")
                 self.expect_finished_frames_written(err, os.path.join(self.dir, "f_*.png"))
 
+    def test_sigint_under_mpirun_ends_every_rank(self):
+        # Ctrl-C at the terminal: mpirun passes SIGINT on, and the ranks stop together.
+        p = subprocess.Popen([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, *SCENE, "--frames", "1000000"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            ranks = []
+            self.assertTrue(wait_for(lambda: len(ranks_of(p.pid, ranks)) == 3, 60), "three ranks start")
+            time.sleep(1.0)
+            p.send_signal(signal.SIGINT)
+            _, err = p.communicate(timeout=30)
+            self.assertNotEqual(p.returncode, 0)
+            gone = lambda: all(not os.path.exists(f"/proc/{pid}") or "zombie" in state_of(pid) for pid in ranks)
+            self.assertTrue(wait_for(gone, 10), "every rank has ended")
+            self.assertRegex(err, r"volren: interrupted: \d+ of 1000000 frames finished")
+        finally:
+            p.kill()
+
     def test_a_killed_rank_ends_every_other_rank(self):
         p = subprocess.Popen([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, *SCENE, "--frames", "1000000"],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
