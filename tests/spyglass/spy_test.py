@@ -479,22 +479,29 @@ def clear_color_lines(text):
     return [l for l in calls if l.startswith("glClearColor(")]
 
 
+def signalled_when_ready(r, name, options, argv, sig):
+    """Runs argv under the launcher, sends `sig` once it prints "ready":
+    (exit status, trace text)."""
+    path = r.trace_path(name + ".txt")
+    p = subprocess.Popen([r.args.launcher, *options, "--output", path, "--", *argv],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=r.work)
+    try:
+        check(p.stdout.readline() == "ready\n", "the program did not start")
+        p.send_signal(sig)
+        p.wait(timeout=30)
+    finally:
+        p.kill()
+    with open(path, encoding="utf-8") as f:
+        return p.returncode, f.read()
+
+
 def case_killed(r):
     """SIGTERM or SIGINT while the program waits: the trace holds all its calls; it dies of the signal."""
     n = 3000
     for sig in (signal.SIGTERM, signal.SIGINT):
-        path = r.trace_path(f"killed-{sig.name}.txt")
-        p = subprocess.Popen([r.args.launcher, "--output", path, "--", r.program("signals"), "wait", str(n)],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=r.work)
-        try:
-            check(p.stdout.readline() == "ready\n", "the program did not start")
-            p.send_signal(sig)
-            p.wait(timeout=30)
-        finally:
-            p.kill()
-        check(p.returncode == -sig, f"{sig.name}: exit {p.returncode}")
-        with open(path, encoding="utf-8") as f:
-            calls = clear_color_lines(f.read())
+        status, text = signalled_when_ready(r, f"killed-{sig.name}", [], [r.program("signals"), "wait", str(n)], sig)
+        check(status == -sig, f"{sig.name}: exit {status}")
+        calls = clear_color_lines(text)
         check(len(calls) == n, f"{sig.name}: {len(calls)} glClearColor lines of {n}")
 
 
@@ -502,19 +509,9 @@ def case_killed_stats(r):
     """--stats ended by SIGTERM, SIGINT, SIGHUP or SIGQUIT still writes the table, once."""
     n = 3000
     for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGQUIT):
-        path = r.trace_path(f"stats-{sig.name}.txt")
-        p = subprocess.Popen([r.args.launcher, "--stats", "--no-trace", "--output", path, "--",
-                              r.program("signals"), "wait", str(n)],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=r.work)
-        try:
-            check(p.stdout.readline() == "ready\n", "the program did not start")
-            p.send_signal(sig)
-            p.wait(timeout=30)
-        finally:
-            p.kill()
-        check(p.returncode == -sig, f"{sig.name}: exit {p.returncode}")
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
+        status, text = signalled_when_ready(r, f"stats-{sig.name}", ["--stats", "--no-trace"],
+                                            [r.program("signals"), "wait", str(n)], sig)
+        check(status == -sig, f"{sig.name}: exit {status}")
         check(text.count("// spyglass statistics") == 1, f"{sig.name}: {text.count('// spyglass statistics')} tables")
         check(stats_rows(text).get("glClearColor") == n, f"{sig.name}: no glClearColor row with {n} calls")
 

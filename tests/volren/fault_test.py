@@ -116,39 +116,33 @@ class FaultTest(unittest.TestCase):
                 self.assertRegex(err, r"volren: interrupted: \d+ of 100000 frames finished, each written")
                 self.expect_finished_frames_written(err, os.path.join(self.dir, "f_*.png"))
 
-    def test_sigint_under_mpirun_ends_every_rank(self):
-        # Ctrl-C at the terminal: mpirun passes SIGINT on, and the ranks stop together.
+    def three_ranks_then(self, act):
+        """Starts a long run on 3 ranks, then act(mpirun, rank pids); checks
+        that every rank ends within 30 s. Returns mpirun's stderr."""
         p = subprocess.Popen([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, *SCENE, "--frames", "1000000"],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             ranks = []
             self.assertTrue(wait_for(lambda: len(ranks_of(p.pid, ranks)) == 3, 60), "three ranks start")
             time.sleep(1.0)
-            p.send_signal(signal.SIGINT)
-            _, err = p.communicate(timeout=30)
-            self.assertNotEqual(p.returncode, 0)
-            gone = lambda: all(not os.path.exists(f"/proc/{pid}") or "zombie" in state_of(pid) for pid in ranks)
-            self.assertTrue(wait_for(gone, 10), "every rank has ended")
-            self.assertRegex(err, r"volren: interrupted: \d+ of 1000000 frames finished")
-        finally:
-            p.kill()
-
-    def test_a_killed_rank_ends_every_other_rank(self):
-        p = subprocess.Popen([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, *SCENE, "--frames", "1000000"],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        try:
-            ranks = []
-            self.assertTrue(wait_for(lambda: len(ranks_of(p.pid, ranks)) == 3, 60), "three ranks start")
-            time.sleep(1.0)
-            os.kill(ranks[1], signal.SIGKILL)
+            act(p, ranks)
             start = time.monotonic()
-            p.communicate(timeout=30)
+            _, err = p.communicate(timeout=30)
             self.assertLess(time.monotonic() - start, 30)
             self.assertNotEqual(p.returncode, 0)
             gone = lambda: all(not os.path.exists(f"/proc/{pid}") or "zombie" in state_of(pid) for pid in ranks)
             self.assertTrue(wait_for(gone, 10), "every rank has ended")
+            return err
         finally:
             p.kill()
+
+    def test_sigint_under_mpirun_ends_every_rank(self):
+        # Ctrl-C at the terminal: mpirun passes SIGINT on, and the ranks stop together.
+        err = self.three_ranks_then(lambda mpirun, ranks: mpirun.send_signal(signal.SIGINT))
+        self.assertRegex(err, r"volren: interrupted: \d+ of 1000000 frames finished")
+
+    def test_a_killed_rank_ends_every_other_rank(self):
+        self.three_ranks_then(lambda mpirun, ranks: os.kill(ranks[1], signal.SIGKILL))
 
 
 def ranks_of(parent, found):
