@@ -6,11 +6,13 @@ add_test(NAME abi.symbols_only_grow
           $<TARGET_FILE:GLEW> ${abi_list} libGLEW.so.2)
 set_tests_properties(abi.symbols_only_grow PROPERTIES LABELS unit)
 # One build serves GLX, EGL and OSMesa because libGLEW links none of them:
-# its only NEEDED entry is libc.
+# its only NEEDED entry is libc (a sanitized build adds the sanitizers' runtimes).
+if(NOT PROJECT_SANITIZE)
 add_test(NAME abi.needs_only_libc
   COMMAND ${RUN_CHECKED} --regex "^[^\n]*\\(NEEDED\\)[^\n]*\\[libc\\.so\\.6\\]\n$"
           -- sh -c "readelf -d $<TARGET_FILE:GLEW> | grep NEEDED")
 set_tests_properties(abi.needs_only_libc PROPERTIES LABELS unit)
+endif()
 add_custom_target(update-abi-list
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.py
           $<TARGET_FILE:GLEW> ${abi_list} libGLEW.so.2 --update
