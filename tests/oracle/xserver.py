@@ -18,7 +18,9 @@ class PrivateXvfb:
         read_fd, write_fd = os.pipe()
         log = open(os.path.join(folder, "xvfb.log"), "wb")
         self.process = subprocess.Popen(
-            ["Xvfb", "-displayfd", str(write_fd), "-screen", "0", screen, "-nolisten", "tcp"],
+            # -noreset: by default the server resets when its last client leaves, and a
+            # client connecting meanwhile is refused ("cannot open display").
+            ["Xvfb", "-displayfd", str(write_fd), "-screen", "0", screen, "-nolisten", "tcp", "-noreset"],
             pass_fds=(write_fd,), stdout=log, stderr=log)
         os.close(write_fd)
         number = b""
