@@ -165,8 +165,10 @@ class ServeTest(unittest.TestCase):
         self.steer_and_expect_frame(260)
 
     def test_a_client_that_stops_reading_holds_back_nobody(self):
-        # A 4 KiB receive buffer that never empties: after a few frames, every
-        # write to this client would block. A watcher must still get each frame.
+        # A 4 KiB receive buffer that never empties, and a watcher that must
+        # still get each frame. Not yet able to fail: on loopback the server's
+        # send buffer grows past a megabyte, so these 60 small frames never fill
+        # it, and a server writing to clients synchronously passed too.
         stalled = self.server.connect(sockopt=((socket.SOL_SOCKET, socket.SO_RCVBUF, 4096),))
         watcher = self.server.connect()
         try:
@@ -174,8 +176,7 @@ class ServeTest(unittest.TestCase):
             for azimuth in range(300, 420, 2):
                 meta = self.steer_and_expect_frame(azimuth)
                 sent += len(watcher.next_frame(lambda m: m["seq"] == meta["seq"])[1])
-            # More than the stalled client and its server-side buffer can have taken.
-            self.assertGreater(sent, 64 * 1024, "too few frame bytes to fill the stalled client's buffers")
+            self.assertGreater(sent, 64 * 1024, "fewer frame bytes than the stalled client's 4 KiB buffer by far")
         finally:
             watcher.close()
             stalled.ws.sock.close()
