@@ -29,6 +29,7 @@ SCENE = ["--synthetic", "marschner-lobb", "--synthetic-size", "32", "--size", "9
 TOKEN = "serve-test-token-0123"
 CONNECTION_LIMIT = 64  # WebServerConfig::max_connections
 CLIENT_LIMIT = 16  # WebServerConfig::max_clients
+SEND_BUFFER = 256 * 1024  # WebServerConfig::send_buffer_bytes
 
 MALFORMED = {
     "not JSON": "{view",
@@ -165,18 +166,22 @@ class ServeTest(unittest.TestCase):
         self.steer_and_expect_frame(260)
 
     def test_a_client_that_stops_reading_holds_back_nobody(self):
-        # A 4 KiB receive buffer that never empties, and a watcher that must
-        # still get each frame. Not yet able to fail: on loopback the server's
-        # send buffer grows past a megabyte, so these 60 small frames never fill
-        # it, and a server writing to clients synchronously passed too.
+        # A client that never reads, with a 4 KiB receive buffer: what it can
+        # hold is that and the server's send buffer for it, fixed at
+        # SEND_BUFFER (Linux doubles it). The watcher must get every frame
+        # until several times that much has been sent; a server that waited
+        # on the stalled client would stop sending to everyone at that point.
         stalled = self.server.connect(sockopt=((socket.SOL_SOCKET, socket.SO_RCVBUF, 4096),))
         watcher = self.server.connect()
+        held_at_most = 2 * SEND_BUFFER + 2 * 4096
         try:
-            sent = 0
-            for azimuth in range(300, 420, 2):
+            sent, frames = 0, 0
+            while sent < 3 * held_at_most:
+                azimuth = 300 + frames % 2  # an alternating view: every frame is a new one
                 meta = self.steer_and_expect_frame(azimuth)
                 sent += len(watcher.next_frame(lambda m: m["seq"] == meta["seq"])[1])
-            self.assertGreater(sent, 64 * 1024, "fewer frame bytes than the stalled client's 4 KiB buffer by far")
+                frames += 1
+                self.assertLess(frames, 5000, "frames too small to fill the stalled client's buffers")
         finally:
             watcher.close()
             stalled.ws.sock.close()

@@ -361,6 +361,7 @@ void WebServer::Impl::accept() {
       // A frame is two messages: without this, Nagle's algorithm holds the
       // image back until the description's ACK, which is delayed (40 ms).
       s.set_option(tcp::no_delay(true), ec);
+      s.set_option(net::socket_base::send_buffer_size(config_.send_buffer_bytes), ec);
       std::make_shared<HttpSession>(*this, std::move(s))->read();
     }
     if (acceptor_.is_open()) accept();

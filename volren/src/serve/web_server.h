@@ -30,6 +30,11 @@ struct WebServerConfig {
   size_t max_clients = 16;      // of the frame stream
   size_t max_connections = 64;  // open TCP connections, streams included
   size_t max_message_bytes = 1024;
+  // Each client's kernel send buffer (SO_SNDBUF; Linux doubles it). Fixed
+  // rather than autotuned, which grows it to megabytes: frames queued there
+  // cannot be replaced by newer ones, so a slow client would see seconds-old
+  // frames. 256 KiB still keeps a 1 ms LAN busy at 250 MB/s.
+  int send_buffer_bytes = 256 * 1024;
 };
 
 // What the server does with one client message.
