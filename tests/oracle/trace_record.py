@@ -139,13 +139,34 @@ def compare_thread(recorded, traced, enums):
 
 
 def compare(record_text, trace_text, enums):
-    """Differences between one process's record and its trace. Threads are
-    paired by their sequences: the tracer numbers threads in the order of their
-    first traced call, the record in the order of their first recorded one."""
+    """Differences between one process's record and its trace."""
     processes = parse_record(record_text)
     if len(processes) != 1:
         return [f"expected the record of one process, found {len(processes)}"]
-    recorded = next(iter(processes.values()))
+    return compare_process(next(iter(processes.values())), trace_text, enums)
+
+
+def compare_processes(record_text, first_trace, child_traces, enums):
+    """Differences between a record of several processes and their traces:
+    the first process to record (the traced program) with first_trace, and
+    each other pid with child_traces[pid] (spyglass's FILE.<pid>)."""
+    processes = parse_record(record_text)
+    if not processes:
+        return ["the record is empty"]
+    first, *children = processes  # dicts keep the order of each pid's first line
+    differences = [f"process {first}: {d}" for d in compare_process(processes[first], first_trace, enums)]
+    if sorted(children) != sorted(child_traces):
+        differences.append(f"the record has child processes {sorted(children)}, the traces {sorted(child_traces)}")
+    for pid in children:
+        differences += [f"process {pid}: {d}" for d in
+                        compare_process(processes[pid], child_traces.get(pid, ""), enums)]
+    return differences
+
+
+def compare_process(recorded, trace_text, enums):
+    """Differences between one process's recorded calls and its trace. Threads
+    are paired by their sequences: the tracer numbers threads in the order of
+    their first traced call, the record in the order of their first recorded one."""
     by_thread = lambda calls: {t: [c for c in calls if c[0] == t] for t in sorted({c[0] for c in calls})}
     want, got = by_thread(recorded), by_thread(parse_trace(trace_text))
     if len(want) != len(got):

@@ -240,20 +240,17 @@ def case_threads(r):
 
 
 def case_fork(r):
-    """Parent and child traces are both complete, and separate."""
-    result, parent = r.trace([r.program("forker")])
+    """Parent and child traces are both complete, and separate: each equals
+    that process's own record."""
+    result, parent, record = r.trace_and_record([r.program("forker")])
     check(result.returncode == 0, f"program failed: {result.stderr}")
-    children = glob.glob(r.trace_path() + ".*")
-    check(len(children) == 1, f"expected one child trace, found {children}")
-    with open(children[0], encoding="utf-8") as f:
-        child = f.read()
-    count = lambda text, name: sum(l.startswith(name + "(") for l in text.splitlines())
-    check(count(parent, "glClearColor") == 10 and count(parent, "glClearStencil") == 10,
-          "parent trace incomplete")
-    check(count(parent, "glClearDepth") == 0, "child's calls in the parent's trace")
-    check(count(child, "glClearDepth") == 5, "child trace incomplete")
-    check(count(child, "glClearColor") == 0 and count(child, "glClearStencil") == 0,
-          "parent's calls in the child's trace")
+    children = {}
+    for path in glob.glob(r.trace_path() + ".*"):
+        with open(path, encoding="utf-8") as f:
+            children[int(path.rsplit(".", 1)[1])] = f.read()
+    check(len(children) == 1, f"expected one child trace, found {sorted(children)}")
+    differences = trace_record.compare_processes(record, parent, children, r.enums())
+    check(not differences, "the traces differ from the processes' own records:\n  " + "\n  ".join(differences))
 
 
 def case_exec(r):
@@ -344,9 +341,10 @@ def case_osmesa_frames(r):
 
 
 def case_glx(r):
-    """A GLX program under Xvfb: traced, one frame marker per glXSwapBuffers; --frames stops."""
-    result, text = r.trace([r.program("glx_frames"), "4"])
+    """A GLX program under Xvfb: its own record, one frame marker per glXSwapBuffers; --frames stops."""
+    result, text, record = r.trace_and_record([r.program("glx_frames"), "4"])
     check(result.returncode == 0, f"program failed: {result.stderr}")
+    check_against_record(r, record, text)
     check(len(re.findall(r"^glXSwapBuffers\(", text, re.M)) == 4, "glXSwapBuffers not traced 4 times")
     check(re.findall(r"^// frame (\d+) end$", text, re.M) == ["1", "2", "3", "4"], "frame markers")
     check(re.search(r'^glXGetProcAddressARB\("glGenBuffers"\) = 0x[0-9a-f]+;$', text, re.M), "getter")
@@ -357,9 +355,10 @@ def case_glx(r):
 
 
 def case_egl(r):
-    """An EGL surfaceless program: GL and EGL calls traced, pointers from eglGetProcAddress too."""
-    result, text = r.trace([r.program("egl_surfaceless")])
+    """An EGL surfaceless program: its own record of GL and EGL calls, pointers from eglGetProcAddress too."""
+    result, text, record = r.trace_and_record([r.program("egl_surfaceless")])
     check(result.returncode == 0, f"program failed: {result.stderr}")
+    check_against_record(r, record, text)
     for pattern in (r"^eglInitialize\(", r"^eglMakeCurrent\(", r"^glClear\(GL_COLOR_BUFFER_BIT\);$",
                     r'^eglGetProcAddress\("glGenBuffers"\) = 0x', r"^glGenBuffers\(1, 0x",
                     r"^// frame 2 end$"):

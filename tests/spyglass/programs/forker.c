@@ -3,7 +3,8 @@
  * context it inherited (its driver threads did not survive the fork) and
  * makes its own, so each process has a complete, separate call stream: 10
  * glClearColor then 10 glClearStencil in the parent, 5 glClearDepth in the
- * child, which runs while the parent waits.
+ * child, which runs while the parent waits. Each process records its own
+ * calls (spy_record.h), under its own pid.
  */
 #define _POSIX_C_SOURCE 200809L
 #define SPY_WITH_OSMESA
@@ -22,8 +23,8 @@ static void child(void) {
     _exit(1);
   }
   for (int i = 0; i < 5; i++)
-    glClearDepth(0.5);
-  OSMesaDestroyContext(ctx);
+    RECORDED(glClearDepth, "f", 0.5);
+  RECORDED(OSMesaDestroyContext, "p", ctx);
   printf("child done\n");
   fflush(stdout);
   /* _exit: the parent's atexit handlers (a tracer's among them) are not
@@ -39,7 +40,7 @@ int main(int argc, char **argv) {
   if (!ctx)
     spy_die("cannot create an OSMesa context");
   for (int i = 0; i < 10; i++)
-    glClearColor(0.1f * (float)i, 0.0f, 0.0f, 1.0f);
+    RECORDED(glClearColor, "ffff", 0.1f * (float)i, 0.0f, 0.0f, 1.0f);
 
   /* Nothing may sit in stdio's buffer for the child to print again. */
   fflush(stdout);
@@ -56,8 +57,8 @@ int main(int argc, char **argv) {
     spy_die("child failed (wait status 0x%x)", (unsigned)status);
 
   for (int i = 0; i < 10; i++)
-    glClearStencil(i);
-  OSMesaDestroyContext(ctx);
+    RECORDED(glClearStencil, "i", i);
+  RECORDED(OSMesaDestroyContext, "p", ctx);
   printf("parent done\n");
   return 0;
 }

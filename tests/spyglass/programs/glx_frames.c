@@ -2,7 +2,7 @@
  * glx_frames [FRAMES]: a mapped 64x64 GLX window and FRAMES frames of
  * clear and glXSwapBuffers, the frame boundary a tracer marks. One GL
  * function is called through a glXGetProcAddressARB pointer. Needs $DISPLAY
- * (Xvfb in the tests).
+ * (Xvfb in the tests). Every GLX and GL call is recorded (spy_record.h).
  */
 #include "spy_common.h"
 
@@ -33,10 +33,10 @@ int main(int argc, char **argv) {
     None
   };
   int count = 0;
-  GLXFBConfig *configs = glXChooseFBConfig(dpy, DefaultScreen(dpy), fb_attribs, &count);
+  GLXFBConfig *configs = RECORDED(glXChooseFBConfig, "pipp", dpy, DefaultScreen(dpy), fb_attribs, &count);
   if (!configs || count < 1)
     spy_die("no double-buffered RGBA GLX framebuffer config");
-  XVisualInfo *vi = glXGetVisualFromFBConfig(dpy, configs[0]);
+  XVisualInfo *vi = RECORDED(glXGetVisualFromFBConfig, "pp", dpy, configs[0]);
   if (!vi)
     spy_die("the GLX config has no X visual");
 
@@ -56,30 +56,30 @@ int main(int argc, char **argv) {
       break;
   }
 
-  GLXContext ctx = glXCreateNewContext(dpy, configs[0], GLX_RGBA_TYPE, NULL, True);
+  GLXContext ctx = RECORDED(glXCreateNewContext, "ppipi", dpy, configs[0], GLX_RGBA_TYPE, NULL, True);
   if (!ctx)
     spy_die("glXCreateNewContext failed");
-  if (!glXMakeContextCurrent(dpy, win, win, ctx))
+  if (!RECORDED(glXMakeContextCurrent, "pppp", dpy, win, win, ctx))
     spy_die("glXMakeContextCurrent failed");
 
   PFNGLGENBUFFERSPROC gen_buffers =
-    (PFNGLGENBUFFERSPROC)glXGetProcAddressARB((const GLubyte *)"glGenBuffers");
+    (PFNGLGENBUFFERSPROC)RECORDED(glXGetProcAddressARB, "s", (const GLubyte *)"glGenBuffers");
   if (!gen_buffers)
     spy_die("glXGetProcAddressARB(\"glGenBuffers\") returned NULL");
   GLuint buffer = 0;
-  gen_buffers(1, &buffer);
+  RECORDED_AS("glGenBuffers", gen_buffers, "ip", 1, &buffer);
   printf("glGenBuffers: %u\n", buffer);
 
   for (long frame = 0; frame < frames; frame++) {
-    glClearColor((float)frame / 10.0f, 0.0f, 0.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glXSwapBuffers(dpy, win);
+    RECORDED(glClearColor, "ffff", (float)frame / 10.0f, 0.0f, 0.0f, 1.0f);
+    RECORDED(glClear, "u", GL_COLOR_BUFFER_BIT);
+    RECORDED(glXSwapBuffers, "pp", dpy, win);
   }
-  GLenum err = glGetError();
+  GLenum err = RECORDED0(glGetError);
   printf("frames=%ld glGetError=0x%04x\n", frames, (unsigned)err);
 
-  glXMakeContextCurrent(dpy, None, None, NULL);
-  glXDestroyContext(dpy, ctx);
+  RECORDED(glXMakeContextCurrent, "pppp", dpy, None, None, NULL);
+  RECORDED(glXDestroyContext, "pp", dpy, ctx);
   XDestroyWindow(dpy, win);
   XFreeColormap(dpy, cmap);
   XFree(vi);
