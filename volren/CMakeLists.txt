@@ -100,6 +100,7 @@ add_library(volren_app STATIC
   src/app/progress.cpp
   src/app/interrupt.cpp
   src/app/frame_loop.cpp
+  src/app/frame_pipeline.cpp
   src/app/study.cpp
   src/app/serve_loop.cpp
 )

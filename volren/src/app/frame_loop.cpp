@@ -5,13 +5,13 @@
 #include <cstdio>
 #include <vector>
 
+#include "app/frame_pipeline.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/timing.h"
 #include "app/scene_setup.h"
 #include "io/image_writer.h"
 #include "reference/ray_caster.h"
-#include "render/slice_renderer.h"
 
 namespace volren {
 
@@ -73,21 +73,22 @@ void write_outputs(const Options& o, Image img, int frame) {
 
 int run_frames(const Options& o) {
   const int steps = count_steps(o.scene);
-  const LoadedScene scene = load_scene(options_for_step(o.scene, 0));
-  if (o.output.reference) return run_reference(o, scene);
+  if (o.output.reference) return run_reference(o, load_scene(options_for_step(o.scene, 0)));
 
-  const GlContext gl(o.context);
-  const RankScene rank = whole_volume_scene(scene.volume, scene.range, scene.tf);
-  RenderSettings settings = o.render;
-  settings.max_ray_stretch = Camera(o.view, rank.whole.bounds()).max_ray_stretch();
-  SliceRenderer renderer(gl, settings, rank, o.view.width, o.view.height);
-  renderer.set_count_samples(o.output.stats);
-  for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
+  RankVolume rv = load_whole_volume(o);
+  const LoadedScene& scene = rv.scene;
+  const std::string description = scene.description;
+  const ValueRange range = scene.range;
+  std::vector<TransferFunction> tfs{scene.tf};
+  FramePipeline pipeline(o, nullptr, std::move(rv), std::move(tfs));
+  pipeline.set_count_samples(o.output.stats);
+  const SliceRenderer& renderer = pipeline.renderer(pipeline.request(o.view));
 
   const RenderSettings& rs = renderer.settings();
   if (o.output.stats) {
-    std::printf("volren: %s, range [%g, %g], %s on %s (%s)\n", scene.description.c_str(), scene.range.lo,
-                scene.range.hi, context_platform_name(o.context), gl.renderer().c_str(),
+    const Index3& dims = pipeline.volume().whole.dims;
+    std::printf("volren: %s, range [%g, %g], %s on %s (%s)\n", description.c_str(), range.lo, range.hi,
+                context_platform_name(o.context), pipeline.gl().renderer().c_str(),
                 o.view.fov_deg > 0 ? "perspective" : "orthographic");
     std::printf("settings: %dx%d, %s, %s, %g slices/voxel, lighting %s, empty-space skipping %s\n",
                 o.view.width, o.view.height, target_name(rs.target), classification_name(rs.classification),
@@ -95,28 +96,19 @@ int run_frames(const Options& o) {
     if (steps > 1) std::printf("time series: %d steps, one per frame; value range of step 0\n", steps);
     std::printf("bricks: %zu; blocks drawn: %zu of %zu (%.1f%% of the voxels); setup %.1f ms\n",
                 renderer.sub_brick_count(), renderer.blocks_visible(), renderer.blocks_total(),
-                100.0 * renderer.voxels_visible() / std::max<int64_t>(1, scene.volume.voxel_count()),
+                100.0 * renderer.voxels_visible() / std::max<int64_t>(1, dims[0] * dims[1] * dims[2]),
                 renderer.setup_ms());
   }
 
   ProgressBar progress("rendering", o.output.frames);
   std::vector<double> frame_ms;
   const InterruptGuard interrupt;
-  int shown = 0;  // the time step in the textures
   for (int f = 0; f < o.output.frames && !interrupt.interrupted(); ++f) {
-    if (f % steps != shown) {
-      shown = f % steps;
-      const auto read_start = Clock::now();
-      renderer.set_voxels(load_volume(options_for_step(o.scene, shown)));
-      const double ms = ms_since(read_start);
-      if (o.output.stats) std::printf("step %d: read and upload %.2f ms\n", shown, ms);
-    }
-    const Camera cam(frame_view(o, f, steps), rank.whole.bounds());
-    Image img(o.view.width, o.view.height);
-    FrameStats st;
-    const auto t = Clock::now();
-    renderer.render(cam, img, st);
-    frame_ms.push_back(ms_since(t));
+    FrameResult r = pipeline.render(pipeline.request(frame_view(o, f, steps), f % steps));
+    if (o.output.stats && steps > 1 && f > 0)  // one step per frame: each frame after the first switches
+      std::printf("step %d: read and upload %.2f ms\n", f % steps, r.step_upload_ms);
+    frame_ms.push_back(r.frame_ms);
+    const FrameStats& st = r.render;
     if (o.output.stats)
       std::printf("frame %d: geometry %.2f ms, upload %.2f ms, draw %.2f ms, readback %.2f ms, "
                   "total %.2f ms; %lld polygons, %lld fragments shaded, %lld samples blended\n",
@@ -124,7 +116,7 @@ int run_frames(const Options& o) {
                   static_cast<long long>(st.polygons), static_cast<long long>(st.fragments),
                   static_cast<long long>(st.samples));
     progress.update(f + 1, std::to_string(static_cast<int>(frame_ms.back())) + " ms");
-    if (f == 0 || writes_every_frame(o)) write_outputs(o, std::move(img), f);
+    if (f == 0 || writes_every_frame(o)) write_outputs(o, std::move(r.image), f);
   }
   if (interrupt.interrupted()) return report_interrupt(o, static_cast<int>(frame_ms.size()), interrupt.signal_number());
   if (o.output.stats && o.output.frames > 1) {

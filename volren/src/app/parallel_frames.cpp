@@ -8,14 +8,13 @@
 #include <numeric>
 
 #include "app/frame_loop.h"
+#include "app/frame_pipeline.h"
 #include "app/interrupt.h"
 #include "app/rank_volume.h"
 #include "composite/strategies.h"
 #include "core/error.h"
 #include "core/timing.h"
 #include "io/output_file.h"
-#include "render/slice_renderer.h"
-#include "render/visibility.h"
 
 namespace volren {
 
@@ -100,77 +99,45 @@ void write_stats_json(const Options& o, int ranks, const RankVolume& rv, const s
 
 }  // namespace
 
-Image composite_frame(const Options& o, Transport& t, const Image& img, const ScreenRect& rect,
-                      const std::vector<int>& order, const Blender& blend, CompositeStats* cs) {
-  if (!o.composite_rgba8) return composite(o.composite, t, CompositeJob<float>{&img, rect, order}, blend, cs);
-  const Image8 mine = to_rgba8(img, rect);  // only the rectangle can travel
-  return to_float(composite(o.composite, t, CompositeJob<uint8_t>{&mine, rect, order}, blend, cs));
-}
-
 int run_parallel_frames(const Options& o, MpiSession& mpi) {
   Transport& t = mpi.transport();
   const bool root = t.rank() == 0;
-  const RankVolume rv = load_rank_volume(o, mpi);
-  const LoadedScene& scene = rv.scene;
-  const VolumeGeometry& whole = rv.whole;
-  const Index3& grid = rv.grid;
-  const std::vector<Brick>& bricks = rv.bricks;
-  const Brick& mine = bricks[static_cast<size_t>(t.rank())];
-  const Volume& region = rv.region;
-  RenderSettings settings = rv.settings;
-
-  const GlContext gl(o.context);
-  const RankScene rank{whole, mine, &region, scene.range, &scene.tf};
-  SliceRenderer renderer(gl, settings, rank, o.view.width, o.view.height);
-  if (root)
-    for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
+  RankVolume loaded = load_rank_volume(o, mpi);
+  std::vector<TransferFunction> tfs{loaded.scene.tf};
+  FramePipeline pipeline(o, &mpi, std::move(loaded), std::move(tfs));
+  const RankVolume& rv = pipeline.volume();
+  pipeline.renderer(pipeline.request(o.view));  // built, and its warnings printed, before the first frame
   if (root && o.output.stats)
     std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads, %s pixels\n",
-                scene.description.c_str(), t.size(), static_cast<long long>(grid[0]),
-                static_cast<long long>(grid[1]), static_cast<long long>(grid[2]),
+                rv.scene.description.c_str(), t.size(), static_cast<long long>(rv.grid[0]),
+                static_cast<long long>(rv.grid[1]), static_cast<long long>(rv.grid[2]),
                 composite_strategy_name(o.composite), kernel_isa_name(o.composite_rgba8 ? fastest_isa_rgba8() : fastest_isa_rgba32f()), o.composite_threads,
                 o.composite_rgba8 ? "rgba8" : "rgba32f");
   if (root && o.output.stats)
     std::printf("input: %s\n", rv.read_brick_only ? "each rank read only its brick (raw data)"
                                                   : "rank 0 read the whole volume and sent each rank its brick (compressed, ascii or built-in)");
 
-  const Blender blend{&fastest_over_kernels(), o.composite_threads};
   std::vector<FrameBreakdown> frames;
   const int steps = count_steps(o.scene);
-  int shown = 0;  // the time step in this rank's textures
   const InterruptGuard interrupt;
   int finished = 0, signal_number = 0;
   for (int f = 0; f < o.output.frames; ++f) {
     // The ranks stop together: a signal may reach some of them a frame late.
     signal_number = static_cast<int>(mpi.max_over_ranks(interrupt.signal_number()));
     if (signal_number) break;
-    double upload_ms = 0;
-    if (f % steps != shown) {
-      shown = f % steps;
-      const auto read_start = Clock::now();
-      renderer.set_voxels(load_step_region(options_for_step(o.scene, shown), rv, mpi));
-      upload_ms = ms_since(read_start);
-    }
-    const Camera cam(frame_view(o, f, steps), whole.bounds());
-    Image img(o.view.width, o.view.height);
-    FrameStats st;
-    const ScreenRect rect = renderer.render(cam, img, st);
-    // Waiting for the slowest renderer, apart from the compositing itself.
-    auto t0 = Clock::now();
-    mpi.barrier();
-    const double wait_ms = ms_since(t0);
-    const std::vector<size_t> order = front_to_back(bricks, cam);
-    CompositeStats cs;
-    Image result = composite_frame(o, t, img, rect, std::vector<int>(order.begin(), order.end()), blend, &cs);
-    const double figures[] = {upload_ms, st.geometry_ms + st.upload_ms + st.draw_ms, st.readback_ms, wait_ms,
-                              cs.transport_ms, cs.blend_ms, cs.collect_ms, static_cast<double>(cs.bytes_sent)};
+    FrameResult r = pipeline.render(pipeline.request(frame_view(o, f, steps), f % steps));
+    const FrameStats& st = r.render;
+    const CompositeStats& cs = r.composite;
+    const double figures[] = {r.step_upload_ms, st.geometry_ms + st.upload_ms + st.draw_ms, st.readback_ms,
+                              r.sync_wait_ms, cs.transport_ms, cs.blend_ms, cs.collect_ms,
+                              static_cast<double>(cs.bytes_sent)};
     FrameBreakdown fb;
     for (int i = 0; i < kColumns; ++i) fb.columns[i] = mpi.gather(figures[i]);
-    const int corners[4] = {rect.x0, rect.y0, rect.x1, rect.y1};
+    const int corners[4] = {r.rect.x0, r.rect.y0, r.rect.x1, r.rect.y1};
     for (int i = 0; i < 4; ++i) fb.readback[i] = mpi.gather(corners[i]);
     if (root && o.output.stats) print_breakdown(f, fb);
     if (root) frames.push_back(std::move(fb));
-    if (root && (f == 0 || writes_every_frame(o))) write_outputs(o, std::move(result), f);
+    if (root && (f == 0 || writes_every_frame(o))) write_outputs(o, std::move(r.image), f);
     finished = f + 1;
   }
   if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), rv, frames);

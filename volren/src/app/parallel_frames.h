@@ -6,20 +6,11 @@
 // the outputs and prints the statistics (min/mean/max over ranks).
 #pragma once
 
-#include <vector>
-
 #include "app/options.h"
-#include "composite/strategies.h"
 #include "parallel/mpi_transport.h"
 
 namespace volren {
 
 int run_parallel_frames(const Options& o, MpiSession& mpi);
-
-// One frame's composite (the whole image at rank 0), in the pixels
-// --composite-pixels asks for: 8-bit pixels are rounded once from this
-// rank's image and blended exactly.
-Image composite_frame(const Options& o, Transport& t, const Image& img, const ScreenRect& rect,
-                      const std::vector<int>& order, const Blender& blend, CompositeStats* cs);
 
 }  // namespace volren

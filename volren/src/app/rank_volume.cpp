@@ -9,6 +9,7 @@
 #include "io/volume_checks.h"
 #include "parallel/partition.h"
 #include "render/camera.h"
+#include "render/slice_renderer.h"
 
 namespace volren {
 
@@ -123,6 +124,14 @@ RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
     read_own_brick(rv, o, *layout, first.input, mpi);
   else
     receive_brick_from_root(rv, o, first, mpi.transport());
+  return rv;
+}
+
+RankVolume load_whole_volume(const Options& o) {
+  RankVolume rv{load_scene(options_for_step(o.scene, 0)), {}, o.render, {1, 1, 1}, {}, {}};
+  rv.whole = VolumeGeometry::of(rv.scene.volume);
+  rv.bricks = {whole_volume_scene(rv.scene.volume, rv.scene.range, rv.scene.tf).brick};
+  rv.region = std::move(rv.scene.volume);
   return rv;
 }
 

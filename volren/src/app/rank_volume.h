@@ -31,6 +31,9 @@ struct RankVolume {
 // Collective.
 RankVolume load_rank_volume(const Options& o, MpiSession& mpi);
 
+// One process without mpirun: the whole volume of step 0 is its one brick.
+RankVolume load_whole_volume(const Options& o);
+
 // This rank's voxels of a later step (same geometry and range). Collective.
 Volume load_step_region(const SceneOptions& step, const RankVolume& rv, MpiSession& mpi);
 

@@ -4,22 +4,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <list>
-#include <memory>
 #include <random>
-#include <set>
 #include <string>
 #include <vector>
 
+#include "app/frame_pipeline.h"
 #include "app/interrupt.h"
-#include "app/parallel_frames.h"
 #include "app/rank_volume.h"
 #include "app/scene_setup.h"
 #include "core/error.h"
 #include "core/timing.h"
 #include "io/image_writer.h"
-#include "render/slice_renderer.h"
-#include "render/visibility.h"
 #include "serve/page.h"
 #include "serve/protocol.h"
 #include "serve/steering.h"
@@ -39,6 +34,11 @@ struct FrameCommand {
   int32_t quit = 0, refined = 1, preset = 0, target = 0, width = 0, height = 0;
   double azimuth = 0, elevation = 0, zoom = 1, slices_per_voxel = 1;
 };
+
+// Rank 0's command to every rank (nothing to do on one process).
+void broadcast(MpiSession* mpi, FrameCommand& c) {
+  if (mpi) mpi->broadcast(&c, sizeof c);
+}
 
 // The page's transfer functions: the presets, after the one the command line
 // gave when it is not a preset ("file", or the scene's "default").
@@ -63,134 +63,41 @@ PresetList presets_for(const SceneOptions& s, const TransferFunction& start) {
   return p;
 }
 
-// One process without mpirun: the whole volume is rank 0's one brick.
-RankVolume whole_volume(const Options& o) {
-  RankVolume rv{load_scene(options_for_step(o.scene, 0)), {}, o.render, {1, 1, 1}, {}, {}};
-  rv.whole = VolumeGeometry::of(rv.scene.volume);
-  rv.bricks = {whole_volume_scene(rv.scene.volume, rv.scene.range, rv.scene.tf).brick};
-  rv.region = std::move(rv.scene.volume);
-  return rv;
+// The slowest rank's figure (collective), at rank 0.
+double slowest(MpiSession* mpi, double mine) {
+  if (!mpi) return mine;
+  const std::vector<double> all = mpi->gather(mine);
+  return all.empty() ? mine : *std::max_element(all.begin(), all.end());
 }
 
-struct RendererKey {
-  int preset;
-  Target target;
-  double slices_per_voxel;
-  int width, height;
-  bool operator==(const RendererKey&) const = default;
-};
-
-// The renderers of the settings used last: the interactive and the refined
-// one of the current settings, so switching between them costs nothing.
-class RendererCache {
- public:
-  RendererCache(const GlContext& gl, const RankVolume& rv, const Brick& mine, const PresetList& presets,
-                const ViewParams& view, bool reports)
-      : gl_(gl), rv_(rv), mine_(mine), presets_(presets), view_(view), reports_(reports) {}
-
-  SliceRenderer& get(const RendererKey& k, double* setup_ms) {
-    for (auto it = entries_.begin(); it != entries_.end(); ++it)
-      if (it->first == k) {
-        entries_.splice(entries_.begin(), entries_, it);
-        return *entries_.front().second;
-      }
-    RenderSettings s = rv_.settings;
-    s.target = k.target;
-    s.slices_per_voxel = k.slices_per_voxel;
-    ViewParams v = view_;
-    v.width = k.width;
-    v.height = k.height;
-    s.max_ray_stretch = Camera(v, rv_.whole.bounds()).max_ray_stretch();
-    const RankScene scene{rv_.whole, mine_, &rv_.region, rv_.scene.range, &presets_.tfs[static_cast<size_t>(k.preset)]};
-    if (entries_.size() >= kKept) entries_.pop_back();  // before building: one fewer texture at a time
-    entries_.emplace_front(k, std::make_unique<SliceRenderer>(gl_, s, scene, k.width, k.height));
-    SliceRenderer& r = *entries_.front().second;
-    *setup_ms += r.setup_ms();
-    for (const std::string& w : r.warnings())
-      if (reports_ && warned_.insert(w).second) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
-    return r;
-  }
-
- private:
-  static constexpr size_t kKept = 2;
-  const GlContext& gl_;
-  const RankVolume& rv_;
-  const Brick& mine_;
-  const PresetList& presets_;
-  const ViewParams view_;
-  const bool reports_;
-  std::list<std::pair<RendererKey, std::unique_ptr<SliceRenderer>>> entries_;  // used last first
-  std::set<std::string> warned_;
-};
-
-// A frame's image (the composite, at rank 0) and what it cost.
-struct FrameResult {
+// What the viewer shows of a frame, with the slowest rank's figures (but the
+// compositing's, which are rank 0's).
+struct ShownFrame {
   Image image;
-  double render_ms = 0, readback_ms = 0, composite_ms = 0, setup_ms = 0;  // slowest rank's, but composite: rank 0's
+  double render_ms = 0, readback_ms = 0, composite_ms = 0, setup_ms = 0;
 };
 
-class FrameRenderer {
- public:
-  FrameRenderer(const Options& o, MpiSession* mpi, RankVolume&& rv, const PresetList& presets)
-      : o_(o), mpi_(mpi), rv_(std::move(rv)), gl_(o.context),
-        cache_(gl_, rv_, rv_.bricks[static_cast<size_t>(rank())], presets, o.view, rank() == 0),
-        blend_{&fastest_over_kernels(), o.composite_threads} {}
-
-  int rank() const { return mpi_ ? mpi_->transport().rank() : 0; }
-  int ranks() const { return mpi_ ? mpi_->transport().size() : 1; }
-  const RankVolume& volume() const { return rv_; }
-
-  // Collective under mpirun: every rank renders the same command.
-  FrameResult render(const FrameCommand& c) {
-    FrameResult out;
-    double setup_ms = 0;
-    SliceRenderer& r = cache_.get(key_of(c), &setup_ms);
-    ViewParams v = o_.view;
-    v.azimuth_deg = c.azimuth;
-    v.elevation_deg = c.elevation;
-    v.zoom = c.zoom;
-    v.width = c.width;
-    v.height = c.height;
-    const Camera cam(v, rv_.whole.bounds());
-    Image img(c.width, c.height);
-    FrameStats st;
-    const ScreenRect rect = r.render(cam, img, st);
-    const auto t = Clock::now();
-    if (ranks() > 1) {
-      const std::vector<size_t> order = front_to_back(rv_.bricks, cam);
-      out.image = composite_frame(o_, mpi_->transport(), img, rect, std::vector<int>(order.begin(), order.end()),
-                                  blend_, nullptr);
-    } else {
-      out.image = std::move(img);
-    }
-    out.composite_ms = ms_since(t);
-    out.render_ms = slowest(st.geometry_ms + st.upload_ms + st.draw_ms);
-    out.readback_ms = slowest(st.readback_ms);
-    out.setup_ms = slowest(setup_ms);
-    return out;
-  }
-
-  void broadcast(FrameCommand& c) const {
-    if (mpi_) mpi_->broadcast(&c, sizeof c);
-  }
-
- private:
-  static RendererKey key_of(const FrameCommand& c) {
-    return {c.preset, static_cast<Target>(c.target), c.slices_per_voxel, c.width, c.height};
-  }
-  double slowest(double mine) const {
-    if (!mpi_) return mine;
-    const std::vector<double> all = mpi_->gather(mine);
-    return all.empty() ? mine : *std::max_element(all.begin(), all.end());
-  }
-
-  const Options& o_;
-  MpiSession* mpi_;
-  RankVolume rv_;
-  const GlContext gl_;
-  RendererCache cache_;
-  const Blender blend_;
-};
+// Collective under mpirun: every rank renders the same command.
+ShownFrame render_command(FramePipeline& pipeline, MpiSession* mpi, const Options& o, const FrameCommand& c) {
+  ViewParams v = o.view;
+  v.azimuth_deg = c.azimuth;
+  v.elevation_deg = c.elevation;
+  v.zoom = c.zoom;
+  v.width = c.width;
+  v.height = c.height;
+  FrameRequest request = pipeline.request(v);
+  request.tf = c.preset;
+  request.target = static_cast<Target>(c.target);
+  request.slices_per_voxel = c.slices_per_voxel;
+  FrameResult r = pipeline.render(request);
+  ShownFrame shown;
+  shown.image = std::move(r.image);
+  shown.composite_ms = r.composite_ms;
+  shown.render_ms = slowest(mpi, r.render.geometry_ms + r.render.upload_ms + r.render.draw_ms);
+  shown.readback_ms = slowest(mpi, r.render.readback_ms);
+  shown.setup_ms = slowest(mpi, r.setup_ms);
+  return shown;
+}
 
 FrameCommand command_for(const ViewState& s, bool refined, const Options& o) {
   FrameCommand c;
@@ -240,7 +147,8 @@ std::string viewer_url(const ServeOptions& s, uint16_t port, const std::string& 
 }
 
 // Rank 0: the web server, the steering client's requests, the frames.
-int lead(const Options& o, FrameRenderer& frames, const PresetList& presets, const InterruptGuard& interrupt) {
+int lead(const Options& o, FramePipeline& pipeline, MpiSession* mpi, const PresetList& presets,
+         const InterruptGuard& interrupt) {
   const ViewState initial{o.view.azimuth_deg, o.view.elevation_deg, o.view.zoom, presets.initial,
                           o.render.slices_per_voxel, o.render.target};
   SteeringInbox inbox(initial);
@@ -267,9 +175,9 @@ int lead(const Options& o, FrameRenderer& frames, const PresetList& presets, con
   config.token = serve_token(o.serve);
   config.max_message_bytes = ViewerLimits::max_message_bytes;
   WebServer server(config, std::string(viewer_page()), handlers);
-  const RankVolume& rv = frames.volume();
+  const RankVolume& rv = pipeline.volume();
   std::printf("volren: serving %s on %d rank%s at %s%s (SIGINT or SIGTERM stops)\n", rv.scene.description.c_str(),
-              frames.ranks(), frames.ranks() > 1 ? "s" : "", viewer_url(o.serve, server.port(), config.token).c_str(),
+              pipeline.ranks(), pipeline.ranks() > 1 ? "s" : "", viewer_url(o.serve, server.port(), config.token).c_str(),
               o.serve.bind == "0.0.0.0" || o.serve.bind == "::" ? ", every interface" : "");
   std::fflush(stdout);
 
@@ -285,8 +193,8 @@ int lead(const Options& o, FrameRenderer& frames, const PresetList& presets, con
     first = false;
     const auto start = Clock::now();
     FrameCommand c = command_for(snap.state, refined, o);
-    frames.broadcast(c);
-    FrameResult r = frames.render(c);
+    broadcast(mpi, c);
+    ShownFrame r = render_command(pipeline, mpi, o, c);
     const auto encode_start = Clock::now();
     add_background(r.image, o.output.background);
     const std::vector<uint8_t> bytes =
@@ -296,7 +204,7 @@ int lead(const Options& o, FrameRenderer& frames, const PresetList& presets, con
     report.refined = refined;
     report.width = c.width;
     report.height = c.height;
-    report.ranks = frames.ranks();
+    report.ranks = pipeline.ranks();
     report.format = o.serve.format;
     report.bytes = bytes.size();
     report.state = snap.state;
@@ -313,7 +221,7 @@ int lead(const Options& o, FrameRenderer& frames, const PresetList& presets, con
   }
   FrameCommand quit;
   quit.quit = 1;
-  frames.broadcast(quit);
+  broadcast(mpi, quit);
   std::fprintf(stderr, "volren: stopped serving after %lld frames\n", seq);
   return 0;
 }
@@ -326,17 +234,17 @@ int run_serve(const Options& o, MpiSession* mpi) {
   Options loading = o;
   loading.render.slices_per_voxel =
       std::min(o.render.slices_per_voxel, ViewerLimits::min_slices_per_voxel) * o.serve.interactive_slices;
-  RankVolume rv = mpi ? load_rank_volume(loading, *mpi) : whole_volume(loading);
+  RankVolume rv = mpi ? load_rank_volume(loading, *mpi) : load_whole_volume(loading);
   const PresetList presets = presets_for(o.scene, rv.scene.tf);
-  FrameRenderer frames(o, mpi, std::move(rv), presets);
+  FramePipeline pipeline(o, mpi, std::move(rv), presets.tfs);
   // Every rank: mpirun passes the signal on, and rank 0 ends the loop.
   const InterruptGuard interrupt;
-  if (frames.rank() == 0) return lead(o, frames, presets, interrupt);
+  if (pipeline.rank() == 0) return lead(o, pipeline, mpi, presets, interrupt);
   for (;;) {  // the other ranks render what rank 0 sends until it says quit
     FrameCommand c;
-    frames.broadcast(c);
+    broadcast(mpi, c);
     if (c.quit) return 0;
-    frames.render(c);
+    render_command(pipeline, mpi, o, c);
   }
 }
 

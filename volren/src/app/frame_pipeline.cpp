@@ -1,0 +1,116 @@
+#include "app/frame_pipeline.h"
+
+#include <cstdio>
+
+#include "app/scene_setup.h"
+#include "core/timing.h"
+#include "render/visibility.h"
+
+namespace volren {
+
+namespace {
+
+constexpr size_t kRenderersKept = 2;
+
+}  // namespace
+
+Image composite_frame(const Options& o, Transport& t, const Image& img, const ScreenRect& rect,
+                      const std::vector<int>& order, const Blender& blend, CompositeStats* cs) {
+  if (!o.composite_rgba8) return composite(o.composite, t, CompositeJob<float>{&img, rect, order}, blend, cs);
+  const Image8 mine = to_rgba8(img, rect);  // only the rectangle can travel
+  return to_float(composite(o.composite, t, CompositeJob<uint8_t>{&mine, rect, order}, blend, cs));
+}
+
+FramePipeline::FramePipeline(const Options& o, MpiSession* mpi, RankVolume&& rv, std::vector<TransferFunction> tfs)
+    : o_(o), mpi_(mpi), rv_(std::move(rv)), tfs_(std::move(tfs)), gl_(o.context),
+      blend_{&fastest_over_kernels(), o.composite_threads} {}
+
+FramePipeline::~FramePipeline() = default;
+
+FrameRequest FramePipeline::request(const ViewParams& view, int step) const {
+  FrameRequest r;
+  r.view = view;
+  r.step = step;
+  r.target = o_.render.target;
+  r.slices_per_voxel = o_.render.slices_per_voxel;
+  return r;
+}
+
+FramePipeline::Key FramePipeline::key_of(const FrameRequest& r) {
+  return {r.tf, r.view.width, r.view.height, r.target, r.slices_per_voxel};
+}
+
+void FramePipeline::set_count_samples(bool on) {
+  count_samples_ = on;
+  for (auto& entry : renderers_) entry.second->set_count_samples(on);
+}
+
+SliceRenderer& FramePipeline::renderer(const FrameRequest& r, double* setup_ms) {
+  const Key k = key_of(r);
+  for (auto it = renderers_.begin(); it != renderers_.end(); ++it)
+    if (it->first == k) {
+      renderers_.splice(renderers_.begin(), renderers_, it);
+      return *renderers_.front().second;
+    }
+  RenderSettings s = rv_.settings;
+  s.target = k.target;
+  s.slices_per_voxel = k.slices_per_voxel;
+  // The widest ray of the command line's camera at this size: zoom and
+  // field of view stay the command line's, only the size changes.
+  ViewParams widest = o_.view;
+  widest.width = k.width;
+  widest.height = k.height;
+  s.max_ray_stretch = Camera(widest, rv_.whole.bounds()).max_ray_stretch();
+  const RankScene scene{rv_.whole, rv_.bricks[static_cast<size_t>(rank())], &rv_.region, rv_.scene.range,
+                        &tfs_.at(static_cast<size_t>(k.tf))};
+  if (renderers_.size() >= kRenderersKept) renderers_.pop_back();  // before building: one fewer texture at a time
+  renderers_.emplace_front(k, std::make_unique<SliceRenderer>(gl_, s, scene, k.width, k.height));
+  SliceRenderer& built = *renderers_.front().second;
+  built.set_count_samples(count_samples_);
+  if (setup_ms) *setup_ms += built.setup_ms();
+  for (const std::string& w : built.warnings())
+    if (rank() == 0 && warned_.insert(w).second) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
+  return built;
+}
+
+// Replaces every renderer's voxels with those of `step`; returns the time taken.
+double FramePipeline::show_step(int step) {
+  if (step == shown_step_) return 0;
+  const auto start = Clock::now();
+  const SceneOptions options = options_for_step(o_.scene, step);
+  rv_.region = mpi_ ? load_step_region(options, rv_, *mpi_) : load_volume(options);
+  for (auto& entry : renderers_) entry.second->set_voxels(rv_.region);
+  shown_step_ = step;
+  return ms_since(start);
+}
+
+Image FramePipeline::composite(const Image& mine, const ScreenRect& rect, const Camera& cam, CompositeStats* cs) {
+  const std::vector<size_t> order = front_to_back(rv_.bricks, cam);
+  return composite_frame(o_, mpi_->transport(), mine, rect, std::vector<int>(order.begin(), order.end()), blend_, cs);
+}
+
+FrameResult FramePipeline::render(const FrameRequest& r) {
+  FrameResult out;
+  out.step_upload_ms = show_step(r.step);
+  SliceRenderer& renderer = this->renderer(r, &out.setup_ms);
+  const auto start = Clock::now();
+  const Camera cam(r.view, rv_.whole.bounds());
+  Image mine(r.view.width, r.view.height);
+  out.rect = renderer.render(cam, mine, out.render);
+  if (!mpi_) {
+    out.image = std::move(mine);
+    out.frame_ms = ms_since(start);
+    return out;
+  }
+  // Waiting for the slowest renderer, apart from the compositing itself.
+  const auto wait_start = Clock::now();
+  mpi_->barrier();
+  out.sync_wait_ms = ms_since(wait_start);
+  const auto composite_start = Clock::now();
+  out.image = composite(mine, out.rect, cam, &out.composite);
+  out.composite_ms = ms_since(composite_start);
+  out.frame_ms = ms_since(start);
+  return out;
+}
+
+}  // namespace volren
