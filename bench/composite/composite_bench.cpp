@@ -82,7 +82,8 @@ void run_case(MpiSession& mpi, const ImageOf<T>& mine, const char* pixels, int r
   const auto start = Clock::now();
   for (int i = 0; i < reps; ++i) composite_behind(acc, back, blend);
   const double c_s = ms_since(start) / 1e3 / reps;
-  for (CompositeStrategy s : {CompositeStrategy::direct_send, CompositeStrategy::binary_swap}) {
+  for (const CompositeStrategyInfo& info : composite_strategies()) {
+    const CompositeStrategy s{info.name};
     CompositeStats stats;
     const double seconds = slowest_mean_s(reps, [&] {
       composite(s, t, CompositeJob<T>{&mine, {0, 0, size, size}, order}, blend, &stats);

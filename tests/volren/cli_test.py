@@ -102,6 +102,8 @@ class MalformedInputTest(unittest.TestCase):
                             (["--range", "5,1"], "--range"),
                             (["--context", "vulkan"], "--context"),
                             (["--composite", "radix"], "--composite"),
+                            (["--composite", "bswap", "--radix", "4"], "--radix"),
+                            (["--composite", "radixk", "--radix", "1"], "--radix"),
                             (["--composite-pixels", "rgba16"], "--composite-pixels"),
                             (["--stats-json", "s.json"], "--stats-json"),
                             (["--zoom", "nan"], "--zoom"),

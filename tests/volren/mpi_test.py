@@ -1,4 +1,4 @@
-"""volren under mpirun: N ranks, each strategy, give the single-rank image.
+"""volren under mpirun: N ranks, each strategy (radix-k too), give the single-rank image.
 
 Usage: mpi_test.py MPIRUN VOLREN [STENT]  (run by ctest, label mpi)
 
@@ -27,6 +27,10 @@ from images import worst_difference  # noqa: E402
 
 MPIRUN = VOLREN = STENT = None
 MPI_FLAGS = ["--allow-run-as-root", "--oversubscribe"]
+# Radix-k with groups of at most 4: one round of 2, 3 or 4 ranks, and mixed
+# rounds (4x2 for 8, 3x2 for 6); its default (8) would be direct send's one round here.
+STRATEGY_ARGS = {"direct": ["direct"], "bswap": ["bswap"], "radixk": ["radixk", "--radix", "4"]}
+ALL_STRATEGIES = tuple(STRATEGY_ARGS)
 
 
 def floats(path):
@@ -54,13 +58,14 @@ class MpiTest(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         return out
 
-    def expect_same_as_one_rank(self, scene, rank_counts, name, pixels="rgba32f", lsb_bound=2):
+    def expect_same_as_one_rank(self, scene, rank_counts, name, pixels="rgba32f", lsb_bound=2,
+                                strategies=("direct", "bswap")):
         single = floats(self.render(None, scene, name + "-single"))
         for n in rank_counts:
-            for strategy in ("direct", "bswap"):
+            for strategy in strategies:
                 with self.subTest(ranks=n, strategy=strategy, pixels=pixels):
-                    image = floats(self.render(n, [*scene, "--composite", strategy, "--composite-pixels", pixels],
-                                               f"{name}-{n}-{strategy}"))
+                    image = floats(self.render(n, [*scene, "--composite", *STRATEGY_ARGS[strategy],
+                                                   "--composite-pixels", pixels], f"{name}-{n}-{strategy}"))
                     if pixels == "rgba32f":
                         worst = worst_difference(image, single)
                         self.assertLessEqual(worst, 1e-5, f"{n} ranks, {strategy}")
@@ -71,7 +76,7 @@ class MpiTest(unittest.TestCase):
 
     def test_synthetic_orthographic(self):
         scene = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--view", "30,20"]
-        self.expect_same_as_one_rank(scene, (1, 2, 3, 4, 6, 8), "ml-ortho")
+        self.expect_same_as_one_rank(scene, (1, 2, 3, 4, 6, 8), "ml-ortho", strategies=ALL_STRATEGIES)
 
     def test_synthetic_perspective_along_brick_faces(self):
         scene = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--view", "0,0",
@@ -86,7 +91,8 @@ class MpiTest(unittest.TestCase):
     def test_synthetic_eight_bit_compositing(self):
         ml = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56"]
         for i, view in enumerate((["--view", "30,20"], ["--view", "0,90", "--fov", "30"])):
-            self.expect_same_as_one_rank([*ml, *view], (1, 2, 3, 4, 6, 8), f"ml8-{i}", pixels="rgba8")
+            self.expect_same_as_one_rank([*ml, *view], (1, 2, 3, 4, 6, 8), f"ml8-{i}", pixels="rgba8",
+                                         strategies=ALL_STRATEGIES if i == 0 else ("direct", "bswap"))
 
     def test_eight_bit_framebuffers(self):
         # --target rgba8 rounds every slice in each brick's framebuffer, so
@@ -105,7 +111,7 @@ class MpiTest(unittest.TestCase):
             self.skipTest(f"stent volume not found at {STENT}")
         scene = ["--input", STENT, "--tf", "ct-bone", "--size", "96x96", "--view", "30,20"]
         self.expect_same_as_one_rank(scene, (2, 4), "stent")
-        self.expect_same_as_one_rank(scene, (2, 3, 4, 6, 8), "stent8", pixels="rgba8")
+        self.expect_same_as_one_rank(scene, (2, 3, 4, 6, 8), "stent8", pixels="rgba8", strategies=ALL_STRATEGIES)
         persp = ["--input", STENT, "--tf", "ct-bone", "--size", "96x96", "--view", "0,90", "--fov", "30"]
         self.expect_same_as_one_rank(persp, (2, 8), "stent-persp")
         self.expect_same_as_one_rank(persp, (2, 8), "stent8-persp", pixels="rgba8")

@@ -33,7 +33,7 @@ std::vector<RankResult> render_bricks(const Volume& v, const TransferFunction& t
   return out;
 }
 
-Image composite_ranks(CompositeStrategy s, const std::vector<RankResult>& ranks, const std::vector<int>& order) {
+Image composite_ranks(const CompositeStrategy& s, const std::vector<RankResult>& ranks, const std::vector<int>& order) {
   const int n = static_cast<int>(ranks.size());
   LocalTransportHub hub(n);
   Image result;
@@ -60,7 +60,7 @@ TEST_F(RenderTest, BrickedRanksCompositeToTheUnbrickedImage) {
       const auto bricks = split_into_bricks(VolumeGeometry::of(v), grid, rs.ghost_voxels());
       const auto ranks = render_bricks(v, tf, rs, view, bricks);
       const auto order = front_to_back(bricks, Camera(view, VolumeGeometry::of(v).bounds()));
-      for (CompositeStrategy s : {CompositeStrategy::direct_send, CompositeStrategy::binary_swap}) {
+      for (const CompositeStrategy& s : {CompositeStrategy{"direct"}, CompositeStrategy{"bswap"}, CompositeStrategy{"radixk", 2}}) {
         const Image img = composite_ranks(s, ranks, std::vector<int>(order.begin(), order.end()));
         float worst = 0;
         for (size_t i = 0; i < img.rgba.size(); ++i) worst = std::max(worst, std::abs(img.rgba[i] - whole.rgba[i]));

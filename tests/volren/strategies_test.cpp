@@ -91,9 +91,19 @@ TEST_P(StrategyTest, EqualsTheSerialCompositeForOneToEightRanks) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, StrategyTest,
-                         ::testing::Values(CompositeStrategy::direct_send, CompositeStrategy::binary_swap),
-                         [](const auto& info) { return std::string(composite_strategy_name(info.param)); });
+// Every strategy of the table, and radix-k with groups of at most 2 and 3
+// (binary-swap-like rounds for powers of two, mixed rounds for 6).
+std::vector<CompositeStrategy> strategies_under_test() {
+  std::vector<CompositeStrategy> out;
+  for (const CompositeStrategyInfo& s : composite_strategies()) out.push_back({s.name});
+  out.push_back({"radixk", 2});
+  out.push_back({"radixk", 3});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, StrategyTest, ::testing::ValuesIn(strategies_under_test()), [](const auto& info) {
+  return std::string(composite_strategy_name(info.param)) + (info.param.radix ? std::to_string(info.param.radix) : "");
+});
 
 // Only non-empty rectangles travel: with every rank empty, each message is a
 // 16-byte header and nothing else.
@@ -131,12 +141,12 @@ TEST(Strategies, EightBitPixelsFollowTheSerial8BitComposite) {
       over_kernels(KernelIsa::scalar).rgba8(serial.rgba.data(), layer.rgba.data(), serial.rgba.data(), serial.rgba.size() / 4);
     }
     std::vector<CompositeStats> stats8, stats32;
-    EXPECT_EQ(run_ranks<uint8_t>(CompositeStrategy::direct_send, ranks, order, stats8)[0].rgba, serial.rgba) << n;
-    run_ranks(CompositeStrategy::direct_send, ranks, order, stats32);
+    EXPECT_EQ(run_ranks<uint8_t>(CompositeStrategy{"direct"}, ranks, order, stats8)[0].rgba, serial.rgba) << n;
+    run_ranks(CompositeStrategy{"direct"}, ranks, order, stats32);
     for (int r = 0; r < n; ++r)
       EXPECT_EQ(stats32[r].bytes_sent - 16 * stats32[r].messages_sent,
                 4 * (stats8[r].bytes_sent - 16 * stats8[r].messages_sent)) << n;
-    const Image8 bswap = run_ranks<uint8_t>(CompositeStrategy::binary_swap, ranks, order, stats8)[0];
+    const Image8 bswap = run_ranks<uint8_t>(CompositeStrategy{"bswap"}, ranks, order, stats8)[0];
     int worst = 0;
     for (size_t i = 0; i < serial.rgba.size(); ++i) worst = std::max(worst, std::abs(bswap.rgba[i] - serial.rgba[i]));
     EXPECT_LE(worst, n - 1) << n << " ranks: each blend after the first may round the other way";
@@ -149,8 +159,8 @@ TEST(Strategies, AllStrategiesGiveTheSameImage) {
   for (int r = 0; r < 6; ++r) ranks.push_back(random_rank_image(64, 48, rng, false));
   const std::vector<int> order{3, 0, 5, 1, 4, 2};
   std::vector<CompositeStats> stats;
-  const Image direct = run_ranks(CompositeStrategy::direct_send, ranks, order, stats)[0];
-  const Image bswap = run_ranks(CompositeStrategy::binary_swap, ranks, order, stats)[0];
+  const Image direct = run_ranks(CompositeStrategy{"direct"}, ranks, order, stats)[0];
+  const Image bswap = run_ranks(CompositeStrategy{"bswap"}, ranks, order, stats)[0];
   EXPECT_LE(max_difference(direct, bswap), 2e-6f);
 }
 
@@ -167,14 +177,36 @@ TEST_P(StrategyTest, BlendingThreadsChangeNoBit) {
 }
 
 TEST(Strategies, NamesAndErrors) {
-  EXPECT_EQ(parse_composite_strategy("direct"), CompositeStrategy::direct_send);
-  EXPECT_EQ(parse_composite_strategy("bswap"), CompositeStrategy::binary_swap);
+  EXPECT_EQ(parse_composite_strategy("direct"), CompositeStrategy{"direct"});
+  EXPECT_EQ(parse_composite_strategy("bswap"), CompositeStrategy{"bswap"});
+  EXPECT_EQ(parse_composite_strategy("radixk", 4), (CompositeStrategy{"radixk", 4}));
   EXPECT_ANY_THROW(parse_composite_strategy("radix"));
+  EXPECT_ANY_THROW(parse_composite_strategy("direct", 4));  // --radix without radixk
+  EXPECT_ANY_THROW(parse_composite_strategy("radixk", 1));
   LocalTransportHub hub(2);
   Image img(4, 4);
   CompositeJob job{&img, {0, 0, 4, 4}, {0, 0}};
-  EXPECT_THROW(composite(CompositeStrategy::direct_send, hub.endpoint(0), job, Blender{&over_kernels(KernelIsa::scalar)}),
+  EXPECT_THROW(composite(CompositeStrategy{"direct"}, hub.endpoint(0), job, Blender{&over_kernels(KernelIsa::scalar)}),
                std::invalid_argument);
+}
+
+// The rounds multiply to N, each group at most k unless a prime above k
+// forces it; k = N is direct send's one round, k = 2 binary swap's.
+TEST(Strategies, RadixRounds) {
+  EXPECT_EQ(radix_rounds(1, 0), std::vector<int>{});
+  EXPECT_EQ(radix_rounds(8, 8), std::vector<int>{8});
+  EXPECT_EQ(radix_rounds(8, 2), (std::vector<int>{2, 2, 2}));
+  EXPECT_EQ(radix_rounds(8, 4), (std::vector<int>{4, 2}));
+  EXPECT_EQ(radix_rounds(6, 4), (std::vector<int>{3, 2}));
+  EXPECT_EQ(radix_rounds(7, 4), std::vector<int>{7});
+  EXPECT_EQ(radix_rounds(12, 0), (std::vector<int>{6, 2}));
+  EXPECT_EQ(radix_rounds(64, 0), (std::vector<int>{8, 8}));
+  for (int n = 1; n <= 64; ++n)
+    for (int k = 2; k <= 9; ++k) {
+      int product = 1;
+      for (int f : radix_rounds(n, k)) product *= f;
+      EXPECT_EQ(product, n) << n << " ranks, k " << k;
+    }
 }
 
 }  // namespace

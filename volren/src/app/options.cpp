@@ -118,8 +118,14 @@ std::optional<Options> parse_options(int argc, char** argv) {
       ->delimiter(',')->expected(3)->check(kFinite & CLI::Range(0.0, 1.0));
   app.add_option("--context", context, "GL context: osmesa|egl|egl-device")->capture_default_str();
   std::string composite = "direct";
-  app.add_option("--composite", composite, "under mpirun: direct (direct send) or bswap (binary swap)")
-      ->capture_default_str();
+  std::string composite_help = "under mpirun, how the ranks composite:";
+  for (const CompositeStrategyInfo& s : composite_strategies())
+    composite_help += std::string("\n  ") + s.name + ": " + s.summary;
+  app.add_option("--composite", composite, composite_help)->capture_default_str();
+  int radix = 0;
+  app.add_option("--radix", radix,
+                 "with --composite radixk: the most ranks in one round's group (default: 8, IceT's)")
+      ->check(CLI::Range(2, 1 << 20));
   o.composite_threads = default_composite_threads();
   app.add_option("--composite-threads", o.composite_threads,
                  "under mpirun: threads that blend on each rank (default: the cores per rank on this node)")
@@ -199,7 +205,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   o.render.classification = parse_classification(classify);
   o.render.target = parse_target(target);
   o.context = parse_context_platform(context);
-  o.composite = parse_composite_strategy(composite);
+  o.composite = parse_composite_strategy(composite, radix);
   o.composite_rgba8 = composite_pixels.empty() ? o.render.target == Target::rgba8 : composite_pixels == "rgba8";
   const auto wh = parse_size(size, "--size");
   o.view.width = wh[0];

@@ -54,7 +54,7 @@ struct Options {
   ViewParams view;
   OutputOptions output;
   ContextPlatform context = ContextPlatform::osmesa;
-  CompositeStrategy composite = CompositeStrategy::direct_send;  // under mpirun
+  CompositeStrategy composite;  // under mpirun
   int composite_threads = 1;  // blending threads per rank (default: its share of the cores)
   bool composite_rgba8 = false;  // ranks exchange and blend 8-bit pixels (default: with --target rgba8)
   std::string stats_json;     // under mpirun: the per-frame, per-rank breakdown as JSON

@@ -17,14 +17,32 @@
 
 namespace volren {
 
-// direct send: the image is cut into one band of rows per rank; each rank
-//   composites its band from every rank in visibility order.
-// binary swap: log2(P) exchanges of halves between partners; with N not a
-//   power of two the first 2(N-P) ranks in visibility order fold in pairs.
-enum class CompositeStrategy { direct_send, binary_swap };
+// A strategy as the command line names it (--composite, --radix). The
+// strategies themselves are one table in strategies.cpp: a new one is a
+// function and a row there.
+struct CompositeStrategy {
+  std::string name = "direct";
+  int radix = 0;  // radixk: the largest group of a round; 0 chooses per rank count
+  bool operator==(const CompositeStrategy&) const = default;
+};
 
-CompositeStrategy parse_composite_strategy(const std::string& s);  // direct|bswap; throws InputError
-const char* composite_strategy_name(CompositeStrategy s);
+struct CompositeStrategyInfo {
+  const char* name;     // --composite NAME
+  const char* summary;  // one line for --help
+};
+// Every strategy, in the table's order.
+std::vector<CompositeStrategyInfo> composite_strategies();
+
+// Throws InputError for an unknown name, or a radix below 2 or without radixk.
+CompositeStrategy parse_composite_strategy(const std::string& name, int radix = 0);
+const char* composite_strategy_name(const CompositeStrategy& s);
+
+// Radix-k's rounds for n ranks: group sizes whose product is n, each the
+// largest factor left that is at most k (a prime above k stays whole). k = 0
+// takes IceT's default of 8. {n} is direct send; {2, 2, ...} binary swap.
+std::vector<int> radix_rounds(int n, int k);
+// IceT's default k (Peterka et al., SC09: 8 was best or near it).
+constexpr int kDefaultRadix = 8;
 
 // T: float, or uint8_t for 8-bit compositing (a quarter of the bytes).
 template <typename T>
@@ -46,7 +64,7 @@ struct CompositeStats {
 // Collective: every rank of `t` calls it with the same order. Returns the
 // image at rank 0 and an empty image elsewhere.
 template <typename T>
-ImageOf<T> composite(CompositeStrategy s, Transport& t, const CompositeJob<T>& job, const Blender& blend,
+ImageOf<T> composite(const CompositeStrategy& s, Transport& t, const CompositeJob<T>& job, const Blender& blend,
                      CompositeStats* stats = nullptr);
 
 }  // namespace volren
