@@ -24,6 +24,7 @@ add_test(NAME volren.cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DI
 set_tests_properties(volren.cli PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 volren_test(volren_over_kernels_test over_kernels_test.cpp)
 volren_test(volren_strategies_test strategies_test.cpp)
+volren_test(volren_layer_test layer_test.cpp)
 volren_test(volren_sort_last_test sort_last_test.cpp)
 
 # mpirun: N ranks and each compositing strategy against one rank.

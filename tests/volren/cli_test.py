@@ -105,6 +105,7 @@ class MalformedInputTest(unittest.TestCase):
                             (["--composite", "bswap", "--radix", "4"], "--radix"),
                             (["--composite", "radixk", "--radix", "1"], "--radix"),
                             (["--composite-pixels", "rgba16"], "--composite-pixels"),
+                            (["--composite-sparse", "yes"], "--composite-sparse"),
                             (["--stats-json", "s.json"], "--stats-json"),
                             (["--zoom", "nan"], "--zoom"),
                             (["--view", "nan,0"], "--view"),

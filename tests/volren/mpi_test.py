@@ -194,6 +194,17 @@ class MpiTest(unittest.TestCase):
         with open(shm, "rb") as a, open(tcp, "rb") as b:
             self.assertEqual(a.read(), b.read())
 
+    def test_sparse_and_dense_layers_give_the_same_bytes(self):
+        scene = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--view", "30,20"]
+        for n, strategy in ((3, "direct"), (4, "bswap"), (6, "radixk")):
+            images = {}
+            for sparse in ("on", "off"):
+                path = self.render(n, [*scene, "--composite", *STRATEGY_ARGS[strategy], "--composite-sparse", sparse],
+                                   f"sparse-{sparse}-{n}")
+                with open(path, "rb") as f:
+                    images[sparse] = f.read()
+            self.assertEqual(images["on"], images["off"], f"{n} ranks, {strategy}")
+
     def test_stats_break_each_frame_down_per_rank(self):
         out = os.path.join(self.tmp.name, "stats.json")
         r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", "3", VOLREN, "--synthetic", "turbulence", "--synthetic-size",

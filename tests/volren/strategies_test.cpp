@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <thread>
@@ -49,7 +50,8 @@ Image8 pixels_of(const Image& img, const Image8*) { return to_rgba8(img); }
 
 template <typename T = float>
 std::vector<ImageOf<T>> run_ranks(CompositeStrategy s, const std::vector<RankImage>& ranks, const std::vector<int>& order,
-                                  std::vector<CompositeStats>& stats, int blend_threads = 1) {
+                                  std::vector<CompositeStats>& stats, int blend_threads = 1,
+                                  LayerFormat format = LayerFormat::dense) {
   const int n = static_cast<int>(ranks.size());
   LocalTransportHub hub(n);
   std::vector<ImageOf<T>> out(n);
@@ -58,7 +60,7 @@ std::vector<ImageOf<T>> run_ranks(CompositeStrategy s, const std::vector<RankIma
   for (int r = 0; r < n; ++r)
     threads.emplace_back([&, r] {
       const ImageOf<T> mine = pixels_of(ranks[r].image, static_cast<const ImageOf<T>*>(nullptr));
-      CompositeJob<T> job{&mine, ranks[r].valid, order};
+      CompositeJob<T> job{&mine, ranks[r].valid, order, format};
       out[r] = composite(s, hub.endpoint(r), job, Blender{&over_kernels(best_kernel_isa()), blend_threads}, &stats[r]);
     });
   for (auto& t : threads) t.join();
@@ -106,7 +108,7 @@ INSTANTIATE_TEST_SUITE_P(All, StrategyTest, ::testing::ValuesIn(strategies_under
 });
 
 // Only non-empty rectangles travel: with every rank empty, each message is a
-// 16-byte header and nothing else.
+// header and nothing else.
 TEST_P(StrategyTest, EmptyRanksSendNoPixels) {
   std::mt19937 rng(2);
   for (int n : {2, 3, 5, 8}) {
@@ -117,7 +119,7 @@ TEST_P(StrategyTest, EmptyRanksSendNoPixels) {
     std::vector<CompositeStats> stats;
     const Image out = run_ranks(GetParam(), ranks, order, stats)[0];
     for (int r = 0; r < n; ++r) {
-      EXPECT_EQ(stats[r].bytes_sent, 16LL * stats[r].messages_sent) << n << " ranks, rank " << r;
+      EXPECT_EQ(stats[r].bytes_sent, static_cast<long long>(kLayerHeaderBytes) * stats[r].messages_sent) << n << " ranks, rank " << r;
     }
     EXPECT_EQ(*std::max_element(out.rgba.begin(), out.rgba.end()), 0.0f);
   }
@@ -128,6 +130,7 @@ TEST_P(StrategyTest, EmptyRanksSendNoPixels) {
 // of its roundings may land on the other side (8-bit over is not
 // associative). Each pixel costs 4 bytes instead of 16.
 TEST(Strategies, EightBitPixelsFollowTheSerial8BitComposite) {
+  const long long kHeader = static_cast<long long>(kLayerHeaderBytes);
   std::mt19937 rng(21);
   for (int n : {2, 3, 5, 6, 8}) {
     std::vector<RankImage> ranks;
@@ -144,8 +147,8 @@ TEST(Strategies, EightBitPixelsFollowTheSerial8BitComposite) {
     EXPECT_EQ(run_ranks<uint8_t>(CompositeStrategy{"direct"}, ranks, order, stats8)[0].rgba, serial.rgba) << n;
     run_ranks(CompositeStrategy{"direct"}, ranks, order, stats32);
     for (int r = 0; r < n; ++r)
-      EXPECT_EQ(stats32[r].bytes_sent - 16 * stats32[r].messages_sent,
-                4 * (stats8[r].bytes_sent - 16 * stats8[r].messages_sent)) << n;
+      EXPECT_EQ(stats32[r].bytes_sent - kHeader * stats32[r].messages_sent,
+                4 * (stats8[r].bytes_sent - kHeader * stats8[r].messages_sent)) << n;
     const Image8 bswap = run_ranks<uint8_t>(CompositeStrategy{"bswap"}, ranks, order, stats8)[0];
     int worst = 0;
     for (size_t i = 0; i < serial.rgba.size(); ++i) worst = std::max(worst, std::abs(bswap.rgba[i] - serial.rgba[i]));
@@ -162,6 +165,48 @@ TEST(Strategies, AllStrategiesGiveTheSameImage) {
   const Image direct = run_ranks(CompositeStrategy{"direct"}, ranks, order, stats)[0];
   const Image bswap = run_ranks(CompositeStrategy{"bswap"}, ranks, order, stats)[0];
   EXPECT_LE(max_difference(direct, bswap), 2e-6f);
+}
+
+// Holes of empty pixels (every byte zero) in blobs, as a brick's image has
+// around its silhouette, so that layers have runs of both kinds.
+void punch_holes(RankImage& r, std::mt19937& rng) {
+  std::uniform_real_distribution<double> phase(0, 6.3), freq(0.1, 0.6);
+  const double px = phase(rng), py = phase(rng), fx = freq(rng), fy = freq(rng);
+  for (int y = 0; y < r.image.height; ++y)
+    for (int x = 0; x < r.image.width; ++x)
+      if (std::sin(fx * x + px) * std::cos(fy * y + py) > 0.2) std::fill_n(r.image.pixel(x, y), 4, 0.0f);
+}
+
+// Sparse layers skip empty pixels, which blend as nothing: every strategy
+// gives the same bits sparse, dense or automatic, in float and in 8 bits, and
+// sends fewer bytes sparse.
+TEST_P(StrategyTest, SparseAndDenseGiveTheSameBits) {
+  std::mt19937 rng(31);
+  for (int n = 1; n <= 8; ++n) {
+    std::vector<RankImage> ranks;
+    for (int r = 0; r < n; ++r) {
+      ranks.push_back(random_rank_image(53, 41, rng, r == 2));
+      punch_holes(ranks.back(), rng);
+    }
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    std::vector<CompositeStats> dense_stats, sparse_stats, auto_stats;
+    const Image dense = run_ranks(GetParam(), ranks, order, dense_stats, 1, LayerFormat::dense)[0];
+    const Image sparse = run_ranks(GetParam(), ranks, order, sparse_stats, 2, LayerFormat::sparse)[0];
+    const Image automatic = run_ranks(GetParam(), ranks, order, auto_stats, 1, LayerFormat::automatic)[0];
+    EXPECT_EQ(dense.rgba, sparse.rgba) << n << " ranks";
+    EXPECT_EQ(dense.rgba, automatic.rgba) << n << " ranks";
+    const Image8 dense8 = run_ranks<uint8_t>(GetParam(), ranks, order, dense_stats, 1, LayerFormat::dense)[0];
+    const Image8 sparse8 = run_ranks<uint8_t>(GetParam(), ranks, order, sparse_stats, 1, LayerFormat::sparse)[0];
+    EXPECT_EQ(dense8.rgba, sparse8.rgba) << n << " ranks, 8 bits";
+    long long dense_bytes = 0, sparse_bytes = 0;
+    for (int r = 0; r < n; ++r) {
+      dense_bytes += dense_stats[r].bytes_sent;
+      sparse_bytes += sparse_stats[r].bytes_sent;
+    }
+    if (n > 1) EXPECT_LT(sparse_bytes, dense_bytes) << n << " ranks";
+  }
 }
 
 // --composite-threads splits rows, never pixels: any count gives the same bits.

@@ -16,9 +16,10 @@ constexpr size_t kRenderersKept = 2;
 
 Image composite_frame(const Options& o, Transport& t, const Image& img, const ScreenRect& rect,
                       const std::vector<int>& order, const Blender& blend, CompositeStats* cs) {
-  if (!o.composite_rgba8) return composite(o.composite, t, CompositeJob<float>{&img, rect, order}, blend, cs);
+  if (!o.composite_rgba8)
+    return composite(o.composite, t, CompositeJob<float>{&img, rect, order, o.composite_format}, blend, cs);
   const Image8 mine = to_rgba8(img, rect);  // only the rectangle can travel
-  return to_float(composite(o.composite, t, CompositeJob<uint8_t>{&mine, rect, order}, blend, cs));
+  return to_float(composite(o.composite, t, CompositeJob<uint8_t>{&mine, rect, order, o.composite_format}, blend, cs));
 }
 
 FramePipeline::FramePipeline(const Options& o, MpiSession* mpi, RankVolume&& rv, std::vector<TransferFunction> tfs)

@@ -130,6 +130,11 @@ std::optional<Options> parse_options(int argc, char** argv) {
   app.add_option("--composite-threads", o.composite_threads,
                  "under mpirun: threads that blend on each rank (default: the cores per rank on this node)")
       ->check(CLI::Range(1, 256))->capture_default_str();
+  std::string composite_sparse = "auto";
+  app.add_option("--composite-sparse", composite_sparse,
+                 "under mpirun: send layers as runs of empty and active pixels (on), every pixel (off), or runs "
+                 "when few enough pixels are active (auto); the same image either way")
+      ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str();
   std::string composite_pixels;
   app.add_option("--composite-pixels", composite_pixels,
                  "under mpirun: pixels the ranks exchange and blend, rgba8 (4 bytes, exact x/255 over) or "
@@ -206,6 +211,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   o.render.target = parse_target(target);
   o.context = parse_context_platform(context);
   o.composite = parse_composite_strategy(composite, radix);
+  o.composite_format = parse_layer_format(composite_sparse);
   o.composite_rgba8 = composite_pixels.empty() ? o.render.target == Target::rgba8 : composite_pixels == "rgba8";
   const auto wh = parse_size(size, "--size");
   o.view.width = wh[0];

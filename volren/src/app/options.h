@@ -56,6 +56,7 @@ struct Options {
   ContextPlatform context = ContextPlatform::osmesa;
   CompositeStrategy composite;  // under mpirun
   int composite_threads = 1;  // blending threads per rank (default: its share of the cores)
+  LayerFormat composite_format = LayerFormat::automatic;  // --composite-sparse
   bool composite_rgba8 = false;  // ranks exchange and blend 8-bit pixels (default: with --target rgba8)
   std::string stats_json;     // under mpirun: the per-frame, per-rank breakdown as JSON
   ServeOptions serve;

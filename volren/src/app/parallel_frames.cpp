@@ -75,8 +75,9 @@ void print_breakdown(int frame, const FrameBreakdown& fb) {
 void write_stats_json(const Options& o, int ranks, const RankVolume& rv, const std::vector<FrameBreakdown>& frames) {
   OutputFile out(o.stats_json);
   std::FILE* f = out.file();
-  std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"composite_pixels\": \"%s\", ",
-               ranks, composite_strategy_name(o.composite), o.composite_threads, o.composite_rgba8 ? "rgba8" : "rgba32f");
+  std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"composite_pixels\": \"%s\", "
+               "\"composite_sparse\": \"%s\", ", ranks, composite_strategy_name(o.composite), o.composite_threads,
+               o.composite_rgba8 ? "rgba8" : "rgba32f", layer_format_name(o.composite_format));
   write_partition_json(f, rv.whole.dims, rv.grid, rv.settings.ghost_voxels(), rv.bricks);
   std::fprintf(f, "\"frames\": [");
   for (size_t n = 0; n < frames.size(); ++n) {
@@ -108,11 +109,11 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
   const RankVolume& rv = pipeline.volume();
   pipeline.renderer(pipeline.request(o.view));  // built, and its warnings printed, before the first frame
   if (root && o.output.stats)
-    std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads, %s pixels\n",
+    std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads, %s pixels, sparse %s\n",
                 rv.scene.description.c_str(), t.size(), static_cast<long long>(rv.grid[0]),
                 static_cast<long long>(rv.grid[1]), static_cast<long long>(rv.grid[2]),
                 composite_strategy_name(o.composite), kernel_isa_name(o.composite_rgba8 ? fastest_isa_rgba8() : fastest_isa_rgba32f()), o.composite_threads,
-                o.composite_rgba8 ? "rgba8" : "rgba32f");
+                o.composite_rgba8 ? "rgba8" : "rgba32f", layer_format_name(o.composite_format));
   if (root && o.output.stats)
     std::printf("input: %s\n", rv.read_brick_only ? "each rank read only its brick (raw data)"
                                                   : "rank 0 read the whole volume and sent each rank its brick (compressed, ascii or built-in)");

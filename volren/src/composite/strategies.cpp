@@ -17,7 +17,11 @@ enum Tag { kPart = 1, kGather = 2, kFold = 3, kSwap = 16, kRadix = 64 };
 // transport, blending and the final collection separately.
 class Link {
  public:
-  Link(Transport& t, const Blender& blend, CompositeStats* stats) : t_(t), blend_(blend), stats_(stats ? stats : &own_) {}
+  Link(Transport& t, const Blender& blend, LayerFormat format, CompositeStats* stats)
+      : t_(t), blend_(blend), format_(format), stats_(stats ? stats : &own_) {}
+  // The part of img inside r, in the format layers travel in.
+  template <typename T>
+  Layer<T> layer(const ImageOf<T>& img, const ScreenRect& r) const { return crop(img, r, format_); }
   template <typename T>
   void send(int to, int tag, const Layer<T>& l) {
     const auto start = Clock::now();
@@ -50,6 +54,7 @@ class Link {
   }
   Transport& t_;
   Blender blend_;
+  LayerFormat format_;
   CompositeStats own_;
   CompositeStats* stats_;
   bool collecting_ = false;
@@ -78,11 +83,11 @@ ImageOf<T> gather_regions(Transport& t, Link& link, const ImageOf<T>& acc, const
   const int me = t.rank();
   const bool holds = std::find(holders.begin(), holders.end(), me) != holders.end();
   if (me != 0) {
-    if (holds) link.send(0, kGather, crop(acc, intersect(valid, region)));
+    if (holds) link.send(0, kGather, link.layer(acc, intersect(valid, region)));
     return {};
   }
   ImageOf<T> out(acc.width, acc.height);
-  if (holds) paste(out, crop(acc, intersect(valid, region)));
+  if (holds) paste(out, link.layer(acc, intersect(valid, region)));
   for (int r : holders)
     if (r != 0) paste(out, link.receive<T>(r, kGather));
   return out;
@@ -94,18 +99,18 @@ ImageOf<T> direct_send(Transport& t, const CompositeJob<T>& job, Link& link, con
   const ImageOf<T>& mine = *job.image;
   const ScreenRect valid = intersect(job.valid, whole(mine));
   for (int b = 0; b < n; ++b)
-    if (b != me) link.send(b, kPart, crop(mine, intersect(valid, rows_of(whole(mine), b, n))));
+    if (b != me) link.send(b, kPart, link.layer(mine, intersect(valid, rows_of(whole(mine), b, n))));
 
   ImageOf<T> acc(mine.width, mine.height);
   ScreenRect filled;
   for (int r : job.front_to_back) {
-    const Layer<T> l = r == me ? crop(mine, intersect(valid, rows_of(whole(mine), me, n))) : link.receive<T>(r, kPart);
+    const Layer<T> l = r == me ? link.layer(mine, intersect(valid, rows_of(whole(mine), me, n))) : link.receive<T>(r, kPart);
     link.behind(acc, l);
     filled = bounding(filled, l.rect);
   }
   link.start_collecting();
   if (me != 0) {
-    link.send(0, kGather, crop(acc, filled));
+    link.send(0, kGather, link.layer(acc, filled));
     return {};
   }
   for (int b = 1; b < n; ++b) paste(acc, link.receive<T>(b, kGather));
@@ -129,7 +134,7 @@ ImageOf<T> binary_swap(Transport& t, const CompositeJob<T>& job, Link& link, con
   int v = pos - extra;
   if (pos < 2 * extra) {
     if (pos % 2 == 1) {
-      link.send(order[pos - 1], kFold, crop(acc, valid));
+      link.send(order[pos - 1], kFold, link.layer(acc, valid));
       active = false;
     } else {
       const Layer<T> back = link.receive<T>(order[pos + 1], kFold);
@@ -145,7 +150,7 @@ ImageOf<T> binary_swap(Transport& t, const CompositeJob<T>& job, Link& link, con
     const int mid = (region.y0 + region.y1) / 2;
     const ScreenRect lower{region.x0, region.y0, region.x1, mid}, upper{region.x0, mid, region.x1, region.y1};
     const ScreenRect keep = (v & bit) ? upper : lower, give = (v & bit) ? lower : upper;
-    link.send(rank_of(partner), kSwap + stage, crop(acc, intersect(valid, give)));
+    link.send(rank_of(partner), kSwap + stage, link.layer(acc, intersect(valid, give)));
     const Layer<T> other = link.receive<T>(rank_of(partner), kSwap + stage);
     if (v < partner)
       link.behind(acc, other);
@@ -177,7 +182,7 @@ ImageOf<T> radix_k(Transport& t, const CompositeJob<T>& job, Link& link, const C
     const int k = rounds[round], digit = (pos / stride) % k, tag = kRadix + static_cast<int>(round);
     auto member = [&](int m) { return order[static_cast<size_t>(pos + (m - digit) * stride)]; };
     for (int m = 0; m < k; ++m)
-      if (m != digit) link.send(member(m), tag, crop(acc, intersect(valid, rows_of(region, m, k))));
+      if (m != digit) link.send(member(m), tag, link.layer(acc, intersect(valid, rows_of(region, m, k))));
     const ScreenRect keep = rows_of(region, digit, k);
     ScreenRect filled = intersect(valid, keep);
     // Those behind, nearest first, then those in front, nearest first.
@@ -276,7 +281,7 @@ ImageOf<T> composite(const CompositeStrategy& s, Transport& t, const CompositeJo
       throw std::invalid_argument("composite: the visibility order must name every rank once");
   const StrategyEntry* e = find_strategy(s.name);
   if (!e) throw std::invalid_argument("composite: unknown strategy " + s.name);
-  Link link(t, k, stats);
+  Link link(t, k, job.format, stats);
   return function_of(*e, static_cast<const T*>(nullptr))(t, job, link, s);
 }
 

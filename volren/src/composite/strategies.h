@@ -50,6 +50,7 @@ struct CompositeJob {
   const ImageOf<T>* image = nullptr;  // this rank's image, the full viewport
   ScreenRect valid;               // pixels outside it are transparent
   std::vector<int> front_to_back; // every rank once, nearest first
+  LayerFormat format = LayerFormat::dense;  // how layers travel (the same bits either way)
 };
 
 // One rank's share of one composite (the seed thesis's Table 9.1 columns).
