@@ -1,11 +1,14 @@
 // Compositing under mpirun, as the seed thesis's figures 3.4, 3.5 and 6.3:
 //
-//   composite_bench strategies [--sizes 256,512,...] [--reps R]
-//     every rank holds a full-viewport image of premultiplied noise; each
-//     strategy and pixel type composites it R times. One JSON line per case:
-//     the slowest rank's mean time, the mean bytes sent per rank, and the
-//     direct-send model (2t + c)(N-1)/N from t (one full image sent between
-//     two ranks) and c (one full image pair blended), measured in the same run.
+//   composite_bench strategies [--sizes 256,...] [--active 0.1,...] [--sparse on,off]
+//                              [--radix 0,2,...] [--reps R] [--runs K]
+//     every rank holds a full-viewport layer, noise inside a disc of the
+//     given share of its pixels; each strategy, layer format and pixel type
+//     composites it R times, K times over. One JSON line per case: the median
+//     of the slowest rank's mean time, bytes and active pixels sent per rank,
+//     and the direct-send model (2t + c)(N-1)/N from t (one full image sent
+//     between two ranks) and c (one full image pair blended), measured in the
+//     same run.
 //   composite_bench p2p [--max-bytes B]
 //     pairwise MPI_Sendrecv between ranks 2k and 2k+1: one JSON line per
 //     message size with the one-way bandwidth.
@@ -19,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "composite/layer.h"
 #include "composite/over_kernels.h"
 #include "composite/strategies.h"
 #include "core/timing.h"
@@ -56,57 +60,122 @@ double one_way_s(size_t bytes, int reps) {
          }) / 2;
 }
 
-Image noise_image(int size, int seed) {
+// Premultiplied noise inside a centred disc holding `active` of the pixels
+// (all of them at 1); the rest empty, as around a brick's silhouette.
+Image layer_image(int size, double active, int seed) {
   Image img(size, size);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(0, 1);
-  for (size_t p = 0; p < img.rgba.size(); p += 4) {
-    img.rgba[p + 3] = u(rng);
-    for (int c = 0; c < 3; ++c) img.rgba[p + c] = img.rgba[p + 3] * u(rng);
-  }
+  const double r2 = active * size * size / 3.14159265358979;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double dx = x + 0.5 - 0.5 * size, dy = y + 0.5 - 0.5 * size;
+      if (active < 1 && dx * dx + dy * dy > r2) continue;
+      float* p = img.pixel(x, y);
+      p[3] = 0.05f + 0.95f * u(rng);  // never empty
+      for (int c = 0; c < 3; ++c) p[c] = p[3] * u(rng);
+    }
   return img;
 }
 
 template <typename T>
-void run_case(MpiSession& mpi, const ImageOf<T>& mine, const char* pixels, int reps) {
-  Transport& t = mpi.transport();
-  const int n = t.size(), size = mine.width;
-  std::vector<int> order(n);  // every rank's image is full, so any order costs the same
-  std::iota(order.begin(), order.end(), 0);
-  const Blender blend{&fastest_over_kernels(), 1};
-  // The model's inputs: one full image between two ranks, one blend of a full pair.
-  const size_t image_bytes = mine.rgba.size() * sizeof(T);
-  const double t_s = n > 1 ? one_way_s(image_bytes, reps) : 0.0;
-  ImageOf<T> acc = mine;
-  const Layer<T> back{{0, 0, size, size}, mine.rgba};
-  const auto start = Clock::now();
-  for (int i = 0; i < reps; ++i) composite_behind(acc, back, blend);
-  const double c_s = ms_since(start) / 1e3 / reps;
-  for (const CompositeStrategyInfo& info : composite_strategies()) {
-    const CompositeStrategy s{info.name};
-    CompositeStats stats;
-    const double seconds = slowest_mean_s(reps, [&] {
-      composite(s, t, CompositeJob<T>{&mine, {0, 0, size, size}, order}, blend, &stats);
-    });
-    double bytes = double(stats.bytes_sent) / reps, total = 0;
-    MPI_Allreduce(&bytes, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    // Rank 0's own split of its time (it also collects the image).
-    if (t.rank() == 0)
-      std::printf("{\"ranks\": %d, \"size\": %d, \"strategy\": \"%s\", \"pixels\": \"%s\", \"ms\": %.3f, "
-                  "\"bytes_per_rank\": %.0f, \"t_ms\": %.3f, \"c_ms\": %.3f, \"direct_model_ms\": %.3f, "
-                  "\"rank0_transport_ms\": %.3f, \"rank0_blend_ms\": %.3f, \"rank0_collect_ms\": %.3f}\n",
-                  n, size, composite_strategy_name(s), pixels, seconds * 1e3, total / n, t_s * 1e3, c_s * 1e3,
-                  (2 * t_s + c_s) * (n - 1) / n * 1e3, stats.transport_ms / reps, stats.blend_ms / reps,
-                  stats.collect_ms / reps);
-  }
+long long active_pixels_of(const ImageOf<T>& img) {
+  return crop(img, {0, 0, img.width, img.height}, LayerFormat::sparse).active_pixels();
 }
 
-void strategies(MpiSession& mpi, const std::vector<int>& sizes, int reps) {
-  for (int size : sizes) {
-    const Image mine = noise_image(size, mpi.transport().rank() + 1);
-    run_case(mpi, mine, "rgba32f", reps);
-    run_case(mpi, to_rgba8(mine), "rgba8", reps);
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// What every strategy is compared with at this size and N: the direct-send
+// model (2t + c)(N-1)/N, from t (one full image sent between two ranks) and
+// c (one full pair blended), measured here.
+struct Model {
+  double t_s = 0, c_s = 0;
+  double direct_send_s(int n) const { return (2 * t_s + c_s) * (n - 1) / n; }
+};
+
+template <typename T>
+Model measure_model(const ImageOf<T>& mine, int n, int reps) {
+  const Blender blend{&fastest_over_kernels(), 1};
+  Model m;
+  m.t_s = n > 1 ? one_way_s(mine.rgba.size() * sizeof(T), reps) : 0.0;
+  ImageOf<T> acc = mine;
+  const Layer<T> back{{0, 0, mine.width, mine.height}, mine.rgba, {}};
+  const auto start = Clock::now();
+  for (int i = 0; i < reps; ++i) composite_behind(acc, back, blend);
+  m.c_s = ms_since(start) / 1e3 / reps;
+  return m;
+}
+
+struct Case {
+  const char* pixels;
+  double active;
+  CompositeStrategy strategy;
+  LayerFormat format;
+};
+
+// One JSON line: the median over `runs` of the slowest rank's mean over
+// `reps`, bytes and active pixels sent per rank (mean over ranks), and rank
+// 0's split of its time (transport, blend, and the final gather apart).
+template <typename T>
+void run_case(Transport& t, const ImageOf<T>& mine, const Case& c, const Model& model, int reps, int runs) {
+  const int n = t.size(), size = mine.width;
+  std::vector<int> order(n);  // every rank's layer covers the same pixels, so any order costs the same
+  std::iota(order.begin(), order.end(), 0);
+  const Blender blend{&fastest_over_kernels(), 1};
+  const CompositeJob<T> job{&mine, {0, 0, size, size}, order, c.format};
+  std::vector<double> seconds;
+  CompositeStats stats;
+  for (int run = 0; run < runs; ++run) {
+    stats = {};
+    seconds.push_back(slowest_mean_s(reps, [&] { composite(c.strategy, t, job, blend, &stats); }));
   }
+  double mine_sent[3] = {double(stats.bytes_sent) / reps, double(stats.active_pixels_sent) / reps,
+                         double(stats.messages_sent) / reps};
+  double total[3] = {0, 0, 0};
+  MPI_Allreduce(mine_sent, total, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  const double layer_active = double(active_pixels_of(mine));
+  if (t.rank() == 0)
+    std::printf("{\"ranks\": %d, \"size\": %d, \"strategy\": \"%s\", \"radix\": %d, \"pixels\": \"%s\", "
+                "\"active\": %.2f, \"sparse\": \"%s\", \"ms\": %.3f, \"bytes_per_rank\": %.0f, "
+                "\"active_pixels_sent_per_rank\": %.0f, \"messages_per_rank\": %.1f, "
+                "\"layer_active_pixels\": %.0f, \"bytes_per_pixel\": %d, \"t_ms\": %.3f, \"c_ms\": %.3f, "
+                "\"direct_model_ms\": %.3f, \"rank0_transport_ms\": %.3f, \"rank0_blend_ms\": %.3f, "
+                "\"rank0_collect_ms\": %.3f}\n",
+                n, size, composite_strategy_name(c.strategy), c.strategy.radix, c.pixels, c.active,
+                layer_format_name(c.format), median(seconds) * 1e3, total[0] / n, total[1] / n, total[2] / n,
+                layer_active, int(4 * sizeof(T)), model.t_s * 1e3, model.c_s * 1e3, model.direct_send_s(n) * 1e3,
+                stats.transport_ms / reps, stats.blend_ms / reps, stats.collect_ms / reps);
+  std::fflush(stdout);
+}
+
+struct StrategyOptions {
+  std::vector<int> sizes{256, 512, 1024, 2048};
+  std::vector<double> active{1.0};
+  std::vector<std::string> sparse{"off"};
+  std::vector<int> radix{0};
+  int reps = 5, runs = 5;
+};
+
+template <typename T>
+void strategies_for(Transport& t, const ImageOf<T>& mine, const char* pixels, double active, const StrategyOptions& so) {
+  const Model model = measure_model(mine, t.size(), so.reps);
+  for (const CompositeStrategyInfo& info : composite_strategies())
+    for (int radix : std::string(info.name) == "radixk" ? so.radix : std::vector<int>{0})
+      for (const std::string& sparse : so.sparse)
+        run_case(t, mine, {pixels, active, parse_composite_strategy(info.name, radix), parse_layer_format(sparse)},
+                 model, so.reps, so.runs);
+}
+
+void strategies(MpiSession& mpi, const StrategyOptions& so) {
+  for (int size : so.sizes)
+    for (double active : so.active) {
+      const Image mine = layer_image(size, active, mpi.transport().rank() + 1);
+      strategies_for(mpi.transport(), mine, "rgba32f", active, so);
+      strategies_for(mpi.transport(), to_rgba8(mine), "rgba8", active, so);
+    }
 }
 
 void point_to_point(long long max_bytes) {
@@ -133,17 +202,23 @@ void point_to_point(long long max_bytes) {
 int main(int argc, char** argv) {
   CLI::App app{"Compositing strategies and point-to-point bandwidth under mpirun (prints JSON lines)"};
   app.require_subcommand(1);
-  std::vector<int> sizes{256, 512, 1024, 2048};
-  int reps = 5;
+  StrategyOptions so;
   long long max_bytes = 16LL << 20;
   auto* st = app.add_subcommand("strategies", "each strategy's time and bytes per rank, beside the direct-send model");
-  st->add_option("--sizes", sizes, "square image sizes")->delimiter(',')->check(CLI::Range(1, 8192));
-  st->add_option("--reps", reps, "composites per case")->check(CLI::Range(1, 10000));
+  st->add_option("--sizes", so.sizes, "square image sizes")->delimiter(',')->check(CLI::Range(1, 8192));
+  st->add_option("--active", so.active, "shares of each layer's pixels that are active")
+      ->delimiter(',')->check(CLI::Range(0.0, 1.0));
+  st->add_option("--sparse", so.sparse, "layer formats to try: on, off, auto")->delimiter(',')
+      ->check(CLI::IsMember({"on", "off", "auto"}));
+  st->add_option("--radix", so.radix, "radix-k's k values to try (0: its default)")->delimiter(',')
+      ->check(CLI::Range(0, 1 << 20));
+  st->add_option("--reps", so.reps, "composites per timing")->check(CLI::Range(1, 10000));
+  st->add_option("--runs", so.runs, "timings per case (the median is printed)")->check(CLI::Range(1, 1000));
   auto* p2p = app.add_subcommand("p2p", "pairwise MPI_Sendrecv bandwidth against message size");
   p2p->add_option("--max-bytes", max_bytes, "largest message")->check(CLI::Range(1024LL, 1LL << 30));
   CLI11_PARSE(app, argc, argv);
   MpiSession mpi(&argc, &argv);
-  if (st->parsed()) strategies(mpi, sizes, reps);
+  if (st->parsed()) strategies(mpi, so);
   if (p2p->parsed()) point_to_point(max_bytes);
   return 0;
 }

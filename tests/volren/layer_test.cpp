@@ -35,13 +35,15 @@ TEST(Layer, RunsOfAKnownImage) {
   EXPECT_EQ(back.rgba, l.rgba);
 }
 
-TEST(Layer, AutomaticIsSparseBelowTheCrossoverOnly) {
+TEST(Layer, AutomaticIsSparseUpToTheCrossoverOnly) {
   Image8 img(10, 10);
   EXPECT_TRUE(crop(img, {0, 0, 10, 10}, LayerFormat::automatic).rgba.empty());
-  for (int i = 0; i < 100; ++i) img.rgba[size_t(i) * 4 + 3] = 1;  // every pixel active
-  EXPECT_FALSE(crop(img, {0, 0, 10, 10}, LayerFormat::automatic).sparse());
-  for (int x = 0; x < 10; ++x) img.pixel(x, 4)[3] = 0;  // 90% active: not above the crossover
+  const int at_crossover = static_cast<int>(sparse_crossover<uint8_t> * 100);
+  for (int i = 0; i < at_crossover; ++i) img.rgba[size_t(i) * 4 + 3] = 1;
   EXPECT_TRUE(crop(img, {0, 0, 10, 10}, LayerFormat::automatic).sparse());
+  img.rgba[size_t(at_crossover) * 4 + 3] = 1;  // one pixel over
+  EXPECT_FALSE(crop(img, {0, 0, 10, 10}, LayerFormat::automatic).sparse());
+  EXPECT_TRUE(crop(img, {0, 0, 10, 10}, LayerFormat::sparse).sparse());
   EXPECT_FALSE(crop(img, {0, 0, 10, 10}, LayerFormat::dense).sparse());
 }
 

@@ -65,6 +65,20 @@ Layer<T> crop_sparse(const ImageOf<T>& img, const ScreenRect& rect) {
   return l;
 }
 
+// At most `share` of rect's pixels active, estimated from 32 rows spread
+// over it: the choice changes the speed, never the bits, so an estimate
+// that reads a few rows beats an exact count that reads them all.
+template <typename T>
+bool few_enough_active(const ImageOf<T>& img, const ScreenRect& rect, double share) {
+  const int rows = rect.y1 - rect.y0, sampled = std::min(rows, 32);
+  long long active = 0;
+  for (int i = 0; i < sampled; ++i) {
+    const T* p = img.pixel(rect.x0, rect.y0 + static_cast<int>(int64_t(rows) * i / sampled));
+    for (int x = rect.x0; x < rect.x1; ++x, p += 4) active += !empty_pixel(p);
+  }
+  return active <= share * sampled * (rect.x1 - rect.x0);
+}
+
 // Where each row of a sparse layer starts: its first run pair and pixel.
 struct RowStart {
   size_t pair, pixel;
@@ -117,10 +131,9 @@ template <typename T>
 Layer<T> crop(const ImageOf<T>& img, const ScreenRect& r, LayerFormat format) {
   const ScreenRect rect = intersect(r, {0, 0, img.width, img.height});
   if (format == LayerFormat::dense || rect.empty()) return crop_dense(img, rect);
-  Layer<T> l = crop_sparse(img, rect);
-  if (format == LayerFormat::automatic && l.active_pixels() > kSparseCrossover * rect.pixels())
+  if (format == LayerFormat::automatic && !few_enough_active(img, rect, sparse_crossover<T>))
     return crop_dense(img, rect);
-  return l;
+  return crop_sparse(img, rect);
 }
 
 template <typename T>

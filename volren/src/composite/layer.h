@@ -17,16 +17,19 @@
 
 namespace volren {
 
-// How layers travel (--composite-sparse): every pixel, runs, or runs when
-// the active share is below kSparseCrossover.
+// How layers travel (--composite-sparse): every pixel, runs, or runs while
+// the active share is at most sparse_crossover<T>.
 enum class LayerFormat { dense, sparse, automatic };
 
 LayerFormat parse_layer_format(const std::string& s);  // auto|on|off; throws InputError
 const char* layer_format_name(LayerFormat f);
 
-// The active share above which a dense layer composites faster than a
-// sparse one (bench/composite: sparse_crossover).
-constexpr double kSparseCrossover = 0.9;
+// The active share above which dense layers composite faster than sparse
+// ones: bench-composite's crossover sweep (N = 2 and 4, 1024^2, every
+// strategy) measured it between 0.8 and 0.9 for float and between 0.5 and
+// 0.6 for 8-bit pixels, whose copies cost as much per run and gain a quarter.
+template <typename T>
+constexpr double sparse_crossover = sizeof(T) == 1 ? 0.55 : 0.85;
 
 template <typename T>
 struct Layer {

@@ -27,6 +27,7 @@ class Link {
     const auto start = Clock::now();
     Message m = encode(l);
     stats_->bytes_sent += static_cast<long long>(m.size());
+    stats_->active_pixels_sent += l.active_pixels();
     ++stats_->messages_sent;
     t_.send(to, tag, std::move(m));
     if (collecting_) stats_->collect_ms += ms_since(start);

@@ -56,6 +56,7 @@ struct CompositeJob {
 // One rank's share of one composite (the seed thesis's Table 9.1 columns).
 struct CompositeStats {
   long long bytes_sent = 0;
+  long long active_pixels_sent = 0;  // the pixels those bytes carry (sparse layers: only the active ones)
   int messages_sent = 0;
   double transport_ms = 0;  // waiting for and receiving the exchanged pieces
   double blend_ms = 0;      // the over kernels
