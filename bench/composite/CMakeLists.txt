@@ -7,7 +7,9 @@ target_link_libraries(composite_bench PRIVATE volren_parallel CLI11::CLI11)
 set(composite_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_composite.py
     --mpirun ${MPIEXEC_EXECUTABLE} --bench $<TARGET_FILE:composite_bench> --volren $<TARGET_FILE:volren>
     --stent ${VOLREN_STENT})
-add_custom_target(bench-composite COMMAND ${composite_runner} DEPENDS composite_bench volren USES_TERMINAL)
+# The plots (figures 3.4 and 3.5) go to build/bench/composite/*.png.
+add_custom_target(bench-composite COMMAND ${composite_runner} --plots ${CMAKE_CURRENT_BINARY_DIR}
+                  DEPENDS composite_bench volren USES_TERMINAL)
 add_dependencies(bench bench-composite)
 if(BUILD_TESTING)
   add_test(NAME bench.composite COMMAND ${composite_runner} --quick)
