@@ -66,7 +66,7 @@ TEST(Layer, OnlyAllZeroPixelsAreEmpty) {
 Message with_runs(std::vector<int32_t> header, std::vector<uint32_t> runs, size_t data_bytes) {
   Message m(header.size() * 4 + runs.size() * 4 + data_bytes);
   std::memcpy(m.data(), header.data(), header.size() * 4);
-  std::memcpy(m.data() + header.size() * 4, runs.data(), runs.size() * 4);
+  if (!runs.empty()) std::memcpy(m.data() + header.size() * 4, runs.data(), runs.size() * 4);
   return m;
 }
 

@@ -205,7 +205,9 @@ TEST_P(StrategyTest, SparseAndDenseGiveTheSameBits) {
       dense_bytes += dense_stats[r].bytes_sent;
       sparse_bytes += sparse_stats[r].bytes_sent;
     }
-    if (n > 1) EXPECT_LT(sparse_bytes, dense_bytes) << n << " ranks";
+    if (n > 1) {
+      EXPECT_LT(sparse_bytes, dense_bytes) << n << " ranks";
+    }
   }
 }
 

@@ -253,7 +253,8 @@ void paste(ImageOf<T>& dst, const Layer<T>& l) {
     for (int x = 0; x < w; ++pair) {
       x += static_cast<int>(l.runs[2 * pair]);
       const size_t n = l.runs[2 * pair + 1];
-      std::memcpy(dst.pixel(l.rect.x0 + x, y), s, n * 4 * sizeof(T));
+      // (an empty run may end the row, and a layer of empty runs has no pixels at all)
+      if (n) std::memcpy(dst.pixel(l.rect.x0 + x, y), s, n * 4 * sizeof(T));
       s += n * 4;
       x += static_cast<int>(n);
     }
