@@ -102,7 +102,7 @@ Model measure_model(const ImageOf<T>& mine, int n, int reps) {
   Model m;
   m.t_s = n > 1 ? one_way_s(mine.rgba.size() * sizeof(T), reps) : 0.0;
   ImageOf<T> acc = mine;
-  const Layer<T> back{{0, 0, mine.width, mine.height}, mine.rgba, {}};
+  const Layer<T> back = crop(mine, {0, 0, mine.width, mine.height});
   const auto start = Clock::now();
   for (int i = 0; i < reps; ++i) composite_behind(acc, back, blend);
   m.c_s = ms_since(start) / 1e3 / reps;

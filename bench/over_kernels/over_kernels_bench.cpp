@@ -16,8 +16,8 @@ namespace {
 
 constexpr size_t kPixels = 1024 * 1024;
 
-template <typename T>
-void fill(std::vector<T>& v, T alpha_max) {
+template <typename Pixels, typename T>
+void fill(Pixels& v, T alpha_max) {
   for (size_t p = 0; p < v.size() / 4; ++p) {
     const T a = static_cast<T>((p * 37 % 256) * alpha_max / 255);
     v[p * 4 + 0] = v[p * 4 + 1] = v[p * 4 + 2] = static_cast<T>(a / 2);
@@ -48,10 +48,10 @@ void stream3(benchmark::State& state) {
 // `threads` threads.
 template <typename T>
 void blend_threads(benchmark::State& state) {
-  volren::ImageOf<T> front(1024, 1024);
-  volren::Layer<T> back{{0, 0, 1024, 1024}, std::vector<T>(kPixels * 4)};
-  fill<T>(front.rgba, sizeof(T) == 1 ? T(255) : T(1));
-  fill<T>(back.rgba, sizeof(T) == 1 ? T(255) : T(1));
+  volren::ImageOf<T> front(1024, 1024), behind(1024, 1024);
+  fill(front.rgba, sizeof(T) == 1 ? T(255) : T(1));
+  fill(behind.rgba, sizeof(T) == 1 ? T(255) : T(1));
+  const volren::Layer<T> back = volren::crop(behind, {0, 0, 1024, 1024});
   const volren::Blender blend{&volren::fastest_over_kernels(), static_cast<int>(state.range(0))};
   for (auto _ : state) {
     volren::composite_behind(front, back, blend);
@@ -65,8 +65,8 @@ template <typename T, auto kernel>
 void over(benchmark::State& state, volren::KernelIsa isa, T alpha_max) {
   if (!volren::cpu_supports(isa)) return state.SkipWithError("not supported by this CPU");
   std::vector<T> f(kPixels * 4), b(kPixels * 4), out(kPixels * 4);
-  fill<T>(f, alpha_max);
-  fill<T>(b, alpha_max);
+  fill(f, alpha_max);
+  fill(b, alpha_max);
   const auto run = volren::over_kernels(isa).*kernel;
   for (auto _ : state) {
     run(f.data(), b.data(), out.data(), kPixels);

@@ -36,32 +36,47 @@ inline bool empty_pixel(const uint8_t* p) {
 }
 
 template <typename T>
-Layer<T> crop_dense(const ImageOf<T>& img, const ScreenRect& rect) {
-  Layer<T> l{rect, {}, {}};
+Layer<T> crop_dense(PixelView<const T> img, const ScreenRect& rect) {
+  Layer<T> l(rect, 0, rect.pixels());
   const int w = rect.x1 - rect.x0;
-  l.rgba.resize(static_cast<size_t>(rect.pixels()) * 4);
+  T* out = l.mutable_pixels();
   for (int y = rect.y0; y < rect.y1; ++y)
-    std::memcpy(&l.rgba[size_t(y - rect.y0) * w * 4], img.pixel(rect.x0, y), size_t(w) * 4 * sizeof(T));
+    std::memcpy(out + size_t(y - rect.y0) * w * 4, img.pixel(rect.x0, y), size_t(w) * 4 * sizeof(T));
   return l;
 }
 
+// Two passes: the runs first, so that the message is allocated once at its
+// size, then the active pixels straight into it.
 template <typename T>
-Layer<T> crop_sparse(const ImageOf<T>& img, const ScreenRect& rect) {
-  Layer<T> l{rect, {}, {}};
-  l.runs.reserve(static_cast<size_t>(rect.y1 - rect.y0) * 2);
+Layer<T> crop_sparse(PixelView<const T> img, const ScreenRect& rect) {
+  std::vector<uint32_t> runs;
+  runs.reserve(static_cast<size_t>(rect.y1 - rect.y0) * 2);
+  long long active = 0;
+  const int w = rect.x1 - rect.x0;
   for (int y = rect.y0; y < rect.y1; ++y) {
     const T* row = img.pixel(rect.x0, y);
-    const int w = rect.x1 - rect.x0;
     for (int x = 0; x < w;) {
       const int start = x;
       while (x < w && empty_pixel(row + size_t(x) * 4)) ++x;
       const int active_start = x;
       while (x < w && !empty_pixel(row + size_t(x) * 4)) ++x;
-      l.runs.push_back(static_cast<uint32_t>(active_start - start));
-      l.runs.push_back(static_cast<uint32_t>(x - active_start));
-      l.rgba.insert(l.rgba.end(), row + size_t(active_start) * 4, row + size_t(x) * 4);
+      runs.push_back(static_cast<uint32_t>(active_start - start));
+      runs.push_back(static_cast<uint32_t>(x - active_start));
+      active += x - active_start;
     }
   }
+  Layer<T> l(rect, runs.size() / 2, active);
+  std::memcpy(l.mutable_runs(), runs.data(), runs.size() * sizeof(uint32_t));
+  T* out = l.mutable_pixels();
+  size_t pair = 0;
+  for (int y = rect.y0; y < rect.y1; ++y)
+    for (int x = 0; x < w; ++pair) {
+      x += static_cast<int>(runs[2 * pair]);
+      const size_t n = runs[2 * pair + 1];
+      if (n) std::memcpy(out, img.pixel(rect.x0 + x, y), n * 4 * sizeof(T));
+      out += n * 4;
+      x += static_cast<int>(n);
+    }
   return l;
 }
 
@@ -69,7 +84,7 @@ Layer<T> crop_sparse(const ImageOf<T>& img, const ScreenRect& rect) {
 // over it: the choice changes the speed, never the bits, so an estimate
 // that reads a few rows beats an exact count that reads them all.
 template <typename T>
-bool few_enough_active(const ImageOf<T>& img, const ScreenRect& rect, double share) {
+bool few_enough_active(PixelView<const T> img, const ScreenRect& rect, double share) {
   const int rows = rect.y1 - rect.y0, sampled = std::min(rows, 32);
   long long active = 0;
   for (int i = 0; i < sampled; ++i) {
@@ -87,85 +102,82 @@ struct RowStart {
 template <typename T>
 std::vector<RowStart> row_starts(const Layer<T>& l) {
   std::vector<RowStart> rows;
-  const uint32_t w = static_cast<uint32_t>(l.rect.x1 - l.rect.x0);
+  const uint32_t w = static_cast<uint32_t>(l.rect().x1 - l.rect().x0);
+  const uint32_t* runs = l.runs();
   size_t pair = 0, pixel = 0;
-  for (int y = l.rect.y0; y < l.rect.y1; ++y) {
+  for (int y = l.rect().y0; y < l.rect().y1; ++y) {
     rows.push_back({pair, pixel});
     for (uint32_t x = 0; x < w; ++pair) {
-      x += l.runs[2 * pair] + l.runs[2 * pair + 1];
-      pixel += l.runs[2 * pair + 1];
+      x += runs[2 * pair] + runs[2 * pair + 1];
+      pixel += runs[2 * pair + 1];
     }
   }
   rows.push_back({pair, pixel});
   return rows;
 }
 
-// The runs add up to each row's width exactly, and their active pixels to the data.
-template <typename T>
-bool runs_fit(const Layer<T>& l) {
-  const uint64_t w = static_cast<uint64_t>(l.rect.x1 - l.rect.x0);
+// The runs add up to each row's width exactly, and their active pixels to
+// the pixels the message holds.
+bool runs_fit(const ScreenRect& rect, const uint32_t* runs, size_t pairs, uint64_t pixels) {
+  const uint64_t w = static_cast<uint64_t>(rect.x1 - rect.x0);
   size_t pair = 0;
   uint64_t active = 0;
-  const size_t pairs = l.runs.size() / 2;
-  for (int y = l.rect.y0; y < l.rect.y1; ++y) {
+  for (int y = rect.y0; y < rect.y1; ++y) {
     uint64_t x = 0;
     while (x < w) {
       if (pair >= pairs) return false;
-      x += uint64_t(l.runs[2 * pair]) + l.runs[2 * pair + 1];
-      active += l.runs[2 * pair + 1];
+      x += uint64_t(runs[2 * pair]) + runs[2 * pair + 1];
+      active += runs[2 * pair + 1];
       ++pair;
     }
     if (x != w) return false;
   }
-  return pair == pairs && active * 4 == l.rgba.size();
+  return pair == pairs && active == pixels;
 }
 
 }  // namespace
 
 template <typename T>
-long long Layer<T>::active_pixels() const {
-  return static_cast<long long>(rgba.size() / 4);
+Layer<T>::Layer() : Layer(ScreenRect{}, 0, 0) {}
+
+template <typename T>
+Layer<T>::Layer(const ScreenRect& rect, size_t pairs, long long active)
+    : m_(kLayerHeaderBytes + pairs * 2 * sizeof(uint32_t) + size_t(active) * 4 * sizeof(T)), rect_(rect),
+      pairs_(pairs) {
+  const int32_t header[5] = {rect.x0, rect.y0, rect.x1, rect.y1, static_cast<int32_t>(pairs)};
+  std::memcpy(m_.data(), header, sizeof header);
 }
 
 template <typename T>
-Layer<T> crop(const ImageOf<T>& img, const ScreenRect& r, LayerFormat format) {
-  const ScreenRect rect = intersect(r, {0, 0, img.width, img.height});
-  if (format == LayerFormat::dense || rect.empty()) return crop_dense(img, rect);
-  if (format == LayerFormat::automatic && !few_enough_active(img, rect, sparse_crossover<T>))
-    return crop_dense(img, rect);
-  return crop_sparse(img, rect);
-}
-
-template <typename T>
-Message encode(const Layer<T>& l) {
-  const int32_t header[5] = {l.rect.x0, l.rect.y0, l.rect.x1, l.rect.y1, static_cast<int32_t>(l.runs.size() / 2)};
-  const size_t run_bytes = l.runs.size() * sizeof(uint32_t);
-  Message m(sizeof header + run_bytes + l.rgba.size() * sizeof(T));
-  std::memcpy(m.data(), header, sizeof header);
-  if (run_bytes) std::memcpy(m.data() + sizeof header, l.runs.data(), run_bytes);
-  if (!l.rgba.empty()) std::memcpy(m.data() + sizeof header + run_bytes, l.rgba.data(), l.rgba.size() * sizeof(T));
-  return m;
-}
-
-template <typename T>
-Layer<T> decode(const Message& m) {
+Layer<T>::Layer(Message m) : m_(std::move(m)) {
   int32_t header[5];
-  if (m.size() < sizeof header) throw std::runtime_error("compositing: short message");
-  std::memcpy(header, m.data(), sizeof header);
-  Layer<T> l{{header[0], header[1], header[2], header[3]}, {}, {}};
-  if (l.rect.empty()) l.rect = {};
-  if (header[4] < 0 || (header[4] > 0 && l.rect.empty())) throw std::runtime_error("compositing: run count");
-  const size_t run_bytes = size_t(header[4]) * 2 * sizeof(uint32_t);
-  if (m.size() < sizeof header + run_bytes) throw std::runtime_error("compositing: message size");
-  l.runs.resize(size_t(header[4]) * 2);
-  if (run_bytes) std::memcpy(l.runs.data(), m.data() + sizeof header, run_bytes);
-  const size_t data_bytes = m.size() - sizeof header - run_bytes;
+  if (m_.size() < sizeof header) throw std::runtime_error("compositing: short message");
+  std::memcpy(header, m_.data(), sizeof header);
+  rect_ = {header[0], header[1], header[2], header[3]};
+  if (rect_.empty()) rect_ = {};
+  if (header[4] < 0 || (header[4] > 0 && rect_.empty())) throw std::runtime_error("compositing: run count");
+  pairs_ = static_cast<size_t>(header[4]);
+  if (m_.size() < pixels_offset()) throw std::runtime_error("compositing: message size");
+  const size_t data_bytes = m_.size() - pixels_offset();
   if (data_bytes % (4 * sizeof(T)) != 0) throw std::runtime_error("compositing: message size");
-  l.rgba.resize(data_bytes / sizeof(T));
-  if (data_bytes) std::memcpy(l.rgba.data(), m.data() + sizeof header + run_bytes, data_bytes);
-  if (l.sparse() ? !runs_fit(l) : l.rgba.size() != size_t(l.rect.pixels()) * 4)
+  const uint64_t pixels = data_bytes / (4 * sizeof(T));
+  if (sparse() ? !runs_fit(rect_, runs(), pairs_, pixels) : pixels != uint64_t(rect_.pixels()))
     throw std::runtime_error("compositing: message size");
-  return l;
+}
+
+template <typename T>
+LayerFormat resolve_format(PixelView<const T> img, const ScreenRect& r, LayerFormat format) {
+  const ScreenRect rect = intersect(r, img.rect);
+  if (format == LayerFormat::dense || rect.empty()) return LayerFormat::dense;
+  if (format == LayerFormat::automatic && !few_enough_active(img, rect, sparse_crossover<T>))
+    return LayerFormat::dense;
+  return LayerFormat::sparse;
+}
+
+template <typename T>
+Layer<T> crop(PixelView<const T> img, const ScreenRect& r, LayerFormat format) {
+  const ScreenRect rect = intersect(r, img.rect);
+  return resolve_format(img, rect, format) == LayerFormat::dense ? crop_dense(img, rect) : crop_sparse(img, rect);
 }
 
 namespace {
@@ -177,97 +189,167 @@ void over_row(const OverKernels& k, const uint8_t* front, const uint8_t* back, u
   k.rgba8(front, back, out, n);
 }
 
-template <bool kLayerInFront, typename T>
+template <bool kSourceInFront, typename T>
 void blend_run(const OverKernels& k, T* d, const T* s, size_t n) {
-  if (kLayerInFront)
+  if (kSourceInFront)
     over_row(k, s, d, d, n);
   else
     over_row(k, d, s, d, n);
 }
 
-// Rows [y0, y1) of the layer, clipped to r (which is inside l.rect).
-template <bool kLayerInFront, typename T>
-void composite_rows(ImageOf<T>& dst, const Layer<T>& l, const std::vector<RowStart>& rows, const ScreenRect& r,
-                    const OverKernels& k, int y0, int y1) {
-  const int w = l.rect.x1 - l.rect.x0;
-  for (int y = y0; y < y1; ++y) {
-    if (!l.sparse()) {
-      const T* s = &l.rgba[(size_t(y - l.rect.y0) * w + (r.x0 - l.rect.x0)) * 4];
-      blend_run<kLayerInFront>(k, dst.pixel(r.x0, y), s, size_t(r.x1 - r.x0));
-      continue;
-    }
-    const RowStart& row = rows[size_t(y - l.rect.y0)];
-    const T* s = l.rgba.data() + row.pixel * 4;
-    int x = l.rect.x0;
-    for (size_t pair = row.pair; pair < rows[size_t(y - l.rect.y0) + 1].pair; ++pair) {
-      x += static_cast<int>(l.runs[2 * pair]);
-      const int n = static_cast<int>(l.runs[2 * pair + 1]);
-      const int from = std::max(x, r.x0), to = std::min(x + n, r.x1);
-      if (from < to) blend_run<kLayerInFront>(k, dst.pixel(from, y), s + size_t(from - x) * 4, size_t(to - from));
-      s += size_t(n) * 4;
-      x += n;
-    }
-  }
-}
-
-template <bool kLayerInFront, typename T>
-void composite(ImageOf<T>& dst, const Layer<T>& l, const Blender& b) {
-  const ScreenRect r = intersect(l.rect, {0, 0, dst.width, dst.height});
-  const int rows = r.y1 - r.y0;
-  if (rows <= 0) return;
-  const std::vector<RowStart> starts = l.sparse() ? row_starts(l) : std::vector<RowStart>{};
-  // Threads only pay off for enough pixels; each takes a band of rows, so
-  // the result does not depend on the thread count.
-  const int threads = std::min(b.threads, static_cast<int>(l.active_pixels() / 16384) + 1);
-  if (threads <= 1 || rows < threads)
-    return composite_rows<kLayerInFront>(dst, l, starts, r, *b.kernels, r.y0, r.y1);
+// Rows [y0, y1) of r, shared among b.threads threads when there are enough
+// pixels to pay for them; each takes a band of rows, so the result does not
+// depend on the thread count.
+template <typename F>
+void for_rows(const ScreenRect& r, long long pixels, const Blender& b, F rows) {
+  const int height = r.y1 - r.y0;
+  if (height <= 0) return;
+  const int threads = std::min(b.threads, static_cast<int>(pixels / 16384) + 1);
+  if (threads <= 1 || height < threads) return rows(r.y0, r.y1);
   std::vector<std::thread> pool;
   for (int i = 0; i < threads; ++i)
-    pool.emplace_back(composite_rows<kLayerInFront, T>, std::ref(dst), std::cref(l), std::cref(starts), r,
-                      std::cref(*b.kernels), r.y0 + rows * i / threads, r.y0 + rows * (i + 1) / threads);
+    pool.emplace_back(rows, r.y0 + height * i / threads, r.y0 + height * (i + 1) / threads);
   for (auto& t : pool) t.join();
+}
+
+template <bool kSourceInFront, typename T>
+void composite_dense(PixelView<T> dst, PixelView<const T> src, const Blender& b) {
+  const ScreenRect r = intersect(src.rect, dst.rect);
+  for_rows(r, r.pixels(), b, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      blend_run<kSourceInFront>(*b.kernels, dst.pixel(r.x0, y), src.pixel(r.x0, y), size_t(r.x1 - r.x0));
+  });
 }
 
 }  // namespace
 
 template <typename T>
-void composite_behind(ImageOf<T>& dst, const Layer<T>& back, const Blender& b) {
-  composite<false>(dst, back, b);
+void composite_pair(PixelView<T> dst, PixelView<const T> front, PixelView<const T> back, const Blender& b) {
+  const ScreenRect r = intersect(front.rect, dst.rect);
+  for_rows(r, r.pixels(), b, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      over_row(*b.kernels, front.pixel(r.x0, y), back.pixel(r.x0, y), dst.pixel(r.x0, y), size_t(r.x1 - r.x0));
+  });
+}
+
+namespace {
+
+// Blends only the active runs: empty pixels blend as nothing.
+template <bool kSourceInFront, typename T>
+void composite_sparse(PixelView<T> dst, const Layer<T>& l, const Blender& b) {
+  const ScreenRect r = intersect(l.rect(), dst.rect);
+  if (r.empty()) return;
+  const std::vector<RowStart> rows = row_starts(l);
+  const ScreenRect& lr = l.rect();
+  const uint32_t* runs = l.runs();
+  for_rows(r, l.active_pixels(), b, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const RowStart& row = rows[size_t(y - lr.y0)];
+      const T* s = l.pixels() + row.pixel * 4;
+      int x = lr.x0;
+      for (size_t pair = row.pair; pair < rows[size_t(y - lr.y0) + 1].pair; ++pair) {
+        x += static_cast<int>(runs[2 * pair]);
+        const int n = static_cast<int>(runs[2 * pair + 1]);
+        const int from = std::max(x, r.x0), to = std::min(x + n, r.x1);
+        if (from < to) blend_run<kSourceInFront>(*b.kernels, dst.pixel(from, y), s + size_t(from - x) * 4, size_t(to - from));
+        s += size_t(n) * 4;
+        x += n;
+      }
+    }
+  });
+}
+
+template <bool kSourceInFront, typename T>
+void composite_layer(PixelView<T> dst, const Layer<T>& l, const Blender& b) {
+  if (l.sparse())
+    composite_sparse<kSourceInFront>(dst, l, b);
+  else if (!l.rect().empty())
+    composite_dense<kSourceInFront>(dst, view_of(l), b);
+}
+
+}  // namespace
+
+template <typename T>
+void composite_behind(PixelView<T> dst, const Layer<T>& back, const Blender& b) {
+  composite_layer<false>(dst, back, b);
 }
 template <typename T>
-void composite_in_front(ImageOf<T>& dst, const Layer<T>& front, const Blender& b) {
-  composite<true>(dst, front, b);
+void composite_behind(PixelView<T> dst, PixelView<const T> back, const Blender& b) {
+  composite_dense<false>(dst, back, b);
+}
+template <typename T>
+void composite_in_front(PixelView<T> dst, const Layer<T>& front, const Blender& b) {
+  composite_layer<true>(dst, front, b);
+}
+template <typename T>
+void composite_in_front(PixelView<T> dst, PixelView<const T> front, const Blender& b) {
+  composite_dense<true>(dst, front, b);
 }
 
 template <typename T>
-void paste(ImageOf<T>& dst, const Layer<T>& l) {
-  const int w = l.rect.x1 - l.rect.x0;
+void paste(PixelView<T> dst, PixelView<const T> src) {
+  const ScreenRect r = intersect(src.rect, dst.rect);
+  for (int y = r.y0; y < r.y1; ++y)
+    std::memcpy(dst.pixel(r.x0, y), src.pixel(r.x0, y), size_t(r.x1 - r.x0) * 4 * sizeof(T));
+}
+
+template <typename T>
+void paste(PixelView<T> dst, const Layer<T>& l) {
   if (!l.sparse()) {
-    for (int y = l.rect.y0; y < l.rect.y1; ++y)
-      std::memcpy(dst.pixel(l.rect.x0, y), &l.rgba[size_t(y - l.rect.y0) * w * 4], size_t(w) * 4 * sizeof(T));
+    if (!l.rect().empty()) paste(dst, view_of(l));
     return;
   }
-  const T* s = l.rgba.data();
+  const ScreenRect& lr = l.rect();
+  const ScreenRect r = intersect(lr, dst.rect);
+  const T* s = l.pixels();
+  const uint32_t* runs = l.runs();
   size_t pair = 0;
-  for (int y = l.rect.y0; y < l.rect.y1; ++y)
-    for (int x = 0; x < w; ++pair) {
-      x += static_cast<int>(l.runs[2 * pair]);
-      const size_t n = l.runs[2 * pair + 1];
-      // (an empty run may end the row, and a layer of empty runs has no pixels at all)
-      if (n) std::memcpy(dst.pixel(l.rect.x0 + x, y), s, n * 4 * sizeof(T));
-      s += n * 4;
-      x += static_cast<int>(n);
+  for (int y = lr.y0; y < lr.y1; ++y)
+    for (int x = lr.x0; x < lr.x1; ++pair) {
+      const int empty = static_cast<int>(runs[2 * pair]), n = static_cast<int>(runs[2 * pair + 1]);
+      if (y >= r.y0 && y < r.y1) {
+        const int e0 = std::max(x, r.x0), e1 = std::min(x + empty, r.x1);
+        if (e0 < e1) std::memset(dst.pixel(e0, y), 0, size_t(e1 - e0) * 4 * sizeof(T));
+        x += empty;
+        // (an empty run may end the row, and a layer of empty runs has no pixels at all)
+        const int from = std::max(x, r.x0), to = std::min(x + n, r.x1);
+        if (from < to) std::memcpy(dst.pixel(from, y), s + size_t(from - x) * 4, size_t(to - from) * 4 * sizeof(T));
+      } else {
+        x += empty;
+      }
+      s += size_t(n) * 4;
+      x += n;
     }
 }
 
-#define VOLREN_LAYER_FOR(T)                                                            \
-  template struct Layer<T>;                                                            \
-  template Layer<T> crop(const ImageOf<T>&, const ScreenRect&, LayerFormat);           \
-  template Message encode(const Layer<T>&);                                            \
-  template Layer<T> decode<T>(const Message&);                                         \
-  template void composite_behind(ImageOf<T>&, const Layer<T>&, const Blender&);        \
-  template void composite_in_front(ImageOf<T>&, const Layer<T>&, const Blender&);      \
-  template void paste(ImageOf<T>&, const Layer<T>&);
+template <typename T>
+void clear(PixelView<T> dst, const ScreenRect& r) {
+  const ScreenRect c = intersect(r, dst.rect);
+  for (int y = c.y0; y < c.y1; ++y) std::memset(dst.pixel(c.x0, y), 0, size_t(c.x1 - c.x0) * 4 * sizeof(T));
+}
+
+template <typename T>
+void clear_around(PixelView<T> dst, const ScreenRect& outer, const ScreenRect& inner) {
+  if (inner.empty()) return clear(dst, outer);
+  clear(dst, {outer.x0, outer.y0, outer.x1, inner.y0});  // below
+  clear(dst, {outer.x0, inner.y1, outer.x1, outer.y1});  // above
+  clear(dst, {outer.x0, inner.y0, inner.x0, inner.y1});  // left
+  clear(dst, {inner.x1, inner.y0, outer.x1, inner.y1});  // right
+}
+
+#define VOLREN_LAYER_FOR(T)                                                                  \
+  template class Layer<T>;                                                                   \
+  template Layer<T> crop(PixelView<const T>, const ScreenRect&, LayerFormat);                \
+  template void composite_behind(PixelView<T>, const Layer<T>&, const Blender&);             \
+  template void composite_behind(PixelView<T>, PixelView<const T>, const Blender&);          \
+  template void composite_in_front(PixelView<T>, const Layer<T>&, const Blender&);           \
+  template void composite_in_front(PixelView<T>, PixelView<const T>, const Blender&);        \
+  template void composite_pair(PixelView<T>, PixelView<const T>, PixelView<const T>, const Blender&); \
+  template void paste(PixelView<T>, const Layer<T>&);                                        \
+  template void paste(PixelView<T>, PixelView<const T>);                                     \
+  template void clear(PixelView<T>, const ScreenRect&);                                      \
+  template void clear_around(PixelView<T>, const ScreenRect&, const ScreenRect&);            \
+  template LayerFormat resolve_format(PixelView<const T>, const ScreenRect&, LayerFormat);
 VOLREN_LAYER_FOR(float)
 VOLREN_LAYER_FOR(uint8_t)
 

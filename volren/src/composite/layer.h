@@ -31,26 +31,91 @@ const char* layer_format_name(LayerFormat f);
 template <typename T>
 constexpr double sparse_crossover = sizeof(T) == 1 ? 0.55 : 0.85;
 
-template <typename T>
-struct Layer {
-  ScreenRect rect;              // empty: nothing to draw
-  std::vector<T> rgba;          // dense: rect's pixels, rows bottom up; sparse: the active pixels, in order
-  std::vector<uint32_t> runs;   // sparse: per row, (empty, active) pairs that add up to the row's width
-  bool sparse() const { return !runs.empty(); }
-  long long active_pixels() const;
-};
-
 // Every message starts with the rectangle and the number of run pairs
-// (0: dense), int32 each.
+// (0: dense), int32 each; then the runs (uint32 pairs), then the pixels.
 constexpr size_t kLayerHeaderBytes = 5 * sizeof(int32_t);
 
-// The part of `img` inside `r` (an empty rect gives an empty layer).
+// A layer is its message: crop writes the pixels once, straight into the
+// bytes that travel, and a received message is read where it arrived.
 template <typename T>
-Layer<T> crop(const ImageOf<T>& img, const ScreenRect& r, LayerFormat format = LayerFormat::dense);
+class Layer {
+ public:
+  Layer();  // empty: nothing to draw
+  // A received message as a layer, not copied. Throws std::runtime_error on
+  // a malformed one (sizes, and runs that do not add up to each row).
+  explicit Layer(Message m);
+
+  const ScreenRect& rect() const { return rect_; }
+  bool sparse() const { return pairs_ > 0; }
+  // Per row, (empty, active) pairs that add up to the row's width.
+  size_t run_pairs() const { return pairs_; }
+  const uint32_t* runs() const { return reinterpret_cast<const uint32_t*>(m_.data() + kLayerHeaderBytes); }
+  // Dense: rect's pixels, rows bottom up; sparse: the active pixels, in order.
+  const T* pixels() const { return reinterpret_cast<const T*>(m_.data() + pixels_offset()); }
+  long long active_pixels() const { return static_cast<long long>((m_.size() - pixels_offset()) / (4 * sizeof(T))); }
+  const Message& message() const { return m_; }
+  Message take_message() && { return std::move(m_); }
+
+  // An uninitialised layer of this shape, for crop to fill.
+  Layer(const ScreenRect& rect, size_t pairs, long long active);
+  uint32_t* mutable_runs() { return reinterpret_cast<uint32_t*>(m_.data() + kLayerHeaderBytes); }
+  T* mutable_pixels() { return reinterpret_cast<T*>(m_.data() + pixels_offset()); }
+
+ private:
+  size_t pixels_offset() const { return kLayerHeaderBytes + pairs_ * 2 * sizeof(uint32_t); }
+  Message m_;
+  ScreenRect rect_;
+  size_t pairs_ = 0;
+};
+
+// Pixels of a screen rectangle in memory, rows `stride` pixels apart: a
+// whole image, a band of one, or a dense layer. Strategies blend into and
+// send from these in place.
 template <typename T>
-Message encode(const Layer<T>& l);
+struct PixelView {
+  T* data = nullptr;  // the pixel at (rect.x0, rect.y0)
+  size_t stride = 0;  // pixels from one row to the next
+  ScreenRect rect;
+  T* pixel(int x, int y) const { return data + ((size_t(y - rect.y0)) * stride + size_t(x - rect.x0)) * 4; }
+  operator PixelView<const T>() const { return {data, stride, rect}; }
+};
 template <typename T>
-Layer<T> decode(const Message& m);  // throws std::runtime_error on a malformed message
+PixelView<T> view_of(ImageOf<T>& img) { return {img.rgba.data(), size_t(img.width), {0, 0, img.width, img.height}}; }
+template <typename T>
+PixelView<const T> view_of(const ImageOf<T>& img) {
+  return {img.rgba.data(), size_t(img.width), {0, 0, img.width, img.height}};
+}
+// The part of v inside r.
+template <typename T>
+PixelView<T> clip(const PixelView<T>& v, const ScreenRect& r) {
+  const ScreenRect c = intersect(v.rect, r);
+  return {c.empty() ? v.data : v.pixel(c.x0, c.y0), v.stride, c};
+}
+// A dense layer's pixels.
+template <typename T>
+PixelView<const T> view_of(const Layer<T>& dense) {
+  return {dense.pixels(), size_t(dense.rect().x1 - dense.rect().x0), dense.rect()};
+}
+template <typename T>
+PixelView<T> mutable_view_of(Layer<T>& dense) {
+  return {dense.mutable_pixels(), size_t(dense.rect().x1 - dense.rect().x0), dense.rect()};
+}
+
+// How the part of `src` inside `r` travels in `format`: dense or sparse.
+template <typename T>
+LayerFormat resolve_format(PixelView<const T> src, const ScreenRect& r, LayerFormat format);
+// The part of `src` inside `r` (an empty rect gives an empty layer).
+template <typename T>
+Layer<T> crop(PixelView<const T> src, const ScreenRect& r, LayerFormat format = LayerFormat::dense);
+template <typename T>
+Layer<T> crop(const ImageOf<T>& img, const ScreenRect& r, LayerFormat format = LayerFormat::dense) {
+  return crop(view_of(img), r, format);
+}
+// A copy of the layer's message, and a layer read from one.
+template <typename T>
+Message encode(const Layer<T>& l) { return l.message(); }
+template <typename T>
+Layer<T> decode(Message m) { return Layer<T>(std::move(m)); }
 
 // The kernels to blend with, and how many threads share the rows (the
 // seed thesis blended on both CPUs of its dual-processor nodes).
@@ -59,15 +124,42 @@ struct Blender {
   int threads = 1;
 };
 
-// dst's pixels inside `back.rect` become dst over back (dst is in front).
+// Blending a layer, or dense pixels, into dst (clipped to dst's rect).
+// Behind: dst's pixels inside the source's rect become dst over source (dst
+// is in front). In front: they become source over dst.
 template <typename T>
-void composite_behind(ImageOf<T>& dst, const Layer<T>& back, const Blender& b);
-// dst's pixels inside `front.rect` become front over dst.
+void composite_behind(PixelView<T> dst, const Layer<T>& back, const Blender& b);
 template <typename T>
-void composite_in_front(ImageOf<T>& dst, const Layer<T>& front, const Blender& b);
-// Copies the layer into dst, which must be transparent inside its rect (a
-// sparse layer's empty runs are not written).
+void composite_behind(PixelView<T> dst, PixelView<const T> back, const Blender& b);
 template <typename T>
-void paste(ImageOf<T>& dst, const Layer<T>& l);
+void composite_in_front(PixelView<T> dst, const Layer<T>& front, const Blender& b);
+template <typename T>
+void composite_in_front(PixelView<T> dst, PixelView<const T> front, const Blender& b);
+template <typename T>
+void composite_behind(ImageOf<T>& dst, const Layer<T>& back, const Blender& b) {
+  composite_behind(view_of(dst), back, b);
+}
+template <typename T>
+void composite_in_front(ImageOf<T>& dst, const Layer<T>& front, const Blender& b) {
+  composite_in_front(view_of(dst), front, b);
+}
+// dst's pixels inside front's rect (which must be back's) become front over
+// back: two sources blended in one pass, without reading dst.
+template <typename T>
+void composite_pair(PixelView<T> dst, PixelView<const T> front, PixelView<const T> back, const Blender& b);
+// dst's pixels inside the source's rect (clipped to dst's) become the
+// source's (a sparse layer's empty runs: transparent).
+template <typename T>
+void paste(PixelView<T> dst, const Layer<T>& l);
+template <typename T>
+void paste(PixelView<T> dst, PixelView<const T> src);
+template <typename T>
+void paste(ImageOf<T>& dst, const Layer<T>& l) { paste(view_of(dst), l); }
+// Makes dst's pixels inside r transparent; the second, those inside `outer`
+// but outside `inner`.
+template <typename T>
+void clear(PixelView<T> dst, const ScreenRect& r);
+template <typename T>
+void clear_around(PixelView<T> dst, const ScreenRect& outer, const ScreenRect& inner);
 
 }  // namespace volren

@@ -1,6 +1,8 @@
 #include "composite/strategies.h"
 
 #include <algorithm>
+#include <optional>
+#include <type_traits>
 #include <stdexcept>
 
 #include "composite/layer.h"
@@ -19,30 +21,47 @@ class Link {
  public:
   Link(Transport& t, const Blender& blend, LayerFormat format, CompositeStats* stats)
       : t_(t), blend_(blend), format_(format), stats_(stats ? stats : &own_) {}
-  // The part of img inside r, in the format layers travel in.
+  // The part of src inside r, in the format layers travel in.
   template <typename T>
-  Layer<T> layer(const ImageOf<T>& img, const ScreenRect& r) const { return crop(img, r, format_); }
+  Layer<T> layer(PixelView<const T> src, const ScreenRect& r) const { return crop(src, r, format_); }
   template <typename T>
-  void send(int to, int tag, const Layer<T>& l) {
+  void send(int to, int tag, Layer<T> l) {
     const auto start = Clock::now();
-    Message m = encode(l);
-    stats_->bytes_sent += static_cast<long long>(m.size());
+    stats_->bytes_sent += static_cast<long long>(l.message().size());
     stats_->active_pixels_sent += l.active_pixels();
     ++stats_->messages_sent;
-    t_.send(to, tag, std::move(m));
+    t_.send(to, tag, std::move(l).take_message());  // the layer is its message: no copy
     if (collecting_) stats_->collect_ms += ms_since(start);
+  }
+  // Sends the part of a dense layer inside r: the layer itself, not a copy,
+  // when that is all of it and it travels dense.
+  template <typename T>
+  void send_part(int to, int tag, Layer<T> whole, const ScreenRect& r) {
+    if (r == whole.rect() && resolve_format(view_of(whole), r, format_) == LayerFormat::dense)
+      return send(to, tag, std::move(whole));
+    send(to, tag, layer(view_of(whole), r));
   }
   template <typename T>
   Layer<T> receive(int from, int tag) {
     const auto start = Clock::now();
-    Layer<T> l = decode<T>(t_.receive(from, tag));
+    Layer<T> l(t_.receive(from, tag));  // read where it arrived
     (collecting_ ? stats_->collect_ms : stats_->transport_ms) += ms_since(start);
     return l;
   }
+  template <typename T, typename Source>
+  void behind(PixelView<T> acc, const Source& back) { timed_blend([&] { composite_behind(acc, back, blend_); }); }
+  template <typename T, typename Source>
+  void in_front(PixelView<T> acc, const Source& front) { timed_blend([&] { composite_in_front(acc, front, blend_); }); }
+  template <typename T, typename Source>
+  void paste_into(PixelView<T> acc, const Source& s) { timed_blend([&] { paste(acc, s); }); }
   template <typename T>
-  void behind(ImageOf<T>& acc, const Layer<T>& back) { timed_blend([&] { composite_behind(acc, back, blend_); }); }
+  void pair(PixelView<T> acc, PixelView<const T> front, PixelView<const T> back) {
+    timed_blend([&] { composite_pair(acc, front, back, blend_); });
+  }
   template <typename T>
-  void in_front(ImageOf<T>& acc, const Layer<T>& front) { timed_blend([&] { composite_in_front(acc, front, blend_); }); }
+  void clear_around(PixelView<T> acc, const ScreenRect& outer, const ScreenRect& inner) {
+    timed_blend([&] { volren::clear_around(acc, outer, inner); });
+  }
   // From here on, messages are the gather at rank 0.
   void start_collecting() { collecting_ = true; }
 
@@ -61,6 +80,119 @@ class Link {
   bool collecting_ = false;
 };
 
+// The pixels a rank composites into, in place: the canvas's pixels inside
+// `region` are valid inside `filled` only, and nothing is zero-filled that
+// a source is about to cover. A dense first source waits for the second,
+// so that the two blend in one pass (out = front over back) rather than a
+// copy and a blend.
+template <typename T>
+class Accumulator {
+ public:
+  Accumulator(Link& link, PixelView<T> canvas) : link_(link), canvas_(canvas), region_(canvas.rect) {}
+  bool started() const { return started_; }
+  const ScreenRect& filled() {
+    settle();
+    return filled_;
+  }
+  PixelView<const T> pixels() {
+    settle();
+    return clip(canvas_, filled_);
+  }
+  // From now on only `keep` (inside the region) is composited here.
+  void narrow(const ScreenRect& keep) {
+    settle();
+    region_ = intersect(region_, keep);
+    filled_ = intersect(filled_, region_);
+  }
+  // The source (a received layer, or pixels) goes behind, or in front of,
+  // what is here.
+  void add_behind(Layer<T>&& l) { add(std::move(l), false); }
+  void add_in_front(Layer<T>&& l) { add(std::move(l), true); }
+  void add_behind(PixelView<const T> v) { add(v, false); }
+  // Makes the region's pixels outside `filled` transparent: the final image.
+  void finish() {
+    settle();
+    link_.clear_around(canvas_, region_, filled_);
+  }
+
+ private:
+  void add(Layer<T>&& l, bool in_front) {
+    const ScreenRect r = intersect(l.rect(), region_);
+    if (!l.sparse() && first_of_a_pair(r)) {
+      pending_layer_ = std::move(l);
+      pending_ = view_of(*pending_layer_);
+      return;
+    }
+    if (pair_with(l, r, in_front)) return;
+    blend(l, r, in_front);
+  }
+  void add(PixelView<const T> v, bool in_front) {
+    const ScreenRect r = intersect(v.rect, region_);
+    if (first_of_a_pair(r)) {
+      pending_ = v;
+      return;
+    }
+    if (pair_with(v, r, in_front)) return;
+    blend(v, r, in_front);
+  }
+  bool first_of_a_pair(const ScreenRect& r) {
+    started_ = true;
+    return filled_.empty() && !pending_ && !r.empty();
+  }
+  // The waiting source and this one, when they cover the same pixels.
+  template <typename Source>
+  bool pair_with(const Source& s, const ScreenRect& r, bool in_front) {
+    if (!pending_) return false;
+    const PixelView<const T> first = clip(*pending_, region_);
+    if constexpr (std::is_same_v<Source, Layer<T>>) {
+      if (s.sparse() || r != first.rect) return settle(), false;
+      const PixelView<const T> second = clip(view_of(s), region_);
+      link_.pair(clip(canvas_, region_), in_front ? second : first, in_front ? first : second);
+    } else {
+      if (r != first.rect) return settle(), false;
+      const PixelView<const T> second = clip(s, region_);
+      link_.pair(clip(canvas_, region_), in_front ? second : first, in_front ? first : second);
+    }
+    filled_ = r;
+    drop_pending();
+    return true;
+  }
+  // Copies a waiting source into the canvas.
+  void settle() {
+    if (!pending_) return;
+    const PixelView<const T> first = *pending_;
+    pending_.reset();
+    blend(first, intersect(first.rect, region_), false);
+    pending_layer_.reset();  // (after the copy: the pixels are its)
+  }
+  void drop_pending() {
+    pending_.reset();
+    pending_layer_.reset();
+  }
+  template <typename Source>
+  void blend(const Source& s, const ScreenRect& r, bool in_front) {
+    if (r.empty()) return;
+    const PixelView<T> target = clip(canvas_, region_);
+    if (filled_.empty()) {
+      link_.paste_into(target, s);
+    } else {
+      const ScreenRect grown = bounding(filled_, r);
+      link_.clear_around(target, grown, filled_);
+      if (in_front)
+        link_.in_front(target, s);
+      else
+        link_.behind(target, s);
+    }
+    filled_ = bounding(filled_, r);
+  }
+  Link& link_;
+  PixelView<T> canvas_;
+  ScreenRect region_, filled_;
+  bool started_ = false;
+  std::optional<PixelView<const T>> pending_;  // the first source, while it waits
+  std::optional<Layer<T>> pending_layer_;      // what it points into, when it was received
+};
+
 template <typename T>
 ScreenRect whole(const ImageOf<T>& img) { return {0, 0, img.width, img.height}; }
 
@@ -75,48 +207,77 @@ ScreenRect rows_of(const ScreenRect& r, int b, int n) {
   return {r.x0, r.y0 + static_cast<int>(h * b / n), r.x1, r.y0 + static_cast<int>(h * (b + 1) / n)};
 }
 
-// The ranks in `holders` each hold the finished pixels of their `region`
-// (those outside `valid` are transparent); rank 0 collects them into one image.
+// A rank that holds the finished pixels of its region.
+struct Holder {
+  int rank;
+  ScreenRect region;
+};
+
+// Rank 0 collects every holder's region into its canvas, whose own region
+// (if it holds one) is already in place; the holders' regions tile the image.
 template <typename T>
-ImageOf<T> gather_regions(Transport& t, Link& link, const ImageOf<T>& acc, const ScreenRect& region,
-                          const ScreenRect& valid, const std::vector<int>& holders) {
+ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T> canvas, Accumulator<T>& acc,
+                          const std::vector<Holder>& holders) {
   link.start_collecting();
   const int me = t.rank();
-  const bool holds = std::find(holders.begin(), holders.end(), me) != holders.end();
+  const bool holds = std::any_of(holders.begin(), holders.end(), [&](const Holder& h) { return h.rank == me; });
   if (me != 0) {
-    if (holds) link.send(0, kGather, link.layer(acc, intersect(valid, region)));
+    if (holds) link.send(0, kGather, link.layer(acc.pixels(), acc.filled()));
     return {};
   }
-  ImageOf<T> out(acc.width, acc.height);
-  if (holds) paste(out, link.layer(acc, intersect(valid, region)));
-  for (int r : holders)
-    if (r != 0) paste(out, link.receive<T>(r, kGather));
-  return out;
+  for (const Holder& h : holders) {
+    if (h.rank == 0) {
+      acc.finish();
+      continue;
+    }
+    const Layer<T> l = link.receive<T>(h.rank, kGather);
+    link.paste_into(view_of(canvas), l);
+    link.clear_around(view_of(canvas), h.region, intersect(l.rect(), h.region));
+  }
+  return canvas;
 }
 
+// Each rank blends a band of rows from every rank, front to back; rank 0
+// blends its band straight into the final image.
 template <typename T>
 ImageOf<T> direct_send(Transport& t, const CompositeJob<T>& job, Link& link, const CompositeStrategy&) {
   const int n = t.size(), me = t.rank();
-  const ImageOf<T>& mine = *job.image;
-  const ScreenRect valid = intersect(job.valid, whole(mine));
+  const PixelView<const T> mine = view_of(*job.image);
+  const ScreenRect valid = intersect(job.valid, mine.rect);
   for (int b = 0; b < n; ++b)
-    if (b != me) link.send(b, kPart, link.layer(mine, intersect(valid, rows_of(whole(mine), b, n))));
+    if (b != me) link.send(b, kPart, link.layer(mine, intersect(valid, rows_of(mine.rect, b, n))));
 
-  ImageOf<T> acc(mine.width, mine.height);
-  ScreenRect filled;
+  const ScreenRect band = rows_of(mine.rect, me, n);
+  ImageOf<T> out = me == 0 ? ImageOf<T>::uninitialized(mine.rect.x1, mine.rect.y1) : ImageOf<T>{};
+  Layer<T> band_pixels = me == 0 ? Layer<T>() : Layer<T>(band, 0, band.pixels());  // uninitialised
+  Accumulator<T> acc(link, me == 0 ? clip(view_of(out), band) : mutable_view_of(band_pixels));
   for (int r : job.front_to_back) {
-    const Layer<T> l = r == me ? link.layer(mine, intersect(valid, rows_of(whole(mine), me, n))) : link.receive<T>(r, kPart);
-    link.behind(acc, l);
-    filled = bounding(filled, l.rect);
+    if (r == me)
+      acc.add_behind(clip(mine, intersect(valid, band)));
+    else
+      acc.add_behind(link.receive<T>(r, kPart));
   }
   link.start_collecting();
   if (me != 0) {
-    link.send(0, kGather, link.layer(acc, filled));
+    link.send_part(0, kGather, std::move(band_pixels), acc.filled());
     return {};
   }
-  for (int b = 1; b < n; ++b) paste(acc, link.receive<T>(b, kGather));
-  return acc;
+  acc.finish();
+  for (int b = 1; b < n; ++b) {
+    const Layer<T> l = link.receive<T>(b, kGather);
+    const ScreenRect their_band = rows_of(mine.rect, b, n);
+    link.paste_into(view_of(out), l);
+    link.clear_around(view_of(out), their_band, intersect(l.rect(), their_band));
+  }
+  return out;
 }
+
+// The half of `region` that virtual position v keeps at the stage of `bit`.
+ScreenRect kept_half(const ScreenRect& region, int v, int bit) {
+  const int mid = (region.y0 + region.y1) / 2;
+  return (v & bit) ? ScreenRect{region.x0, mid, region.x1, region.y1} : ScreenRect{region.x0, region.y0, region.x1, mid};
+}
+ScreenRect given_half(const ScreenRect& region, int v, int bit) { return kept_half(region, v ^ bit, bit); }
 
 template <typename T>
 ImageOf<T> binary_swap(Transport& t, const CompositeJob<T>& job, Link& link, const CompositeStrategy&) {
@@ -129,81 +290,101 @@ ImageOf<T> binary_swap(Transport& t, const CompositeJob<T>& job, Link& link, con
   // Virtual position u of the p that swap: folded pairs first, then the rest.
   auto rank_of = [&](int u) { return u < extra ? order[2 * u] : order[u + extra]; };
 
-  ImageOf<T> acc = *job.image;
-  ScreenRect valid = intersect(job.valid, whole(acc));
+  const PixelView<const T> mine = clip(view_of(*job.image), job.valid);
+  ImageOf<T> canvas = ImageOf<T>::uninitialized(job.image->width, job.image->height);  // rank 0's: the result
+  Accumulator<T> acc(link, view_of(canvas));
+  // This rank's pixels: its own image until the first blend.
+  auto current = [&] { return acc.started() ? acc.pixels() : mine; };
   bool active = true;
   int v = pos - extra;
   if (pos < 2 * extra) {
     if (pos % 2 == 1) {
-      link.send(order[pos - 1], kFold, link.layer(acc, valid));
+      link.send(order[pos - 1], kFold, link.layer(mine, mine.rect));
       active = false;
     } else {
-      const Layer<T> back = link.receive<T>(order[pos + 1], kFold);
-      link.behind(acc, back);
-      valid = bounding(valid, back.rect);
+      acc.add_behind(mine);
+      acc.add_behind(link.receive<T>(order[pos + 1], kFold));
       v = pos / 2;
     }
   }
 
-  ScreenRect region = whole(acc);
+  ScreenRect region = whole(*job.image);
   for (int bit = 1, stage = 0; active && bit < p; bit <<= 1, ++stage) {
     const int partner = v ^ bit;
-    const int mid = (region.y0 + region.y1) / 2;
-    const ScreenRect lower{region.x0, region.y0, region.x1, mid}, upper{region.x0, mid, region.x1, region.y1};
-    const ScreenRect keep = (v & bit) ? upper : lower, give = (v & bit) ? lower : upper;
-    link.send(rank_of(partner), kSwap + stage, link.layer(acc, intersect(valid, give)));
-    const Layer<T> other = link.receive<T>(rank_of(partner), kSwap + stage);
+    const ScreenRect keep = kept_half(region, v, bit);
+    link.send(rank_of(partner), kSwap + stage, link.layer(current(), given_half(region, v, bit)));
+    Layer<T> other = link.receive<T>(rank_of(partner), kSwap + stage);
+    acc.narrow(keep);
+    if (!acc.started()) acc.add_behind(mine);
     if (v < partner)
-      link.behind(acc, other);
+      acc.add_behind(std::move(other));
     else
-      link.in_front(acc, other);
-    valid = bounding(intersect(valid, keep), other.rect);
+      acc.add_in_front(std::move(other));
     region = keep;
   }
+  if (active && !acc.started()) acc.add_behind(mine);  // one rank: nothing to swap
 
-  std::vector<int> holders;  // the ranks that swapped (the others folded into them)
-  for (int u = 0; u < p; ++u) holders.push_back(rank_of(u));
-  return gather_regions(t, link, acc, region, valid, holders);
+  std::vector<Holder> holders;  // the ranks that swapped (the others folded into them)
+  for (int u = 0; u < p; ++u) {
+    ScreenRect r = whole(*job.image);
+    for (int bit = 1; bit < p; bit <<= 1) r = kept_half(r, u, bit);
+    holders.push_back({rank_of(u), r});
+  }
+  return gather_regions(t, link, std::move(canvas), acc, holders);
 }
 
 // Radix-k (Peterka et al., SC09): rounds of groups of k_i ranks, adjacent in
 // the visibility order (position digits, the first round's the lowest).
 // Each group cuts its region into k_i bands of rows; each member blends its
 // band from every member in order and sends the others theirs.
+struct RadixRound {
+  int k, digit, stride;
+};
+std::vector<RadixRound> radix_plan(int pos, int n, int radix) {
+  std::vector<RadixRound> plan;
+  int stride = 1;  // position distance between members of this round's groups
+  for (int k : radix_rounds(n, radix)) {
+    plan.push_back({k, (pos / stride) % k, stride});
+    stride *= k;
+  }
+  return plan;
+}
+
 template <typename T>
 ImageOf<T> radix_k(Transport& t, const CompositeJob<T>& job, Link& link, const CompositeStrategy& s) {
   const int n = t.size(), me = t.rank();
   const auto& order = job.front_to_back;
   const int pos = position_of(me, order);
-  ImageOf<T> acc = *job.image;
-  ScreenRect valid = intersect(job.valid, whole(acc)), region = whole(acc);
-  const std::vector<int> rounds = radix_rounds(n, s.radix);
-  int stride = 1;  // position distance between members of this round's groups
-  for (size_t round = 0; round < rounds.size(); ++round) {
-    const int k = rounds[round], digit = (pos / stride) % k, tag = kRadix + static_cast<int>(round);
-    auto member = [&](int m) { return order[static_cast<size_t>(pos + (m - digit) * stride)]; };
+  const PixelView<const T> mine = clip(view_of(*job.image), job.valid);
+  ImageOf<T> canvas = ImageOf<T>::uninitialized(job.image->width, job.image->height);  // rank 0's: the result
+  Accumulator<T> acc(link, view_of(canvas));
+  ScreenRect region = whole(*job.image);
+  const std::vector<RadixRound> plan = radix_plan(pos, n, s.radix);
+  for (size_t round = 0; round < plan.size(); ++round) {
+    const auto [k, digit, stride] = plan[round];
+    const int tag = kRadix + static_cast<int>(round);
+    auto member = [&, digit = digit, stride = stride](int m) {
+      return order[static_cast<size_t>(pos + (m - digit) * stride)];
+    };
+    const PixelView<const T> current = acc.started() ? acc.pixels() : mine;
     for (int m = 0; m < k; ++m)
-      if (m != digit) link.send(member(m), tag, link.layer(acc, intersect(valid, rows_of(region, m, k))));
-    const ScreenRect keep = rows_of(region, digit, k);
-    ScreenRect filled = intersect(valid, keep);
+      if (m != digit) link.send(member(m), tag, link.layer(current, rows_of(region, m, k)));
+    region = rows_of(region, digit, k);
+    acc.narrow(region);
+    if (!acc.started()) acc.add_behind(mine);
     // Those behind, nearest first, then those in front, nearest first.
-    for (int m = digit + 1; m < k; ++m) {
-      const Layer<T> back = link.receive<T>(member(m), tag);
-      link.behind(acc, back);
-      filled = bounding(filled, back.rect);
-    }
-    for (int m = digit - 1; m >= 0; --m) {
-      const Layer<T> front = link.receive<T>(member(m), tag);
-      link.in_front(acc, front);
-      filled = bounding(filled, front.rect);
-    }
-    valid = filled;
-    region = keep;
-    stride *= k;
+    for (int m = digit + 1; m < k; ++m) acc.add_behind(link.receive<T>(member(m), tag));
+    for (int m = digit - 1; m >= 0; --m) acc.add_in_front(link.receive<T>(member(m), tag));
   }
-  std::vector<int> holders(static_cast<size_t>(n));
-  for (int r = 0; r < n; ++r) holders[static_cast<size_t>(r)] = r;
-  return gather_regions(t, link, acc, region, valid, holders);
+  if (!acc.started()) acc.add_behind(mine);  // one rank
+
+  std::vector<Holder> holders;
+  for (int r = 0; r < n; ++r) {
+    ScreenRect h = whole(*job.image);
+    for (const RadixRound& round : radix_plan(position_of(r, order), n, s.radix)) h = rows_of(h, round.digit, round.k);
+    holders.push_back({r, h});
+  }
+  return gather_regions(t, link, std::move(canvas), acc, holders);
 }
 
 template <typename T>

@@ -12,11 +12,16 @@
 #include <memory>
 #include <mutex>
 #include <tuple>
+#include <utility>
 #include <vector>
+
+#include "core/uninitialized_allocator.h"
 
 namespace volren {
 
-using Message = std::vector<uint8_t>;
+// Left uninitialised when sized: written whole (by a layer's crop, or by
+// the transport's receive) before it is read.
+using Message = std::vector<uint8_t, UninitializedAllocator<uint8_t>>;
 
 class Transport {
  public:

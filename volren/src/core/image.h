@@ -7,15 +7,25 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/uninitialized_allocator.h"
+
 namespace volren {
 
 template <typename T>
 struct ImageOf {
   int width = 0, height = 0;
-  std::vector<T> rgba;  // width*height*4, premultiplied by alpha
+  std::vector<T, UninitializedAllocator<T>> rgba;  // width*height*4, premultiplied by alpha
 
   ImageOf() = default;
-  ImageOf(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, T(0)) {}
+  ImageOf(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, T(0)) {}  // transparent
+  // For a caller that writes every pixel (compositing's final image).
+  static ImageOf uninitialized(int w, int h) {
+    ImageOf img;
+    img.width = w;
+    img.height = h;
+    img.rgba.resize(static_cast<size_t>(w) * h * 4);
+    return img;
+  }
   T* pixel(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
   const T* pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
 };
@@ -28,6 +38,7 @@ struct ScreenRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   bool empty() const { return x1 <= x0 || y1 <= y0; }
   long long pixels() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
+  bool operator==(const ScreenRect&) const = default;
 };
 
 inline ScreenRect intersect(const ScreenRect& a, const ScreenRect& b) {
