@@ -21,6 +21,7 @@ glgen_add_loader(volren_glew STATIC LOAD_ALL_GL VERSION 3.3 PROFILE core
 add_library(volren_core STATIC
   src/core/volume.cpp
   src/core/image.cpp
+  src/core/buffer_allocator.cpp
   src/core/bricks.cpp
   src/core/input_file.cpp
   src/core/image_metrics.cpp

@@ -211,6 +211,27 @@ TEST_P(StrategyTest, SparseAndDenseGiveTheSameBits) {
   }
 }
 
+// Rank 0 receives a gathered region straight into the final image when its
+// message is the size of the whole region dense. A sparse layer can be that
+// size too (two run pairs cost as much as one empty float pixel): it must
+// still land as runs.
+TEST_P(StrategyTest, ASparseLayerTheSizeOfADenseRegionStillLandsRight) {
+  for (int n : {2, 4}) {
+    std::vector<RankImage> ranks(n, RankImage{Image(6, 2 * n), {0, 0, 6, 2 * n}});
+    for (RankImage& r : ranks)
+      for (size_t p = 0; p < r.image.rgba.size(); p += 4) r.image.rgba[p + 3] = r.image.rgba[p] = 0.25f;
+    // Each rank's 2-row region: one empty pixel, at its start, in every rank.
+    for (RankImage& r : ranks)
+      for (int b = 0; b < n; ++b) std::fill_n(r.image.pixel(0, 2 * b), 4, 0.0f);
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<CompositeStats> stats;
+    // Every strategy's final regions are 2 rows here, like direct send's bands.
+    const Image out = run_ranks(GetParam(), ranks, order, stats, 1, LayerFormat::sparse)[0];
+    EXPECT_LE(max_difference(out, serial_composite(ranks, order)), 2e-6f) << n << " ranks";
+  }
+}
+
 // --composite-threads splits rows, never pixels: any count gives the same bits.
 TEST_P(StrategyTest, BlendingThreadsChangeNoBit) {
   std::mt19937 rng(13);

@@ -140,6 +140,13 @@ bool runs_fit(const ScreenRect& rect, const uint32_t* runs, size_t pairs, uint64
 template <typename T>
 Layer<T>::Layer() : Layer(ScreenRect{}, 0, 0) {}
 
+bool is_dense_header(const Message& header, const ScreenRect& rect) {
+  int32_t h[5];
+  if (header.size() < sizeof h) return false;
+  std::memcpy(h, header.data(), sizeof h);
+  return h[0] == rect.x0 && h[1] == rect.y0 && h[2] == rect.x1 && h[3] == rect.y1 && h[4] == 0;
+}
+
 template <typename T>
 Layer<T>::Layer(const ScreenRect& rect, size_t pairs, long long active)
     : m_(kLayerHeaderBytes + pairs * 2 * sizeof(uint32_t) + size_t(active) * 4 * sizeof(T)), rect_(rect),

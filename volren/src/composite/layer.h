@@ -85,6 +85,10 @@ template <typename T>
 PixelView<const T> view_of(const ImageOf<T>& img) {
   return {img.rgba.data(), size_t(img.width), {0, 0, img.width, img.height}};
 }
+// Whether `header` (a message's first kLayerHeaderBytes) is that of a
+// dense layer of exactly `rect`.
+bool is_dense_header(const Message& header, const ScreenRect& rect);
+
 // The part of v inside r.
 template <typename T>
 PixelView<T> clip(const PixelView<T>& v, const ScreenRect& r) {
@@ -95,10 +99,6 @@ PixelView<T> clip(const PixelView<T>& v, const ScreenRect& r) {
 template <typename T>
 PixelView<const T> view_of(const Layer<T>& dense) {
   return {dense.pixels(), size_t(dense.rect().x1 - dense.rect().x0), dense.rect()};
-}
-template <typename T>
-PixelView<T> mutable_view_of(Layer<T>& dense) {
-  return {dense.mutable_pixels(), size_t(dense.rect().x1 - dense.rect().x0), dense.rect()};
 }
 
 // How the part of `src` inside `r` travels in `format`: dense or sparse.

@@ -33,13 +33,29 @@ class Link {
     t_.send(to, tag, std::move(l).take_message());  // the layer is its message: no copy
     if (collecting_) stats_->collect_ms += ms_since(start);
   }
-  // Sends the part of a dense layer inside r: the layer itself, not a copy,
-  // when that is all of it and it travels dense.
+  // Sends the part of src inside r: a dense part from where it is (the
+  // pixels must not change until finish_sends), a sparse one as runs.
   template <typename T>
-  void send_part(int to, int tag, Layer<T> whole, const ScreenRect& r) {
-    if (r == whole.rect() && resolve_format(view_of(whole), r, format_) == LayerFormat::dense)
-      return send(to, tag, std::move(whole));
-    send(to, tag, layer(view_of(whole), r));
+  void send_part(int to, int tag, PixelView<const T> src, const ScreenRect& r) {
+    const ScreenRect rect = intersect(r, src.rect);
+    if (resolve_format(src, rect, format_) == LayerFormat::sparse) return send(to, tag, layer(src, rect));
+    const auto start = Clock::now();
+    const size_t row_bytes = size_t(rect.x1 - rect.x0) * 4 * sizeof(T);
+    Message header = Layer<T>(rect, 0, 0).take_message();
+    stats_->bytes_sent += static_cast<long long>(header.size() + row_bytes * size_t(rect.y1 - rect.y0));
+    stats_->active_pixels_sent += rect.pixels();
+    ++stats_->messages_sent;
+    const uint8_t* first_row = rect.empty() ? nullptr : reinterpret_cast<const uint8_t*>(src.pixel(rect.x0, rect.y0));
+    t_.send_rows(to, tag, std::move(header), first_row, row_bytes, src.stride * 4 * sizeof(T),
+                 size_t(rect.y1 - rect.y0));
+    if (collecting_) stats_->collect_ms += ms_since(start);
+  }
+  // Waits until the memory of every send may change (before a canvas goes,
+  // or the caller draws the next frame into its image).
+  void finish_sends() {
+    const auto start = Clock::now();
+    t_.finish_sends();
+    (collecting_ ? stats_->collect_ms : stats_->transport_ms) += ms_since(start);
   }
   template <typename T>
   Layer<T> receive(int from, int tag) {
@@ -47,6 +63,24 @@ class Link {
     Layer<T> l(t_.receive(from, tag));  // read where it arrived
     (collecting_ ? stats_->collect_ms : stats_->transport_ms) += ms_since(start);
     return l;
+  }
+  // Receives a layer for dst's `region`, which holds it: straight into dst
+  // when it is the whole region and dense, else pasted. Returns its rect.
+  template <typename T>
+  ScreenRect receive_into(int from, int tag, PixelView<T> dst, const ScreenRect& region) {
+    const auto start = Clock::now();
+    const size_t row_bytes = size_t(region.x1 - region.x0) * 4 * sizeof(T), stride = dst.stride * 4 * sizeof(T);
+    const size_t rows = region.empty() ? 0 : size_t(region.y1 - region.y0);
+    uint8_t* first_row = region.empty() ? nullptr : reinterpret_cast<uint8_t*>(dst.pixel(region.x0, region.y0));
+    bool in_place = false;
+    Message m = t_.receive_rows(from, tag, kLayerHeaderBytes, first_row, row_bytes, stride, rows, &in_place);
+    (collecting_ ? stats_->collect_ms : stats_->transport_ms) += ms_since(start);
+    if (in_place && is_dense_header(m, region)) return region;
+    // (the size fitted but the layer is another: its bytes back in one message)
+    if (in_place) m = packed_rows(std::move(m), first_row, row_bytes, stride, rows);
+    const Layer<T> l(std::move(m));
+    paste_into(dst, l);
+    return l.rect();
   }
   template <typename T, typename Source>
   void behind(PixelView<T> acc, const Source& back) { timed_blend([&] { composite_behind(acc, back, blend_); }); }
@@ -222,7 +256,8 @@ ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T> canvas, Accumulat
   const int me = t.rank();
   const bool holds = std::any_of(holders.begin(), holders.end(), [&](const Holder& h) { return h.rank == me; });
   if (me != 0) {
-    if (holds) link.send(0, kGather, link.layer(acc.pixels(), acc.filled()));
+    if (holds) link.send_part(0, kGather, acc.pixels(), acc.filled());
+    link.finish_sends();
     return {};
   }
   for (const Holder& h : holders) {
@@ -230,10 +265,10 @@ ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T> canvas, Accumulat
       acc.finish();
       continue;
     }
-    const Layer<T> l = link.receive<T>(h.rank, kGather);
-    link.paste_into(view_of(canvas), l);
-    link.clear_around(view_of(canvas), h.region, intersect(l.rect(), h.region));
+    const ScreenRect got = link.receive_into(h.rank, kGather, view_of(canvas), h.region);
+    link.clear_around(view_of(canvas), h.region, intersect(got, h.region));
   }
+  link.finish_sends();
   return canvas;
 }
 
@@ -245,12 +280,12 @@ ImageOf<T> direct_send(Transport& t, const CompositeJob<T>& job, Link& link, con
   const PixelView<const T> mine = view_of(*job.image);
   const ScreenRect valid = intersect(job.valid, mine.rect);
   for (int b = 0; b < n; ++b)
-    if (b != me) link.send(b, kPart, link.layer(mine, intersect(valid, rows_of(mine.rect, b, n))));
+    if (b != me) link.send_part(b, kPart, mine, intersect(valid, rows_of(mine.rect, b, n)));
 
   const ScreenRect band = rows_of(mine.rect, me, n);
   ImageOf<T> out = me == 0 ? ImageOf<T>::uninitialized(mine.rect.x1, mine.rect.y1) : ImageOf<T>{};
-  Layer<T> band_pixels = me == 0 ? Layer<T>() : Layer<T>(band, 0, band.pixels());  // uninitialised
-  Accumulator<T> acc(link, me == 0 ? clip(view_of(out), band) : mutable_view_of(band_pixels));
+  ImageOf<T> band_pixels = me == 0 ? ImageOf<T>{} : ImageOf<T>::uninitialized(band.x1 - band.x0, band.y1 - band.y0);
+  Accumulator<T> acc(link, me == 0 ? clip(view_of(out), band) : PixelView<T>{band_pixels.rgba.data(), size_t(band.x1 - band.x0), band});
   for (int r : job.front_to_back) {
     if (r == me)
       acc.add_behind(clip(mine, intersect(valid, band)));
@@ -259,16 +294,17 @@ ImageOf<T> direct_send(Transport& t, const CompositeJob<T>& job, Link& link, con
   }
   link.start_collecting();
   if (me != 0) {
-    link.send_part(0, kGather, std::move(band_pixels), acc.filled());
+    link.send_part(0, kGather, acc.pixels(), acc.filled());
+    link.finish_sends();
     return {};
   }
   acc.finish();
   for (int b = 1; b < n; ++b) {
-    const Layer<T> l = link.receive<T>(b, kGather);
     const ScreenRect their_band = rows_of(mine.rect, b, n);
-    link.paste_into(view_of(out), l);
-    link.clear_around(view_of(out), their_band, intersect(l.rect(), their_band));
+    const ScreenRect got = link.receive_into(b, kGather, view_of(out), their_band);
+    link.clear_around(view_of(out), their_band, intersect(got, their_band));
   }
+  link.finish_sends();
   return out;
 }
 
@@ -299,7 +335,7 @@ ImageOf<T> binary_swap(Transport& t, const CompositeJob<T>& job, Link& link, con
   int v = pos - extra;
   if (pos < 2 * extra) {
     if (pos % 2 == 1) {
-      link.send(order[pos - 1], kFold, link.layer(mine, mine.rect));
+      link.send_part(order[pos - 1], kFold, mine, mine.rect);
       active = false;
     } else {
       acc.add_behind(mine);
@@ -312,7 +348,7 @@ ImageOf<T> binary_swap(Transport& t, const CompositeJob<T>& job, Link& link, con
   for (int bit = 1, stage = 0; active && bit < p; bit <<= 1, ++stage) {
     const int partner = v ^ bit;
     const ScreenRect keep = kept_half(region, v, bit);
-    link.send(rank_of(partner), kSwap + stage, link.layer(current(), given_half(region, v, bit)));
+    link.send_part(rank_of(partner), kSwap + stage, current(), given_half(region, v, bit));
     Layer<T> other = link.receive<T>(rank_of(partner), kSwap + stage);
     acc.narrow(keep);
     if (!acc.started()) acc.add_behind(mine);
@@ -368,7 +404,7 @@ ImageOf<T> radix_k(Transport& t, const CompositeJob<T>& job, Link& link, const C
     };
     const PixelView<const T> current = acc.started() ? acc.pixels() : mine;
     for (int m = 0; m < k; ++m)
-      if (m != digit) link.send(member(m), tag, link.layer(current, rows_of(region, m, k)));
+      if (m != digit) link.send_part(member(m), tag, current, rows_of(region, m, k));
     region = rows_of(region, digit, k);
     acc.narrow(region);
     if (!acc.started()) acc.add_behind(mine);

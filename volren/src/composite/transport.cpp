@@ -1,6 +1,16 @@
 #include "composite/transport.h"
 
+#include <cstring>
+
 namespace volren {
+
+Message packed_rows(Message header, const uint8_t* first_row, size_t row_bytes, size_t stride, size_t rows) {
+  Message m = std::move(header);
+  const size_t at = m.size();
+  m.resize(at + row_bytes * rows);
+  for (size_t r = 0; r < rows; ++r) std::memcpy(m.data() + at + r * row_bytes, first_row + r * stride, row_bytes);
+  return m;
+}
 
 class LocalTransportHub::Endpoint : public Transport {
  public:
@@ -13,6 +23,21 @@ class LocalTransportHub::Endpoint : public Transport {
       hub_.boxes_[{rank_, to, tag}].push_back(std::move(data));
     }
     hub_.arrived_.notify_all();
+  }
+  // In-process ranks: the "network" copies, and so every send is finished.
+  void send_rows(int to, int tag, Message header, const uint8_t* first_row, size_t row_bytes, size_t stride,
+                 size_t rows) override {
+    send(to, tag, packed_rows(std::move(header), first_row, row_bytes, stride, rows));
+  }
+  void finish_sends() override {}
+  Message receive_rows(int from, int tag, size_t header_bytes, uint8_t* first_row, size_t row_bytes, size_t stride,
+                       size_t rows, bool* in_place) override {
+    Message m = receive(from, tag);
+    *in_place = rows > 0 && m.size() == header_bytes + row_bytes * rows;
+    if (!*in_place) return m;
+    for (size_t r = 0; r < rows; ++r) std::memcpy(first_row + r * stride, m.data() + header_bytes + r * row_bytes, row_bytes);
+    m.resize(header_bytes);
+    return m;
   }
   Message receive(int from, int tag) override {
     std::unique_lock<std::mutex> lock(hub_.mutex_);

@@ -15,13 +15,13 @@
 #include <utility>
 #include <vector>
 
-#include "core/uninitialized_allocator.h"
+#include "core/buffer_allocator.h"
 
 namespace volren {
 
 // Left uninitialised when sized: written whole (by a layer's crop, or by
 // the transport's receive) before it is read.
-using Message = std::vector<uint8_t, UninitializedAllocator<uint8_t>>;
+using Message = std::vector<uint8_t, BufferAllocator<uint8_t>>;
 
 class Transport {
  public:
@@ -29,8 +29,23 @@ class Transport {
   virtual int rank() const = 0;
   virtual int size() const = 0;
   virtual void send(int to, int tag, Message data) = 0;  // does not wait for the receiver
-  virtual Message receive(int from, int tag) = 0;        // waits for the message
+  // One message of `header` then `rows` rows of `row_bytes`, `stride` bytes
+  // apart from `first_row`, sent from where they are: the caller keeps that
+  // memory unchanged until finish_sends() returns.
+  virtual void send_rows(int to, int tag, Message header, const uint8_t* first_row, size_t row_bytes, size_t stride,
+                         size_t rows) = 0;
+  virtual void finish_sends() = 0;                // waits until every send's memory may change
+  virtual Message receive(int from, int tag) = 0;  // waits for the message
+  // Receives a message; when it is `header_bytes` then exactly `rows` rows
+  // of `row_bytes`, the rows land at `first_row`, `stride` bytes apart, and
+  // only the header is returned, with *in_place set. Any other message is
+  // returned whole, and the rows' memory is untouched.
+  virtual Message receive_rows(int from, int tag, size_t header_bytes, uint8_t* first_row, size_t row_bytes,
+                               size_t stride, size_t rows, bool* in_place) = 0;
 };
+
+// send_rows as one Message: the header, then the rows packed.
+Message packed_rows(Message header, const uint8_t* first_row, size_t row_bytes, size_t stride, size_t rows);
 
 // N endpoints sharing mailboxes, one per thread.
 class LocalTransportHub {

@@ -7,14 +7,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/uninitialized_allocator.h"
+#include "core/buffer_allocator.h"
 
 namespace volren {
 
 template <typename T>
 struct ImageOf {
   int width = 0, height = 0;
-  std::vector<T, UninitializedAllocator<T>> rgba;  // width*height*4, premultiplied by alpha
+  std::vector<T, BufferAllocator<T>> rgba;  // width*height*4, premultiplied by alpha
 
   ImageOf() = default;
   ImageOf(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, T(0)) {}  // transparent

@@ -7,7 +7,6 @@
 #include <thread>
 #include <cstdlib>
 #include <list>
-#include <malloc.h>
 
 namespace volren {
 
@@ -30,6 +29,33 @@ class MpiSession::World : public Transport {
     MPI_Isend(p.data.data(), static_cast<int>(p.data.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p.request);
     reap();
   }
+  // The header and the rows as one datatype at their own addresses: MPI
+  // reads the rows where they are, and the receiver sees one message.
+  void send_rows(int to, int tag, Message header, const uint8_t* first_row, size_t row_bytes, size_t stride,
+                 size_t rows) override {
+    if (rows == 0 || row_bytes == 0) return send(to, tag, std::move(header));
+    pending_.push_back({std::move(header), MPI_REQUEST_NULL});
+    auto& p = pending_.back();
+    MPI_Datatype type = header_and_rows(p.data.data(), p.data.size(), first_row, row_bytes, stride, rows);
+    MPI_Isend(MPI_BOTTOM, 1, type, to, tag, MPI_COMM_WORLD, &p.request);
+    MPI_Type_free(&type);  // (MPI keeps it until the send is done)
+    reap();
+  }
+  Message receive_rows(int from, int tag, size_t header_bytes, uint8_t* first_row, size_t row_bytes, size_t stride,
+                       size_t rows, bool* in_place) override {
+    MPI_Status status;
+    MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
+    int count = 0;
+    MPI_Get_count(&status, MPI_BYTE, &count);
+    *in_place = rows > 0 && size_t(count) == header_bytes + row_bytes * rows;
+    if (!*in_place) return receive(from, tag);
+    Message header(header_bytes);
+    MPI_Datatype type = header_and_rows(header.data(), header_bytes, first_row, row_bytes, stride, rows);
+    MPI_Recv(MPI_BOTTOM, 1, type, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Type_free(&type);
+    reap();
+    return header;
+  }
   Message receive(int from, int tag) override {
     MPI_Status status;
     MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
@@ -40,7 +66,7 @@ class MpiSession::World : public Transport {
     reap();
     return m;
   }
-  void finish_sends() {
+  void finish_sends() override {
     for (auto& p : pending_) MPI_Wait(&p.request, MPI_STATUS_IGNORE);
     pending_.clear();
   }
@@ -50,6 +76,23 @@ class MpiSession::World : public Transport {
     Message data;
     MPI_Request request;
   };
+  // `header_bytes` at `header`, then `rows` rows of `row_bytes` at
+  // `first_row`, `stride` apart: one message at absolute addresses.
+  static MPI_Datatype header_and_rows(const void* header, size_t header_bytes, const void* first_row, size_t row_bytes,
+                                      size_t stride, size_t rows) {
+    MPI_Datatype row_type, type;
+    MPI_Type_create_hvector(static_cast<int>(rows), static_cast<int>(row_bytes), static_cast<MPI_Aint>(stride), MPI_BYTE,
+                            &row_type);
+    int lengths[2] = {static_cast<int>(header_bytes), 1};
+    MPI_Aint where[2];
+    MPI_Get_address(header, &where[0]);
+    MPI_Get_address(first_row, &where[1]);
+    MPI_Datatype types[2] = {MPI_BYTE, row_type};
+    MPI_Type_create_struct(2, lengths, where, types, &type);
+    MPI_Type_commit(&type);
+    MPI_Type_free(&row_type);
+    return type;
+  }
   // Frees the buffers of finished sends.
   void reap() {
     for (auto it = pending_.begin(); it != pending_.end();) {
@@ -63,12 +106,6 @@ class MpiSession::World : public Transport {
 };
 
 MpiSession::MpiSession(int* argc, char*** argv) {
-  // Compositing allocates and frees full-image buffers of the same sizes
-  // every frame. glibc would map and unmap each one and fault its pages in
-  // again; keeping freed memory in the heap made binary swap of 1024^2
-  // float images 6x faster (bench/composite).
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   MPI_Init(argc, argv);
   world_ = std::make_unique<World>();
 }

@@ -1,0 +1,82 @@
+#include "core/buffer_allocator.h"
+
+#include <cstdlib>
+#include <list>
+#include <mutex>
+
+namespace volren {
+
+namespace {
+
+// Under AddressSanitizer every buffer is the system's, so that a use after
+// free is still caught.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kPooling = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kPooling = false;
+#else
+constexpr bool kPooling = true;
+#endif
+#else
+constexpr bool kPooling = true;
+#endif
+
+struct Pool {
+  struct Buffer {
+    void* p;
+    size_t bytes;
+  };
+  std::mutex mutex;
+  std::list<Buffer> free;  // oldest first
+  size_t held = 0;
+};
+
+Pool& pool() {
+  static Pool* p = new Pool;  // never destroyed: buffers may be freed during exit
+  return *p;
+}
+
+void* system_allocate(size_t bytes) {
+  void* p = std::malloc(bytes);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+
+}  // namespace
+
+void* pool_allocate(size_t bytes) {
+  if (kPooling) {
+    Pool& pl = pool();
+    std::lock_guard<std::mutex> lock(pl.mutex);
+    for (auto it = pl.free.begin(); it != pl.free.end(); ++it)
+      if (it->bytes == bytes) {
+        void* p = it->p;
+        pl.held -= bytes;
+        pl.free.erase(it);
+        return p;
+      }
+  }
+  return system_allocate(bytes);
+}
+
+void pool_release(void* p, size_t bytes) {
+  if (!kPooling || bytes > kPoolLimitBytes) return std::free(p);
+  Pool& pl = pool();
+  std::lock_guard<std::mutex> lock(pl.mutex);
+  pl.free.push_back({p, bytes});
+  pl.held += bytes;
+  while (pl.held > kPoolLimitBytes) {
+    std::free(pl.free.front().p);
+    pl.held -= pl.free.front().bytes;
+    pl.free.pop_front();
+  }
+}
+
+size_t pooled_bytes() {
+  Pool& pl = pool();
+  std::lock_guard<std::mutex> lock(pl.mutex);
+  return pl.held;
+}
+
+}  // namespace volren

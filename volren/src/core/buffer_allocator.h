@@ -1,0 +1,57 @@
+// buffer_allocator.h - the allocator of pixel buffers and messages: not
+// zero-filled when sized, and large ones kept for reuse when freed.
+//
+// Compositing and rendering need the same few full-image buffers every frame
+// (images, layers, messages). Fresh ones from the system are mapped pages
+// that fault in and are zeroed on first touch, every frame; a freed buffer
+// of at least kPooledBytes goes to a pool instead, and the next request of
+// the same size gets it back with its pages still in place.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <utility>
+
+namespace volren {
+
+constexpr size_t kPooledBytes = size_t(1) << 20;
+// What the pool keeps at most; beyond it the oldest buffers are freed.
+constexpr size_t kPoolLimitBytes = size_t(256) << 20;
+
+void* pool_allocate(size_t bytes);             // a pooled buffer of exactly `bytes`, or a new one
+void pool_release(void* p, size_t bytes);      // keeps it for the next request of that size
+size_t pooled_bytes();                         // what the pool holds now (for tests)
+
+template <typename T>
+struct BufferAllocator {
+  using value_type = T;
+  BufferAllocator() = default;
+  template <typename U>
+  BufferAllocator(const BufferAllocator<U>&) noexcept {}
+  T* allocate(size_t n) {
+    const size_t bytes = n * sizeof(T);
+    return static_cast<T*>(bytes >= kPooledBytes ? pool_allocate(bytes) : ::operator new(bytes));
+  }
+  void deallocate(T* p, size_t n) noexcept {
+    const size_t bytes = n * sizeof(T);
+    if (bytes >= kPooledBytes)
+      pool_release(p, bytes);
+    else
+      ::operator delete(p);
+  }
+  // Sizing a vector leaves its elements uninitialised: buffers are written
+  // whole before they are read. Given a value, an element takes it.
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  template <typename U>
+  bool operator==(const BufferAllocator<U>&) const noexcept { return true; }
+};
+
+}  // namespace volren
