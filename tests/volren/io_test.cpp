@@ -397,6 +397,61 @@ TEST_F(IoTest, Nrrd64BitIntegersAreRejected) {
   EXPECT_NE(nrrd_error(path("ll.nrrd")).find("64-bit integer"), std::string::npos);
 }
 
+// Sizes with `value_size` at `axis` and 2 elsewhere, and a Teem tweak
+// that sets that axis's kind (the others left as given).
+SaveOptions with_kind(unsigned axis, int kind) {
+  SaveOptions o;
+  o.tweak = [axis, kind](Nrrd* nrrd) { nrrd->axis[axis].kind = kind; };
+  return o;
+}
+std::vector<double> zeros(const std::vector<size_t>& sizes) {
+  size_t n = 1;
+  for (size_t s : sizes) n *= s;
+  return std::vector<double>(n, 0.0);
+}
+
+// An axis of values per voxel (kinds 3-vector, RGB-color, list, ...) is
+// never space or time, wherever it stands: one error line, which says how
+// to take a component.
+TEST_F(IoTest, NrrdValueAxesAreNeitherSpaceNorTime) {
+  int kinds_tried = 0;
+  for (int kind = nrrdKindUnknown + 1; kind < nrrdKindLast; ++kind) {
+    // (Debian's Teem 1.11 cannot write 3-gradient: its nrrdKindSize lacks it)
+    if (nrrdKindIsDomain(kind) || kind == nrrdKind3Gradient) continue;
+    const size_t values = nrrdKindSize(kind) ? nrrdKindSize(kind) : 3;  // a list: any size
+    for (unsigned dim : {3u, 4u})
+      for (unsigned axis = 0; axis < dim; ++axis) {
+        std::vector<size_t> sizes(dim, 2);
+        sizes[axis] = values;
+        const std::string file = path("kind.nrrd");
+        save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes), with_kind(axis, kind));
+        const std::string e = error_of([&] { read_nrrd(file, 0); }, file);
+        EXPECT_NE(e.find("axis " + std::to_string(axis) + " holds values per voxel"), std::string::npos)
+            << airEnumStr(nrrdKind, kind) << " at axis " << axis << " of " << dim << ": " << e;
+        EXPECT_NE(e.find("unu slice -a " + std::to_string(axis) + " -p 0"), std::string::npos) << e;
+        EXPECT_NE(e.find(airEnumStr(nrrdKind, kind)), std::string::npos) << e;
+      }
+    ++kinds_tried;
+  }
+  EXPECT_EQ(kinds_tried, nrrdKindLast - 1 - 3 - 1);  // every kind but unknown, domain, space, time, 3-gradient
+}
+
+// A fourth axis is a time series when its kind is time, domain, space or
+// none; time anywhere else is an error.
+TEST_F(IoTest, NrrdTimeIsTheFourthAxisOnly) {
+  const std::vector<size_t> sizes{2, 2, 2, 3};
+  for (int kind : {nrrdKindTime, nrrdKindDomain, nrrdKindSpace, nrrdKindUnknown}) {
+    save_nrrd(path("t.nrrd"), nrrdTypeFloat, sizes, zeros(sizes), with_kind(3, kind));
+    EXPECT_EQ(nrrd_time_steps(path("t.nrrd")), 3) << airEnumStr(nrrdKind, kind);
+  }
+  for (unsigned axis = 0; axis < 3; ++axis) {
+    std::vector<size_t> s(4, 2);
+    save_nrrd(path("t.nrrd"), nrrdTypeFloat, s, zeros(s), with_kind(axis, nrrdKindTime));
+    EXPECT_NE(error_of([&] { read_nrrd(path("t.nrrd"), 0); }).find("axis " + std::to_string(axis) + " is time"),
+              std::string::npos);
+  }
+}
+
 // A fourth axis is time: each step reads as its own volume.
 TEST_F(IoTest, NrrdDimensionFourIsATimeSeries) {
   for (const NrrdEncoding* encoding : {nrrdEncodingRaw, nrrdEncodingGzip}) {

@@ -66,8 +66,28 @@ double axis_spacing(const Nrrd* nrrd, unsigned axis) {
   return spacing;
 }
 
+// An axis of values per voxel (a vector's components, a colour's channels,
+// a list, a placeholder stub) is never space or time. A kind left out
+// (nrrdKindUnknown) may be either.
+bool is_value_kind(int kind) { return kind != nrrdKindUnknown && !nrrdKindIsDomain(kind); }
+
+// volren renders scalars on up to three axes of space and one of time, last.
+void check_kinds(const Nrrd* nrrd, const std::string& path) {
+  for (unsigned axis = 0; axis < nrrd->dim; ++axis) {
+    const int kind = nrrd->axis[axis].kind;
+    const std::string a = std::to_string(axis);
+    if (is_value_kind(kind))
+      throw InputError(path, "axis " + a + " holds values per voxel (kind " + airEnumStr(nrrdKind, kind) +
+                                 "), and volren renders scalar volumes: take one component with `unu slice -a " + a +
+                                 " -p 0`");
+    if (kind == nrrdKindTime && axis != 3)
+      throw InputError(path, "axis " + a + " is time, and volren takes time as the fourth axis only (`unu permute`)");
+  }
+}
+
 // Shape, spacing and type from a header; validates them all. A fourth axis
-// is time: `steps` volumes of the first three axes' shape.
+// is time (its kind time, domain, space or none): `steps` volumes of the
+// first three axes' shape.
 struct NrrdShape {
   Volume volume;  // no values
   int64_t steps = 1;
@@ -77,6 +97,7 @@ NrrdShape describe(const Nrrd* nrrd, const std::string& path) {
   if (nrrd->dim < 1 || nrrd->dim > 4)
     throw InputError(
         path, "dimension " + std::to_string(nrrd->dim) + " is not supported (need 1, 2, 3, or 4 with time last)");
+  check_kinds(nrrd, path);
   NrrdShape shape;
   Volume& v = shape.volume;
   v.source_type = voxel_type_of(nrrd->type, path);
