@@ -116,22 +116,32 @@ struct Case {
   LayerFormat format;
 };
 
-// One JSON line: the median over `runs` of the slowest rank's mean over
-// `reps`, bytes and active pixels sent per rank (mean over ranks), and rank
-// 0's split of its time (transport, blend, and the final gather apart).
+// One case's timings: the slowest rank's mean over `reps`, once per run,
+// and the stats of its last run.
+struct Timings {
+  std::vector<double> seconds;
+  CompositeStats stats;
+};
+
 template <typename T>
-void run_case(Transport& t, const ImageOf<T>& mine, const Case& c, const Model& model, int reps, int runs) {
+void time_case(Transport& t, const ImageOf<T>& mine, const Case& c, int reps, Timings& out) {
   const int n = t.size(), size = mine.width;
   std::vector<int> order(n);  // every rank's layer covers the same pixels, so any order costs the same
   std::iota(order.begin(), order.end(), 0);
   const Blender blend{&fastest_over_kernels(), 1};
   const CompositeJob<T> job{&mine, {0, 0, size, size}, order, c.format};
-  std::vector<double> seconds;
-  CompositeStats stats;
-  for (int run = 0; run < runs; ++run) {
-    stats = {};
-    seconds.push_back(slowest_mean_s(reps, [&] { composite(c.strategy, t, job, blend, &stats); }));
-  }
+  out.stats = {};
+  out.seconds.push_back(slowest_mean_s(reps, [&] { composite(c.strategy, t, job, blend, &out.stats); }));
+}
+
+// One JSON line: the median over the runs, bytes and active pixels sent per
+// rank (mean over ranks), and rank 0's split of its time (transport, blend,
+// and the final gather apart).
+template <typename T>
+void print_case(Transport& t, const ImageOf<T>& mine, const Case& c, const Model& model, int reps,
+                const Timings& timings) {
+  const int n = t.size(), size = mine.width;
+  const CompositeStats& stats = timings.stats;
   double mine_sent[3] = {double(stats.bytes_sent) / reps, double(stats.active_pixels_sent) / reps,
                          double(stats.messages_sent) / reps};
   double total[3] = {0, 0, 0};
@@ -145,7 +155,7 @@ void run_case(Transport& t, const ImageOf<T>& mine, const Case& c, const Model& 
                 "\"direct_model_ms\": %.3f, \"rank0_transport_ms\": %.3f, \"rank0_blend_ms\": %.3f, "
                 "\"rank0_collect_ms\": %.3f}\n",
                 n, size, composite_strategy_name(c.strategy), c.strategy.radix, c.pixels, c.active,
-                layer_format_name(c.format), median(seconds) * 1e3, total[0] / n, total[1] / n, total[2] / n,
+                layer_format_name(c.format), median(timings.seconds) * 1e3, total[0] / n, total[1] / n, total[2] / n,
                 layer_active, int(4 * sizeof(T)), model.t_s * 1e3, model.c_s * 1e3, model.direct_send_s(n) * 1e3,
                 stats.transport_ms / reps, stats.blend_ms / reps, stats.collect_ms / reps);
   std::fflush(stdout);
@@ -159,14 +169,20 @@ struct StrategyOptions {
   int reps = 5, runs = 5;
 };
 
+// Every strategy and layer format, the runs interleaved (run 1 of each case,
+// then run 2, ...) so that the machine's drift falls on all cases alike.
 template <typename T>
 void strategies_for(Transport& t, const ImageOf<T>& mine, const char* pixels, double active, const StrategyOptions& so) {
   const Model model = measure_model(mine, t.size(), so.reps);
+  std::vector<Case> cases;
   for (const CompositeStrategyInfo& info : composite_strategies())
     for (int radix : std::string(info.name) == "radixk" ? so.radix : std::vector<int>{0})
       for (const std::string& sparse : so.sparse)
-        run_case(t, mine, {pixels, active, parse_composite_strategy(info.name, radix), parse_layer_format(sparse)},
-                 model, so.reps, so.runs);
+        cases.push_back({pixels, active, parse_composite_strategy(info.name, radix), parse_layer_format(sparse)});
+  std::vector<Timings> timings(cases.size());
+  for (int run = 0; run < so.runs; ++run)
+    for (size_t i = 0; i < cases.size(); ++i) time_case(t, mine, cases[i], so.reps, timings[i]);
+  for (size_t i = 0; i < cases.size(); ++i) print_case(t, mine, cases[i], model, so.reps, timings[i]);
 }
 
 void strategies(MpiSession& mpi, const StrategyOptions& so) {

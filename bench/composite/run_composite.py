@@ -17,7 +17,7 @@ Usage: run_composite.py --mpirun MPIRUN --bench COMPOSITE_BENCH --volren VOLREN 
 4. Pairwise MPI_Sendrecv bandwidth against message size, over shared
    memory and over TCP (figure 6.3).
 5. The frame breakdown (Table 9.1) for the stent at 1024^2 (its real
-   per-rank rectangles), N = 1, 2, 4, for each strategy, sparse and dense.
+   per-rank rectangles), N = 1, 2, 3, 4, 6, 8, for each strategy, sparse and dense.
 Figures print; nothing passes or fails on time.
 """
 import argparse
@@ -57,7 +57,7 @@ def label(r):
 
 
 def crossover(args):
-    shares = (0.3, 0.6, 0.9) if args.quick else (0.3, 0.5, 0.6, 0.7, 0.8, 0.9)
+    shares = (0.05, 0.3) if args.quick else (0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7)
     size = 256 if args.quick else 1024
     print(f"\n### Sparse over dense layers, time ratio against the active share ({size}², below 1: sparse faster)\n")
     print("| N | pixels | strategy | " + " | ".join(f"{a:.0%}" for a in shares) + " |")
@@ -182,7 +182,7 @@ def frames(args):
     print("|---:|---|---|" + "---:|" * len(COLUMNS))
     cases = [("direct", "auto")] if args.quick else [(s, f) for s in ("direct", "bswap", "radixk") for f in ("off", "on")]
     with tempfile.TemporaryDirectory() as tmp:
-        for n in (1, 2) if args.quick else (1, 2, 4):
+        for n in (1, 2) if args.quick else (1, 2, 3, 4, 6, 8):
             for strategy, sparse in cases[:1] if n == 1 else cases:
                 out = os.path.join(tmp, f"stats{n}.json")
                 mpirun(args, n, args.volren, "--input", args.stent, "--tf", "ct-bone", "--size", size, "--frames",

@@ -25,11 +25,15 @@ LayerFormat parse_layer_format(const std::string& s);  // auto|on|off; throws In
 const char* layer_format_name(LayerFormat f);
 
 // The active share above which dense layers composite faster than sparse
-// ones: bench-composite's crossover sweep (N = 2 and 4, 1024^2, every
-// strategy) measured it between 0.8 and 0.9 for float and between 0.5 and
-// 0.6 for 8-bit pixels, whose copies cost as much per run and gain a quarter.
+// ones: bench-composite's crossover sweep (1024^2, every strategy). Since
+// dense parts travel without a copy (sent from where they are, received
+// where they go), sparse layers win only on the bytes they do not send:
+// float crossed between 0.1 and 0.2 at N = 2 and 0.3 and 0.5 at N = 4; 8-bit
+// pixels, a quarter of the bytes, were no faster sparse down to 0.02 at
+// N = 2 (within noise at N = 4), so auto sends them sparse only when nearly
+// empty.
 template <typename T>
-constexpr double sparse_crossover = sizeof(T) == 1 ? 0.55 : 0.85;
+constexpr double sparse_crossover = sizeof(T) == 1 ? 0.05 : 0.2;
 
 // Every message starts with the rectangle and the number of run pairs
 // (0: dense), int32 each; then the runs (uint32 pairs), then the pixels.
