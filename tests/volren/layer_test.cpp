@@ -1,6 +1,7 @@
 // Layers, dense and sparse: the runs of a known image, their messages, what
 // a malformed message does, and blending a sparse layer against a dense one.
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <utility>
 
@@ -11,6 +12,10 @@
 
 namespace volren {
 namespace {
+
+// Heap memory comes filled with 0xa5 bytes, not zeros (glibc's perturb): a
+// pixel the compositing reads before writing it shows in the image.
+[[maybe_unused]] const int kHeapPerturbed = mallopt(M_PERTURB, 0xa5);
 
 template <typename T>
 std::vector<uint32_t> runs_of(const Layer<T>& l) {

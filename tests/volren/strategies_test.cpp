@@ -2,6 +2,7 @@
 // LocalTransportHub): every strategy, for 1 to 8 ranks, equals the serial
 // over-composite in visibility order, and empty ranks send no pixels.
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,10 @@
 
 namespace volren {
 namespace {
+
+// Heap memory comes filled with 0xa5 bytes, not zeros (glibc's perturb): a
+// pixel the compositing reads before writing it shows in the image.
+[[maybe_unused]] const int kHeapPerturbed = mallopt(M_PERTURB, 0xa5);
 
 struct RankImage {
   Image image;
@@ -207,6 +212,28 @@ TEST_P(StrategyTest, SparseAndDenseGiveTheSameBits) {
     }
     if (n > 1) {
       EXPECT_LT(sparse_bytes, dense_bytes) << n << " ranks";
+    }
+  }
+}
+
+// Dense layers that all cover the whole image: each rank's first two
+// sources blend in one pass (front over back straight into the canvas),
+// in every position of the visibility order.
+TEST_P(StrategyTest, PairedFirstSourcesKeepTheirOrder) {
+  std::mt19937 rng(17);
+  for (int n : {2, 3, 4, 5, 8}) {
+    std::vector<RankImage> ranks;
+    for (int r = 0; r < n; ++r) {
+      ranks.push_back(random_rank_image(24, 16, rng, false));
+      ranks.back().valid = {0, 0, 24, 16};  // noise only in its rectangle, but every pixel may be drawn
+    }
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<int> order(n);
+      std::iota(order.begin(), order.end(), 0);
+      std::shuffle(order.begin(), order.end(), rng);
+      std::vector<CompositeStats> stats;
+      const Image out = run_ranks(GetParam(), ranks, order, stats)[0];
+      EXPECT_LE(max_difference(out, serial_composite(ranks, order)), 2e-6f) << n << " ranks, trial " << trial;
     }
   }
 }

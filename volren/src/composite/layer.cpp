@@ -140,6 +140,13 @@ bool runs_fit(const ScreenRect& rect, const uint32_t* runs, size_t pairs, uint64
 template <typename T>
 Layer<T>::Layer() : Layer(ScreenRect{}, 0, 0) {}
 
+Message dense_layer_header(const ScreenRect& rect) {
+  const int32_t h[5] = {rect.x0, rect.y0, rect.x1, rect.y1, 0};
+  Message m(sizeof h);
+  std::memcpy(m.data(), h, sizeof h);
+  return m;
+}
+
 bool is_dense_header(const Message& header, const ScreenRect& rect) {
   int32_t h[5];
   if (header.size() < sizeof h) return false;
@@ -336,7 +343,8 @@ void clear(PixelView<T> dst, const ScreenRect& r) {
 }
 
 template <typename T>
-void clear_around(PixelView<T> dst, const ScreenRect& outer, const ScreenRect& inner) {
+void clear_around(PixelView<T> dst, const ScreenRect& outer, const ScreenRect& inner_rect) {
+  const ScreenRect inner = intersect(inner_rect, outer);
   if (inner.empty()) return clear(dst, outer);
   clear(dst, {outer.x0, outer.y0, outer.x1, inner.y0});  // below
   clear(dst, {outer.x0, inner.y1, outer.x1, outer.y1});  // above

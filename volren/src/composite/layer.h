@@ -89,8 +89,9 @@ template <typename T>
 PixelView<const T> view_of(const ImageOf<T>& img) {
   return {img.rgba.data(), size_t(img.width), {0, 0, img.width, img.height}};
 }
-// Whether `header` (a message's first kLayerHeaderBytes) is that of a
-// dense layer of exactly `rect`.
+// The header of a dense layer of `rect`, whose pixels travel apart
+// (Transport::send_rows), and whether a header is that of one.
+Message dense_layer_header(const ScreenRect& rect);
 bool is_dense_header(const Message& header, const ScreenRect& rect);
 
 // The part of v inside r.
@@ -160,7 +161,7 @@ void paste(PixelView<T> dst, PixelView<const T> src);
 template <typename T>
 void paste(ImageOf<T>& dst, const Layer<T>& l) { paste(view_of(dst), l); }
 // Makes dst's pixels inside r transparent; the second, those inside `outer`
-// but outside `inner`.
+// but outside `inner` (clipped to `outer`).
 template <typename T>
 void clear(PixelView<T> dst, const ScreenRect& r);
 template <typename T>

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <optional>
-#include <type_traits>
 #include <stdexcept>
 
 #include "composite/layer.h"
@@ -41,7 +40,7 @@ class Link {
     if (resolve_format(src, rect, format_) == LayerFormat::sparse) return send(to, tag, layer(src, rect));
     const auto start = Clock::now();
     const size_t row_bytes = size_t(rect.x1 - rect.x0) * 4 * sizeof(T);
-    Message header = Layer<T>(rect, 0, 0).take_message();
+    Message header = dense_layer_header(rect);
     stats_->bytes_sent += static_cast<long long>(header.size() + row_bytes * size_t(rect.y1 - rect.y0));
     stats_->active_pixels_sent += rect.pixels();
     ++stats_->messages_sent;
@@ -151,6 +150,7 @@ class Accumulator {
 
  private:
   void add(Layer<T>&& l, bool in_front) {
+    started_ = true;
     const ScreenRect r = intersect(l.rect(), region_);
     if (!l.sparse() && first_of_a_pair(r)) {
       pending_layer_ = std::move(l);
@@ -161,6 +161,7 @@ class Accumulator {
     blend(l, r, in_front);
   }
   void add(PixelView<const T> v, bool in_front) {
+    started_ = true;
     const ScreenRect r = intersect(v.rect, region_);
     if (first_of_a_pair(r)) {
       pending_ = v;
@@ -169,28 +170,23 @@ class Accumulator {
     if (pair_with(v, r, in_front)) return;
     blend(v, r, in_front);
   }
-  bool first_of_a_pair(const ScreenRect& r) {
-    started_ = true;
-    return filled_.empty() && !pending_ && !r.empty();
-  }
+  bool first_of_a_pair(const ScreenRect& r) const { return filled_.empty() && !pending_ && !r.empty(); }
   // The waiting source and this one, when they cover the same pixels.
   template <typename Source>
   bool pair_with(const Source& s, const ScreenRect& r, bool in_front) {
     if (!pending_) return false;
     const PixelView<const T> first = clip(*pending_, region_);
-    if constexpr (std::is_same_v<Source, Layer<T>>) {
-      if (s.sparse() || r != first.rect) return settle(), false;
-      const PixelView<const T> second = clip(view_of(s), region_);
-      link_.pair(clip(canvas_, region_), in_front ? second : first, in_front ? first : second);
-    } else {
-      if (r != first.rect) return settle(), false;
-      const PixelView<const T> second = clip(s, region_);
-      link_.pair(clip(canvas_, region_), in_front ? second : first, in_front ? first : second);
-    }
+    if (is_sparse(s) || r != first.rect) return settle(), false;
+    const PixelView<const T> second = clip(dense_view(s), region_);
+    link_.pair(clip(canvas_, region_), in_front ? second : first, in_front ? first : second);
     filled_ = r;
     drop_pending();
     return true;
   }
+  static bool is_sparse(const Layer<T>& l) { return l.sparse(); }
+  static bool is_sparse(const PixelView<const T>&) { return false; }
+  static PixelView<const T> dense_view(const Layer<T>& l) { return view_of(l); }
+  static PixelView<const T> dense_view(const PixelView<const T>& v) { return v; }
   // Copies a waiting source into the canvas.
   void settle() {
     if (!pending_) return;
@@ -260,6 +256,7 @@ ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T> canvas, Accumulat
     link.finish_sends();
     return {};
   }
+  link.finish_sends();  // this rank sent from the canvas that the holders' regions now fill
   for (const Holder& h : holders) {
     if (h.rank == 0) {
       acc.finish();

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <list>
 #include <mutex>
+#include <new>
 
 namespace volren {
 
@@ -64,7 +65,11 @@ void pool_release(void* p, size_t bytes) {
   if (!kPooling || bytes > kPoolLimitBytes) return std::free(p);
   Pool& pl = pool();
   std::lock_guard<std::mutex> lock(pl.mutex);
-  pl.free.push_back({p, bytes});
+  try {
+    pl.free.push_back({p, bytes});
+  } catch (const std::bad_alloc&) {  // (called from a noexcept deallocate)
+    return std::free(p);
+  }
   pl.held += bytes;
   while (pl.held > kPoolLimitBytes) {
     std::free(pl.free.front().p);
@@ -72,6 +77,8 @@ void pool_release(void* p, size_t bytes) {
     pl.free.pop_front();
   }
 }
+
+bool buffer_pool_enabled() { return kPooling; }
 
 size_t pooled_bytes() {
   Pool& pl = pool();

@@ -16,12 +16,14 @@
 namespace volren {
 
 constexpr size_t kPooledBytes = size_t(1) << 20;
-// What the pool keeps at most; beyond it the oldest buffers are freed.
+// What the pool keeps at most; beyond it the oldest buffers are freed, and
+// a larger buffer goes straight back to the system.
 constexpr size_t kPoolLimitBytes = size_t(256) << 20;
 
 void* pool_allocate(size_t bytes);             // a pooled buffer of exactly `bytes`, or a new one
 void pool_release(void* p, size_t bytes);      // keeps it for the next request of that size
-size_t pooled_bytes();                         // what the pool holds now (for tests)
+size_t pooled_bytes();                         // what the pool holds now
+bool buffer_pool_enabled();                    // false under AddressSanitizer
 
 template <typename T>
 struct BufferAllocator {

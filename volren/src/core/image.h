@@ -18,7 +18,7 @@ struct ImageOf {
 
   ImageOf() = default;
   ImageOf(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, T(0)) {}  // transparent
-  // For a caller that writes every pixel (compositing's final image).
+  // For a caller that writes every pixel it reads (compositing's canvases).
   static ImageOf uninitialized(int w, int h) {
     ImageOf img;
     img.width = w;

@@ -3,6 +3,9 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <climits>
+#include <cstdint>
+#include <stdexcept>
 #include <cstdio>
 #include <thread>
 #include <cstdlib>
@@ -12,8 +15,9 @@ namespace volren {
 
 bool launched_by_mpirun() { return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE"); }
 
-// Sends are non-blocking (strategies send before they receive); their
-// buffers live until MPI is done with them.
+// Sends are non-blocking (strategies send before they receive): a
+// Message lives here until MPI is done with it; the rows of send_rows are
+// the caller's until finish_sends.
 class MpiSession::World : public Transport {
  public:
   World() {
@@ -24,6 +28,7 @@ class MpiSession::World : public Transport {
   int rank() const override { return rank_; }
   int size() const override { return size_; }
   void send(int to, int tag, Message data) override {
+    check_size(data.size());
     pending_.push_back({std::move(data), MPI_REQUEST_NULL});
     auto& p = pending_.back();
     MPI_Isend(p.data.data(), static_cast<int>(p.data.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p.request);
@@ -34,6 +39,7 @@ class MpiSession::World : public Transport {
   void send_rows(int to, int tag, Message header, const uint8_t* first_row, size_t row_bytes, size_t stride,
                  size_t rows) override {
     if (rows == 0 || row_bytes == 0) return send(to, tag, std::move(header));
+    check_size(header.size() + row_bytes * rows);
     pending_.push_back({std::move(header), MPI_REQUEST_NULL});
     auto& p = pending_.back();
     MPI_Datatype type = header_and_rows(p.data.data(), p.data.size(), first_row, row_bytes, stride, rows);
@@ -47,6 +53,7 @@ class MpiSession::World : public Transport {
     MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
     int count = 0;
     MPI_Get_count(&status, MPI_BYTE, &count);
+    if (count == MPI_UNDEFINED) check_size(SIZE_MAX);
     *in_place = rows > 0 && size_t(count) == header_bytes + row_bytes * rows;
     if (!*in_place) return receive(from, tag);
     Message header(header_bytes);
@@ -61,6 +68,7 @@ class MpiSession::World : public Transport {
     MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
     int count = 0;
     MPI_Get_count(&status, MPI_BYTE, &count);
+    if (count == MPI_UNDEFINED) check_size(SIZE_MAX);
     Message m(static_cast<size_t>(count));
     MPI_Recv(m.data(), count, MPI_BYTE, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     reap();
@@ -76,6 +84,11 @@ class MpiSession::World : public Transport {
     Message data;
     MPI_Request request;
   };
+  // MPI counts bytes in an int.
+  static void check_size(size_t bytes) {
+    if (bytes > size_t(INT_MAX))
+      throw std::runtime_error("compositing: a message of more than 2 GiB (a smaller image or more ranks)");
+  }
   // `header_bytes` at `header`, then `rows` rows of `row_bytes` at
   // `first_row`, `stride` apart: one message at absolute addresses.
   static MPI_Datatype header_and_rows(const void* header, size_t header_bytes, const void* first_row, size_t row_bytes,
