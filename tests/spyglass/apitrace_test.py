@@ -16,7 +16,9 @@ apitrace is the one that is wrong, for two reasons the comparison allows for:
   driver reports, so a program that lists extensions with glGetStringi makes
   more calls under apitrace than without it: a run of glGetStringi counts as one.
 glxgears runs 3 s and is then stopped: by SIGTERM under spyglass, by SIGINT
-under apitrace, which writes nothing when SIGTERM ends a program.
+under apitrace, which writes nothing when SIGTERM ends a program. A run that
+has not swapped three times by then (a loaded machine) is run again for 6, 12
+and then 24 s.
 Then glretrace (apitrace's replayer, which loads libGL with dlopen, a program
 nobody here wrote) replays a trace under spyglass: every GL call apitrace
 recorded must be in spyglass's trace of the replay, in order.
@@ -142,10 +144,22 @@ class Session:
             raise Failure(f"{name}: apitrace wrote no trace")
         return out
 
+    def traced_names(self, trace, name, argv, seconds):
+        """Function names of one traced run, cut at the third swap. A program
+        stopped by a signal is given twice the time, up to three times, until
+        it has swapped three times: on a loaded machine 3 s may not be enough
+        to start it under a tracer."""
+        names = trace(name, argv, seconds)
+        while seconds is not None and names.count("glXSwapBuffers") < 3 and seconds < 24:
+            seconds *= 2
+            print(f"{name}: fewer than 3 swaps traced; again for {seconds} s")
+            names = trace(name, argv, seconds)
+        return runs_collapsed(cut_at_third_swap(names))
+
     def compare(self, name, argv, seconds=None):
-        mine = runs_collapsed(cut_at_third_swap(spyglass_names(self.spyglass(name, argv, seconds))))
-        theirs = runs_collapsed(cut_at_third_swap(apitrace_names(self.apitrace,
-                                                                 self.apitrace_trace(name, argv, seconds))))
+        mine = self.traced_names(lambda *a: spyglass_names(self.spyglass(*a)), name, argv, seconds)
+        theirs = self.traced_names(lambda *a: apitrace_names(self.apitrace, self.apitrace_trace(*a)),
+                                   name, argv, seconds)
         if mine != theirs:
             i = next((k for k, (a, b) in enumerate(zip(mine, theirs)) if a != b), min(len(mine), len(theirs)))
             raise Failure(f"{name}: call {i + 1} differs: spyglass {mine[i:i + 4]}, apitrace {theirs[i:i + 4]} "
