@@ -42,6 +42,7 @@ add_library(volren_core STATIC
   src/render/empty_space.cpp
   src/render/settings.cpp
   src/render/target_error.cpp
+  src/render/target_guard.cpp
   src/reference/field_sampler.cpp
   src/reference/ray_caster.cpp
   src/composite/over_kernels.cpp

@@ -21,7 +21,7 @@ MEDIAN = re.compile(r"median frame after the first: ([0-9.]+) ms")
 
 def volren_median(args, size, target, spv, skip):
     cmd = [args.volren, "--input", args.stent, "--tf", "ct-bone", "--size", f"{size}x{size}",
-           "--view", "0,20", "--frames", str(args.frames), "--stats", "--target", target,
+           "--view", "0,20", "--frames", str(args.frames), "--stats", "--target", target, "--keep-target",
            "--slices-per-voxel", str(spv)]
     if not skip:
         cmd.append("--no-skip-empty")

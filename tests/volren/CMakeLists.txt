@@ -38,6 +38,7 @@ set_tests_properties(volren.mpi_stent PROPERTIES LABELS mpi TIMEOUT 900 SKIP_RET
 volren_test(volren_partition_test partition_test.cpp)
 volren_test(volren_buffer_allocator_test buffer_allocator_test.cpp)
 volren_test(volren_target_error_test target_error_test.cpp)
+volren_test(volren_target_guard_test target_guard_test.cpp)
 
 # Golden GL traces of 1 and 2 ranks under spyglass; update-golden-traces
 # rewrites them after a deliberate change.

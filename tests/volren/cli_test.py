@@ -4,7 +4,9 @@ non-zero exit (acceptance 4); --help lists every option; the demo runs.
 Usage: cli_test.py VOLREN  (run by ctest)
 """
 import gzip
+import math
 import os
+import re
 import struct
 import subprocess
 import sys
@@ -182,15 +184,53 @@ class CommandLineTest(unittest.TestCase):
                 self.assertLessEqual(worst * 255, 1.0, context)
                 self.assertGreater(max(images[context]), 0.1, f"{context}: the demo is not empty")
 
-    def test_faint_rgba8_warns_and_promotes(self):
+    def test_the_faint_cube_warns_and_is_promoted(self):
+        """32^3 voxels of 255 in a one-voxel border of 0, white to alpha 5/255
+        per voxel, 8 slices per voxel along an axis: rgba8 is 14/255 too
+        bright at the centre. The exact colour there is 1 - exp(-tau), where
+        the centre ray crosses 29 voxels at 1 and a linear ramp at each end:
+        tau = 29 s(1) + 2 int_0^1 s(t) dt, s(t) = -ln(1 - t c), c = 5/255."""
+        c = 5 / 255
+        tau = -29 * math.log1p(-c) + 2 * ((1 - c) * math.log1p(-c) + c) / c
+        exact = 255 * -math.expm1(-tau)
+        self.assertAlmostEqual(exact, 114.2, delta=0.05)
+        voxels = bytearray(32 ** 3)
+        for z in range(1, 31):
+            for y in range(1, 31):
+                voxels[(z * 32 + y) * 32 + 1:(z * 32 + y) * 32 + 31] = b"\xff" * 30
         with tempfile.TemporaryDirectory(prefix="volren-faint-") as d:
+            cube = os.path.join(d, "cube.nrrd")
+            with open(cube, "wb") as f:
+                f.write(b"NRRD0004\ntype: uint8\ndimension: 3\nsizes: 32 32 32\nencoding: raw\n\n" + voxels)
             tf = os.path.join(d, "faint.tf")
             with open(tf, "w") as f:
-                f.write("0 1 1 1 0.001\n1 1 1 1 0.001\n")
-            r = run("--demo", "--synthetic-size", "8", "--size", "8x8", "--target", "rgba8", "--tf", tf)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertRegex(r.stderr, r"^volren: warning: --target rgba8: .*rendering to rgba16f instead\n$")
+                f.write("0 1 1 1 0\n1 1 1 1 0.0196078431\n")
+            args = ["--input", cube, "--tf", tf, "--view", "0,0", "--size", "64x64", "--slices-per-voxel", "8",
+                    "--target", "rgba8", "--range", "0,255"]
 
+            def centre(*extra):
+                out = os.path.join(d, "out.nrrd")
+                r = run(*args, *extra, "--nrrd", out)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with open(out, "rb") as f:
+                    data = f.read()
+                body = data[data.index(b"\n\n") + 2:]
+                return r, 255 * struct.unpack_from("<f", body, 4 * 4 * (32 * 64 + 32))[0]
+
+            warning = r"^volren: warning: --target rgba8: its rounding is predicted to move the image by " \
+                      r"([0-9.]+)/255 \(data value [0-9.e-]+, after \d+ slices\), over the 1/255 limit; "
+            r, promoted = centre()
+            m = re.match(warning + r"rendering to (rgba16f|rgba32f)\n$", r.stderr)
+            self.assertTrue(m, r.stderr)
+            self.assertLessEqual(abs(promoted - exact), 1.0)
+            r, kept = centre("--keep-target")
+            m = re.match(warning + r"kept as asked \(--keep-target\); within the limit: rgba(16|32)f\n$", r.stderr)
+            self.assertTrue(m, r.stderr)
+            self.assertGreater(kept - exact, 10)
+            self.assertGreaterEqual(float(m.group(1)), kept - exact)
+            r, _ = centre("--stats")
+            self.assertRegex(r.stdout, r"\ntarget error: rgba8 predicted [0-9.]+/255 .*; rendered to rgba(16|32)f "
+                                       r"predicted [0-9.e-]+/255")
 
 if __name__ == "__main__":
     VOLREN = sys.argv.pop(1)

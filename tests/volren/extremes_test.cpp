@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "classify/opacity.h"
+#include "render/target_guard.h"
 #include "render_fixture.h"
 #include "scene/synthetic.h"
 
@@ -18,8 +19,9 @@ Volume constant_volume(Index3 dims, float value) {
 TransferFunction constant_tf(Rgba c) { return TransferFunction({{0.0, c}, {1.0, c}}); }
 
 // Faint slices: with every per-sample alpha under 1/510, rgba8 rounds each
-// contribution to zero. Expectation: kept at rgba8 the image is black; by
-// default the renderer warns and renders to rgba16f, matching the reference.
+// contribution to zero. Expectation: the guard predicts the whole image lost
+// and warns; kept at rgba8 the image is black; by default it renders to
+// rgba16f instead, matching the reference.
 TEST_F(RenderTest, FaintSlicesFadeToBlackInRgba8SoTheTargetIsPromoted) {
   const Volume v = constant_volume({32, 32, 32}, 1.0f);
   const TransferFunction tf = constant_tf({1, 1, 1, 0.003});
@@ -27,24 +29,28 @@ TEST_F(RenderTest, FaintSlicesFadeToBlackInRgba8SoTheTargetIsPromoted) {
   rs.target = Target::rgba8;
   rs.slices_per_voxel = 2;  // per-sample alpha ~0.0015 < 1/510
   const ViewParams view = view_of(0, 0, 32, 32);
+  const Vec3 forward = Camera(view, VolumeGeometry::of(v).bounds()).forward();
+  const int slices = longest_ray_slices(VolumeGeometry::of(v), rs.slices_per_voxel, &forward);
+  EXPECT_EQ(slices, 65);
 
-  rs.promote_faint_target = false;
-  SliceRenderer kept(gl(), rs, whole(v, {0, 1}, tf), 32, 32);
-  ASSERT_EQ(kept.settings().target, Target::rgba8);
-  ASSERT_EQ(kept.warnings().size(), 1u);
-  EXPECT_NE(kept.warnings()[0].find("fade to black"), std::string::npos);
-  Image black(32, 32);
-  FrameStats st;
-  kept.render(Camera(view, VolumeGeometry::of(v).bounds()), black, st);
+  rs.promote_target = false;
+  const TargetChoice kept = choose_target(tf, rs, slices);
+  ASSERT_EQ(kept.target, Target::rgba8);
+  EXPECT_NE(kept.warning.find("kept as asked"), std::string::npos) << kept.warning;
+  // Nothing is drawn, so the error is the whole exact value: 1 - (1 - 0.003)^32.5 of 255.
+  EXPECT_NEAR(kept.predicted.lsb, 255 * (1 - std::pow(1 - 0.003, 32.5)), 0.01);
+  const Image black = render(v, tf, rs, view);
   float brightest = 0;
   for (float c : black.rgba) brightest = std::max(brightest, c);
   EXPECT_EQ(brightest, 0.0f);
 
-  rs.promote_faint_target = true;
-  SliceRenderer promoted(gl(), rs, whole(v, {0, 1}, tf), 32, 32);
-  EXPECT_EQ(promoted.settings().target, Target::rgba16f);
-  Image img(32, 32);
-  promoted.render(Camera(view, VolumeGeometry::of(v).bounds()), img, st);
+  rs.promote_target = true;
+  const TargetChoice promoted = choose_target(tf, rs, slices);
+  EXPECT_EQ(promoted.target, Target::rgba16f);
+  EXPECT_NE(promoted.warning.find("rendering to rgba16f"), std::string::npos) << promoted.warning;
+  EXPECT_LE(promoted.rendered.lsb, kTargetErrorLimitLsb);
+  rs.target = promoted.target;
+  const Image img = render(v, tf, rs, view);
   const ImageError e = compare_images(img, reference(v, tf, view, 2));
   EXPECT_LE(e.max_lsb, 1.0);
   EXPECT_GT(img.pixel(16, 16)[3], 0.05f);  // 1 - (1-0.003)^32 = 0.092
@@ -55,10 +61,13 @@ TEST_F(RenderTest, FaintSlicesAreKeptInFloatTargets) {
   const Volume v = constant_volume({8, 8, 8}, 1.0f);
   const TransferFunction tf = constant_tf({1, 1, 1, 0.003});
   RenderSettings rs;
-  rs.target = Target::rgba32f;
-  SliceRenderer r(gl(), rs, whole(v, {0, 1}, tf), 8, 8);
-  EXPECT_EQ(r.settings().target, Target::rgba32f);
-  EXPECT_TRUE(r.warnings().empty());
+  for (Target t : {Target::rgba16f, Target::rgba32f}) {
+    rs.target = t;
+    const TargetChoice c = choose_target(tf, rs, longest_ray_slices(VolumeGeometry::of(v), 1, nullptr));
+    EXPECT_EQ(c.target, t);
+    EXPECT_TRUE(c.warning.empty()) << c.warning;
+    EXPECT_LE(c.predicted.lsb, kTargetErrorLimitLsb);
+  }
 }
 
 // Opaque front: alpha 1 in front hides a bright colour behind it exactly,

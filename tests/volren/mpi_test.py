@@ -97,14 +97,31 @@ class MpiTest(unittest.TestCase):
     def test_eight_bit_framebuffers(self):
         # --target rgba8 rounds every slice in each brick's framebuffer, so
         # the bricks' roundings differ from the whole volume's: measured
-        # 3 LSB at most, over 0.25% of the channels at most.
-        ml = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--target", "rgba8"]
+        # 3 LSB at most, over 0.25% of the channels at most. --keep-target:
+        # the guard would render to rgba32f (rgba8 predicted 22.6/255).
+        ml = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--target", "rgba8",
+              "--keep-target"]
         single = floats(self.render(None, ml, "ml-fb8-single"))
         for n in (2, 4, 8):
             image = floats(self.render(n, [*ml, "--composite", "bswap"], f"ml-fb8-{n}"))
             lsb = [abs(round(a * 255) - round(b * 255)) for a, b in zip(image, single)]
             self.assertLessEqual(max(lsb), 3, f"{n} ranks")
             self.assertLessEqual(sum(1 for d in lsb if d > 1), len(lsb) * 4 // 1000, f"{n} ranks")
+
+    def test_a_promoted_target_composites_in_its_own_pixels(self):
+        # rgba8 is predicted over 1/255 here, so the frame renders to a
+        # float target, and its pixels travel and blend as floats: the image
+        # is the one rank's to float precision, not to 8-bit rounding.
+        ml = ["--synthetic", "marschner-lobb", "--synthetic-size", "40", "--size", "72x56", "--target", "rgba8"]
+        single = floats(self.render(None, ml, "ml-promoted-single"))
+        out = os.path.join(self.tmp.name, "ml-promoted-2.nrrd")
+        r = subprocess.run([MPIRUN, *MPI_FLAGS, "-np", "2", VOLREN, *ml, "--stats", "--nrrd", out],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertRegex(r.stderr, r"volren: warning: --target rgba8: .*; rendering to rgba(16|32)f\n")
+        self.assertIn(" rgba32f pixels,", r.stdout)
+        self.assertRegex(r.stdout, r"\ntarget error: rgba8 predicted [0-9.]+/255 .*; rendered to rgba(16|32)f")
+        self.assertLessEqual(worst_difference(floats(out), single), 1e-5)
 
     def test_stent(self):
         if not STENT or not os.path.exists(STENT):

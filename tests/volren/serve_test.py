@@ -105,10 +105,18 @@ class ServeTest(unittest.TestCase):
 
     def test_settings_change_the_frame(self):
         self.steerer.send({"type": "settings", "preset": "ct-bone", "slices_per_voxel": 0.5, "target": "rgba8"})
-        meta, _ = self.steerer.next_frame(lambda m: m["state"]["preset"] == "ct-bone")
+        meta, _ = self.steerer.next_frame(lambda m: m["state"]["preset"] == "ct-bone" and m["quality"] == "refined")
         self.assertEqual((meta["state"]["slices_per_voxel"], meta["state"]["target"]), (0.5, "rgba8"))
+        # The guard's rule, as on the command line: this scene's rgba8 is
+        # predicted over 1/255 (volren --stats says 16.9/255 for its diagonal),
+        # so the page is told, and the frame is rendered to a wider target.
+        self.assertRegex(meta["warning"], r"^--target rgba8: its rounding is predicted to move the image by "
+                                          r"[0-9.]+/255 .*; rendering to rgba(16|32)f$")
+        self.assertEqual(meta["target"], meta["warning"].rsplit(" ", 1)[1])
         self.steerer.send({"type": "settings", "preset": "default", "slices_per_voxel": 1, "target": "rgba32f"})
-        self.steerer.next_frame(lambda m: m["state"]["preset"] == "default" and m["state"]["target"] == "rgba32f")
+        meta, _ = self.steerer.next_frame(lambda m: m["state"]["preset"] == "default" and
+                                          m["state"]["target"] == "rgba32f")
+        self.assertEqual((meta["target"], meta["warning"]), ("rgba32f", ""))
 
     def test_malformed_messages_close_that_client_only(self):
         watcher = self.server.connect()

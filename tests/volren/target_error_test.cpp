@@ -51,14 +51,15 @@ TEST(TargetError, OpaqueSamplesRoundOnce) {
   EXPECT_LE(p.lsb, 0.5);
 }
 
-// rgba16f rounds each result by at most half its last place, 2^-12 of it:
-// after k slices the error is at most k such steps of a value below 1.
+// rgba16f rounds each result by at most its last place, 2^-11 of it (half
+// that to nearest; toward zero, a whole one): after k slices the error is at
+// most k such steps of a value below 1.
 TEST(TargetError, Rgba16fStaysWithinItsRoundingBound) {
   for (double a : {1.0 / 255, 5.0 / 255, 0.1}) {
     const int k = 2000;
     const TargetErrorPrediction p = predict_target_error(white_at(a), Target::rgba16f, k);
     EXPECT_GT(p.lsb, 0) << a;
-    EXPECT_LE(p.lsb, 255 * k * std::ldexp(1.0, -12)) << a;
+    EXPECT_LE(p.lsb, 255 * k * std::ldexp(1.0, -11)) << a;
     EXPECT_LT(p.lsb, predict_target_error(white_at(a), Target::rgba8, k).lsb) << a;
   }
   EXPECT_EQ(predict_target_error(white_at(0.01), Target::rgba32f, 1000).lsb, 0);
@@ -70,6 +71,9 @@ TEST(TargetError, HalfFloatRounding) {
   EXPECT_EQ(round_to_half(1.0f + 3 * std::ldexp(1.0f, -11)), 1.0f + std::ldexp(1.0f, -9));
   EXPECT_EQ(round_to_half(std::ldexp(1.0f, -26)), 0.0f);  // below half the smallest subnormal
   EXPECT_EQ(round_to_half(std::ldexp(3.0f, -25)), std::ldexp(1.0f, -23));
+  EXPECT_EQ(truncate_to_half(1.0f + 3 * std::ldexp(1.0f, -11)), 1.0f + std::ldexp(1.0f, -10));
+  EXPECT_EQ(truncate_to_half(std::ldexp(3.0f, -25)), std::ldexp(1.0f, -24));
+  EXPECT_EQ(truncate_to_half(-1.0f - 3 * std::ldexp(1.0f, -11)), -1.0f - std::ldexp(1.0f, -10));
 }
 
 }  // namespace

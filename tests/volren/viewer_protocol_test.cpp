@@ -127,7 +127,11 @@ TEST(ViewerProtocol, ServerMessagesAreJson) {
   r.render_ms = 1.5;
   r.slices_per_voxel = 0.25;
   r.state = s;
+  r.target = "rgba32f";
+  r.warning = "--target rgba16f: \"over\" the limit";
   const auto frame = nlohmann::json::parse(frame_message(r, kPresets));
+  EXPECT_EQ(frame["target"], "rgba32f");
+  EXPECT_EQ(frame["warning"], "--target rgba16f: \"over\" the limit");
   EXPECT_EQ(frame["quality"], "interactive");
   EXPECT_EQ(frame["seq"], 7);
   EXPECT_EQ(frame["stats"]["render_ms"], 1.5);

@@ -83,6 +83,7 @@ int run_frames(const Options& o) {
   FramePipeline pipeline(o, nullptr, std::move(rv), std::move(tfs));
   pipeline.set_count_samples(o.output.stats);
   const SliceRenderer& renderer = pipeline.renderer(pipeline.request(o.view));
+  const TargetChoice& target = pipeline.target_choice(pipeline.request(o.view));
 
   const RenderSettings& rs = renderer.settings();
   if (o.output.stats) {
@@ -93,6 +94,7 @@ int run_frames(const Options& o) {
     std::printf("settings: %dx%d, %s, %s, %g slices/voxel, lighting %s, empty-space skipping %s\n",
                 o.view.width, o.view.height, target_name(rs.target), classification_name(rs.classification),
                 rs.slices_per_voxel, rs.lighting ? "on" : "off", rs.skip_empty ? "on" : "off");
+    if (target.asked != Target::rgba32f) std::printf("target error: %s\n", describe_target_choice(target).c_str());
     if (steps > 1) std::printf("time series: %d steps, one per frame; value range of step 0\n", steps);
     std::printf("bricks: %zu; blocks drawn: %zu of %zu (%.1f%% of the voxels); setup %.1f ms\n",
                 renderer.sub_brick_count(), renderer.blocks_visible(), renderer.blocks_total(),

@@ -14,9 +14,9 @@ constexpr size_t kRenderersKept = 2;
 
 }  // namespace
 
-Image composite_frame(const Options& o, Transport& t, const Image& img, const ScreenRect& rect,
+Image composite_frame(const Options& o, Target rendered, Transport& t, const Image& img, const ScreenRect& rect,
                       const std::vector<int>& order, const Blender& blend, CompositeStats* cs) {
-  if (!o.composite_rgba8)
+  if (!composites_rgba8(o.composite_pixels, rendered))
     return composite(o.composite, t, CompositeJob<float>{&img, rect, order, o.composite_format}, blend, cs);
   const Image8 mine = to_rgba8(img, rect);  // only the rectangle can travel
   return to_float(composite(o.composite, t, CompositeJob<uint8_t>{&mine, rect, order, o.composite_format}, blend, cs));
@@ -43,35 +43,51 @@ FramePipeline::Key FramePipeline::key_of(const FrameRequest& r) {
 
 void FramePipeline::set_count_samples(bool on) {
   count_samples_ = on;
-  for (auto& entry : renderers_) entry.second->set_count_samples(on);
+  for (auto& entry : renderers_) entry.renderer->set_count_samples(on);
+}
+
+// The views of a run of one orthographic frame share its direction; any
+// other run (an orbit, the viewer, perspective rays) may cross the diagonal.
+int FramePipeline::longest_ray_slices(double slices_per_voxel) const {
+  const bool one_direction = !o_.serve.enabled && o_.output.frames == 1 && o_.view.fov_deg <= 0;
+  const Vec3 forward = Camera(o_.view, rv_.whole.bounds()).forward();
+  return volren::longest_ray_slices(rv_.whole, slices_per_voxel, one_direction ? &forward : nullptr);
 }
 
 SliceRenderer& FramePipeline::renderer(const FrameRequest& r, double* setup_ms) {
+  return *built(r, setup_ms).renderer;
+}
+
+const TargetChoice& FramePipeline::target_choice(const FrameRequest& r) { return built(r, nullptr).target; }
+
+FramePipeline::Built& FramePipeline::built(const FrameRequest& r, double* setup_ms) {
   const Key k = key_of(r);
   for (auto it = renderers_.begin(); it != renderers_.end(); ++it)
-    if (it->first == k) {
+    if (it->key == k) {
       renderers_.splice(renderers_.begin(), renderers_, it);
-      return *renderers_.front().second;
+      return renderers_.front();
     }
   RenderSettings s = rv_.settings;
   s.target = k.target;
   s.slices_per_voxel = k.slices_per_voxel;
+  const TransferFunction& tf = tfs_.at(static_cast<size_t>(k.tf));
+  const TargetChoice choice = choose_target(tf, s, longest_ray_slices(s.slices_per_voxel));
+  s.target = choice.target;
   // The widest ray of the command line's camera at this size: zoom and
   // field of view stay the command line's, only the size changes.
   ViewParams widest = o_.view;
   widest.width = k.width;
   widest.height = k.height;
   s.max_ray_stretch = Camera(widest, rv_.whole.bounds()).max_ray_stretch();
-  const RankScene scene{rv_.whole, rv_.bricks[static_cast<size_t>(rank())], &rv_.region, rv_.scene.range,
-                        &tfs_.at(static_cast<size_t>(k.tf))};
+  const RankScene scene{rv_.whole, rv_.bricks[static_cast<size_t>(rank())], &rv_.region, rv_.scene.range, &tf};
   if (renderers_.size() >= kRenderersKept) renderers_.pop_back();  // before building: one fewer texture at a time
-  renderers_.emplace_front(k, std::make_unique<SliceRenderer>(gl_, s, scene, k.width, k.height));
-  SliceRenderer& built = *renderers_.front().second;
-  built.set_count_samples(count_samples_);
-  if (setup_ms) *setup_ms += built.setup_ms();
-  for (const std::string& w : built.warnings())
-    if (rank() == 0 && warned_.insert(w).second) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
-  return built;
+  renderers_.push_front({k, choice, std::make_unique<SliceRenderer>(gl_, s, scene, k.width, k.height)});
+  Built& entry = renderers_.front();
+  entry.renderer->set_count_samples(count_samples_);
+  if (setup_ms) *setup_ms += entry.renderer->setup_ms();
+  const std::string& w = choice.warning;
+  if (!w.empty() && rank() == 0 && warned_.insert(w).second) std::fprintf(stderr, "volren: warning: %s\n", w.c_str());
+  return entry;
 }
 
 // Replaces every renderer's voxels with those of `step`; returns the time taken.
@@ -80,20 +96,25 @@ double FramePipeline::show_step(int step) {
   const auto start = Clock::now();
   const SceneOptions options = options_for_step(o_.scene, step);
   rv_.region = mpi_ ? load_step_region(options, rv_, *mpi_) : load_volume(options);
-  for (auto& entry : renderers_) entry.second->set_voxels(rv_.region);
+  for (auto& entry : renderers_) entry.renderer->set_voxels(rv_.region);
   shown_step_ = step;
   return ms_since(start);
 }
 
-Image FramePipeline::composite(const Image& mine, const ScreenRect& rect, const Camera& cam, CompositeStats* cs) {
+Image FramePipeline::composite(const Image& mine, const ScreenRect& rect, const Camera& cam, Target rendered,
+                               CompositeStats* cs) {
   const std::vector<size_t> order = front_to_back(rv_.bricks, cam);
-  return composite_frame(o_, mpi_->transport(), mine, rect, std::vector<int>(order.begin(), order.end()), blend_, cs);
+  return composite_frame(o_, rendered, mpi_->transport(), mine, rect, std::vector<int>(order.begin(), order.end()),
+                         blend_, cs);
 }
 
 FrameResult FramePipeline::render(const FrameRequest& r) {
   FrameResult out;
   out.step_upload_ms = show_step(r.step);
-  SliceRenderer& renderer = this->renderer(r, &out.setup_ms);
+  const Built& entry = built(r, &out.setup_ms);
+  SliceRenderer& renderer = *entry.renderer;
+  out.target = entry.target.target;
+  out.target_warning = entry.target.warning;
   const auto start = Clock::now();
   const Camera cam(r.view, rv_.whole.bounds());
   Image mine(r.view.width, r.view.height);
@@ -108,7 +129,7 @@ FrameResult FramePipeline::render(const FrameRequest& r) {
   mpi_->barrier();
   out.sync_wait_ms = ms_since(wait_start);
   const auto composite_start = Clock::now();
-  out.image = composite(mine, out.rect, cam, &out.composite);
+  out.image = composite(mine, out.rect, cam, out.target, &out.composite);
   out.composite_ms = ms_since(composite_start);
   out.frame_ms = ms_since(start);
   return out;

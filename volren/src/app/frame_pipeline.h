@@ -22,6 +22,7 @@
 #include "parallel/mpi_transport.h"
 #include "render/gl_context.h"
 #include "render/slice_renderer.h"
+#include "render/target_guard.h"
 
 namespace volren {
 
@@ -39,6 +40,8 @@ struct FrameResult {
   Image image;                // the whole composite at rank 0 (the one rank's image without mpirun)
   ScreenRect rect;            // the rectangle this rank read back
   FrameStats render;          // this rank's rendering
+  Target target = Target::rgba32f;  // what it rendered to (the request's, or the guard's promotion)
+  std::string target_warning;       // the guard's, when the request's target is predicted over 1/255
   CompositeStats composite;   // this rank's part of the compositing
   double step_upload_ms = 0;  // reading and uploading a new time step's voxels
   double setup_ms = 0;        // building a renderer for settings not used lately
@@ -60,9 +63,12 @@ class FramePipeline {
   // Collective under mpirun: every rank asks for the same frame.
   FrameResult render(const FrameRequest& r);
 
-  // The renderer of a request, built when new (rank 0 prints its warnings,
-  // each text once). Adds the time taken to *setup_ms.
+  // The renderer of a request, built when new, with the target the guard
+  // chose (rank 0 prints its warning, each text once). Adds the time taken
+  // to *setup_ms.
   SliceRenderer& renderer(const FrameRequest& r, double* setup_ms = nullptr);
+  // The guard's choice for a request's renderer (built when new).
+  const TargetChoice& target_choice(const FrameRequest& r);
 
   // Count fragments and samples (FrameStats) from now on.
   void set_count_samples(bool on);
@@ -79,16 +85,23 @@ class FramePipeline {
     double slices_per_voxel;
     bool operator==(const Key&) const = default;
   };
+  struct Built {
+    Key key;
+    TargetChoice target;
+    std::unique_ptr<SliceRenderer> renderer;
+  };
   static Key key_of(const FrameRequest& r);
+  Built& built(const FrameRequest& r, double* setup_ms);
+  int longest_ray_slices(double slices_per_voxel) const;
   double show_step(int step);
-  Image composite(const Image& mine, const ScreenRect& rect, const Camera& cam, CompositeStats* cs);
+  Image composite(const Image& mine, const ScreenRect& rect, const Camera& cam, Target rendered, CompositeStats* cs);
 
   const Options& o_;
   MpiSession* mpi_;
   RankVolume rv_;
   const std::vector<TransferFunction> tfs_;
   const GlContext gl_;  // before the renderers, which it outlives
-  std::list<std::pair<Key, std::unique_ptr<SliceRenderer>>> renderers_;  // used last first
+  std::list<Built> renderers_;  // used last first
   std::set<std::string> warned_;
   const Blender blend_;
   int shown_step_ = 0;
@@ -96,9 +109,9 @@ class FramePipeline {
 };
 
 // One frame's composite (the whole image at rank 0), in the pixels
-// --composite-pixels asks for: 8-bit pixels are rounded once from this
-// rank's image and blended exactly.
-Image composite_frame(const Options& o, Transport& t, const Image& img, const ScreenRect& rect,
+// --composite-pixels asks for given the target the frame rendered to: 8-bit
+// pixels are rounded once from this rank's image and blended exactly.
+Image composite_frame(const Options& o, Target rendered, Transport& t, const Image& img, const ScreenRect& rect,
                       const std::vector<int>& order, const Blender& blend, CompositeStats* cs);
 
 }  // namespace volren

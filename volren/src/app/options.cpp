@@ -47,6 +47,10 @@ int default_composite_threads() {
 
 }  // namespace
 
+bool composites_rgba8(CompositePixels p, Target rendered) {
+  return p == CompositePixels::follow_target ? rendered == Target::rgba8 : p == CompositePixels::rgba8;
+}
+
 std::array<int, 2> parse_size(const std::string& s, const std::string& where) {
   int w = 0, h = 0;
   char extra = 0;
@@ -95,8 +99,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
 
   app.add_option("--classify", classify, "pre|post|preintegrated")->capture_default_str();
   app.add_option("--target", target, "render target: rgba8|rgba16f|rgba32f")->capture_default_str();
-  app.add_flag("!--keep-target", o.render.promote_faint_target,
-               "keep rgba8 even when every sample is too faint for it (default: switch to rgba16f)");
+  app.add_flag("!--keep-target", o.render.promote_target,
+               "render to --target even when its rounding is predicted to move the image by more than 1/255 "
+               "(default: warn and render to the first of rgba16f, rgba32f within it)");
   app.add_option("--slices-per-voxel", o.render.slices_per_voxel, "slice planes per voxel")
       ->check(kFinite & CLI::Range(1.0 / 64, 64.0))->capture_default_str();
   app.add_flag("--lighting", o.render.lighting, "shade with gradients (central differences)");
@@ -138,7 +143,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   std::string composite_pixels;
   app.add_option("--composite-pixels", composite_pixels,
                  "under mpirun: pixels the ranks exchange and blend, rgba8 (4 bytes, exact x/255 over) or "
-                 "rgba32f (16 bytes) (default: rgba8 with --target rgba8, else rgba32f)")
+                 "rgba32f (16 bytes) (default: rgba8 when the frames render to rgba8, else rgba32f)")
       ->check(CLI::IsMember({"rgba8", "rgba32f"}));
   app.add_option("--stats-json", o.stats_json,
                  "under mpirun: write the partition (volume, rank grid, ghost, each rank's brick and texture "
@@ -212,7 +217,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
   o.context = parse_context_platform(context);
   o.composite = parse_composite_strategy(composite, radix);
   o.composite_format = parse_layer_format(composite_sparse);
-  o.composite_rgba8 = composite_pixels.empty() ? o.render.target == Target::rgba8 : composite_pixels == "rgba8";
+  o.composite_pixels = composite_pixels.empty()     ? CompositePixels::follow_target
+                       : composite_pixels == "rgba8" ? CompositePixels::rgba8
+                                                     : CompositePixels::rgba32f;
   const auto wh = parse_size(size, "--size");
   o.view.width = wh[0];
   o.view.height = wh[1];

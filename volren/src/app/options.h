@@ -48,6 +48,12 @@ struct ServeOptions {
   double interactive_slices = 0.5;  // share of the slices per voxel while the user drags
 };
 
+// The pixels ranks exchange and blend: 8-bit ones, rounded once from each
+// rank's image and blended exactly, or floats. By default 8-bit ones exactly
+// when the frame rendered to rgba8 (after any promotion of the target).
+enum class CompositePixels { follow_target, rgba8, rgba32f };
+bool composites_rgba8(CompositePixels p, Target rendered);
+
 struct Options {
   SceneOptions scene;
   RenderSettings render;
@@ -57,7 +63,7 @@ struct Options {
   CompositeStrategy composite;  // under mpirun
   int composite_threads = 1;  // blending threads per rank (default: its share of the cores)
   LayerFormat composite_format = LayerFormat::automatic;  // --composite-sparse
-  bool composite_rgba8 = false;  // ranks exchange and blend 8-bit pixels (default: with --target rgba8)
+  CompositePixels composite_pixels = CompositePixels::follow_target;  // --composite-pixels
   std::string stats_json;     // under mpirun: the per-frame, per-rank breakdown as JSON
   ServeOptions serve;
 };

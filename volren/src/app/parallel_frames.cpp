@@ -72,12 +72,13 @@ void print_breakdown(int frame, const FrameBreakdown& fb) {
   for (int i = 0; i < kColumns; ++i) std::printf(" %s %s%s", kColumnNames[i], spread(fb.columns[i]).c_str(), i + 1 < kColumns ? "," : "\n");
 }
 
-void write_stats_json(const Options& o, int ranks, const RankVolume& rv, const std::vector<FrameBreakdown>& frames) {
+void write_stats_json(const Options& o, int ranks, bool rgba8_pixels, const RankVolume& rv,
+                      const std::vector<FrameBreakdown>& frames) {
   OutputFile out(o.stats_json);
   std::FILE* f = out.file();
   std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"composite_pixels\": \"%s\", "
                "\"composite_sparse\": \"%s\", ", ranks, composite_strategy_name(o.composite), o.composite_threads,
-               o.composite_rgba8 ? "rgba8" : "rgba32f", layer_format_name(o.composite_format));
+               rgba8_pixels ? "rgba8" : "rgba32f", layer_format_name(o.composite_format));
   write_partition_json(f, rv.whole.dims, rv.grid, rv.settings.ghost_voxels(), rv.bricks);
   std::fprintf(f, "\"frames\": [");
   for (size_t n = 0; n < frames.size(); ++n) {
@@ -107,13 +108,17 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
   std::vector<TransferFunction> tfs{loaded.scene.tf};
   FramePipeline pipeline(o, &mpi, std::move(loaded), std::move(tfs));
   const RankVolume& rv = pipeline.volume();
-  pipeline.renderer(pipeline.request(o.view));  // built, and its warnings printed, before the first frame
+  // Built, and its warning printed, before the first frame.
+  const TargetChoice& target = pipeline.target_choice(pipeline.request(o.view));
+  const bool rgba8_pixels = composites_rgba8(o.composite_pixels, target.target);
   if (root && o.output.stats)
     std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads, %s pixels, sparse %s\n",
                 rv.scene.description.c_str(), t.size(), static_cast<long long>(rv.grid[0]),
                 static_cast<long long>(rv.grid[1]), static_cast<long long>(rv.grid[2]),
-                composite_strategy_name(o.composite), kernel_isa_name(o.composite_rgba8 ? fastest_isa_rgba8() : fastest_isa_rgba32f()), o.composite_threads,
-                o.composite_rgba8 ? "rgba8" : "rgba32f", layer_format_name(o.composite_format));
+                composite_strategy_name(o.composite), kernel_isa_name(rgba8_pixels ? fastest_isa_rgba8() : fastest_isa_rgba32f()), o.composite_threads,
+                rgba8_pixels ? "rgba8" : "rgba32f", layer_format_name(o.composite_format));
+  if (root && o.output.stats && target.asked != Target::rgba32f)
+    std::printf("target error: %s\n", describe_target_choice(target).c_str());
   if (root && o.output.stats)
     std::printf("input: %s\n", rv.read_brick_only ? "each rank read only its brick (raw data)"
                                                   : "rank 0 read the whole volume and sent each rank its brick (compressed, ascii or built-in)");
@@ -141,7 +146,7 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
     if (root && (f == 0 || writes_every_frame(o))) write_outputs(o, std::move(r.image), f);
     finished = f + 1;
   }
-  if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), rv, frames);
+  if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), rgba8_pixels, rv, frames);
   if (signal_number) return root ? report_interrupt(o, finished, signal_number) : interrupted_exit_status(signal_number);
   return 0;
 }

@@ -75,6 +75,8 @@ double slowest(MpiSession* mpi, double mine) {
 struct ShownFrame {
   Image image;
   double render_ms = 0, readback_ms = 0, composite_ms = 0, setup_ms = 0;
+  Target target = Target::rgba32f;
+  std::string target_warning;
 };
 
 // Collective under mpirun: every rank renders the same command.
@@ -96,6 +98,8 @@ ShownFrame render_command(FramePipeline& pipeline, MpiSession* mpi, const Option
   shown.render_ms = slowest(mpi, r.render.geometry_ms + r.render.upload_ms + r.render.draw_ms);
   shown.readback_ms = slowest(mpi, r.render.readback_ms);
   shown.setup_ms = slowest(mpi, r.setup_ms);
+  shown.target = r.target;
+  shown.target_warning = std::move(r.target_warning);
   return shown;
 }
 
@@ -209,6 +213,8 @@ int lead(const Options& o, FramePipeline& pipeline, MpiSession* mpi, const Prese
     report.bytes = bytes.size();
     report.state = snap.state;
     report.slices_per_voxel = c.slices_per_voxel;
+    report.target = target_name(r.target);
+    report.warning = r.target_warning;
     report.render_ms = r.render_ms;
     report.readback_ms = r.readback_ms;
     report.composite_ms = r.composite_ms;

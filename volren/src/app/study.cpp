@@ -112,7 +112,6 @@ std::vector<StudyRow> run_study(const StudyOptions& o) {
           rs.classification = c;
           rs.target = t;
           rs.slices_per_voxel = spv;
-          rs.promote_faint_target = false;  // measure the target as asked
           rows.push_back(measure(gl, scene, rs, o.frames));
           progress.update(++done);
         }

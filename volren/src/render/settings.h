@@ -27,10 +27,11 @@ struct RenderSettings {
   int64_t texture_budget_mb = 0; // 0 = only GL_MAX_3D_TEXTURE_SIZE limits bricks
   int table_size = 4096;         // post-classification table entries
   int preintegrated_size = 256;  // pre-integrated table is size x size
-  // rgba8 cannot hold per-sample opacities below 1/510: they round to zero
-  // and the image fades to black. When every sample is that faint the
-  // renderer switches to rgba16f and warns; false keeps rgba8 (and warns).
-  bool promote_faint_target = true;
+  // A target predicted to move the image by more than 1/255 is replaced by
+  // one that is not, with a warning (render/target_guard.h); false keeps it
+  // (--keep-target) and still warns. The SliceRenderer renders the target
+  // it is given: the choice is made where a frame's settings are resolved.
+  bool promote_target = true;
 
   // The camera's Camera::max_ray_stretch(). Above 1 (perspective) the shader
   // corrects opacity per fragment for the ray's length, and pre-integration's

@@ -20,10 +20,6 @@ namespace volren {
 
 namespace {
 
-// Per-sample opacities below this vanish in an 8-bit target: a product
-// rounds to zero when it is under half an LSB.
-constexpr double kFaintAlpha = 1.0 / 510.0;
-
 GLenum internal_format(Target t) {
   switch (t) {
     case Target::rgba8: return GL_RGBA8;
@@ -274,20 +270,6 @@ SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requeste
     throw InputError("--size", "image " + std::to_string(width) + "x" + std::to_string(height) +
                                    " is outside 1.." + std::to_string(gl.max_image_size()) +
                                    " per side (this driver's limit)");
-  if (settings_.target == Target::rgba8) {
-    const std::vector<float> t = post_table(*scene.tf, settings_.table_size, 1.0 / settings_.slices_per_voxel);
-    double max_alpha = 0;
-    for (size_t i = 3; i < t.size(); i += 4) max_alpha = std::max<double>(max_alpha, t[i]);
-    if (max_alpha > 0 && max_alpha < kFaintAlpha) {
-      char msg[256];
-      snprintf(msg, sizeof msg,
-               "--target rgba8: every sample's opacity is below 1/510 (at most %.3g) and rounds to "
-               "zero in 8 bits, so the image would fade to black; %s",
-               max_alpha, settings_.promote_faint_target ? "rendering to rgba16f instead" : "kept as asked");
-      warnings_.push_back(msg);
-      if (settings_.promote_faint_target) settings_.target = Target::rgba16f;
-    }
-  }
   impl_ = std::make_unique<Impl>(scene, settings_, width, height);
 
   max_3d_texture_size_ = gl.max_3d_texture_size();

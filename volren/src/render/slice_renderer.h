@@ -61,7 +61,6 @@ class SliceRenderer {
   // The settings in effect (the target may have been promoted).
   const RenderSettings& settings() const { return settings_; }
   // Warnings for the user, e.g. a promoted target.
-  const std::vector<std::string>& warnings() const { return warnings_; }
   size_t sub_brick_count() const;
   // Empty-space blocks over all sub-bricks.
   size_t blocks_total() const;
@@ -77,7 +76,6 @@ class SliceRenderer {
   std::unique_ptr<Impl> impl_;
   int max_3d_texture_size_ = 0;
   RenderSettings settings_;
-  std::vector<std::string> warnings_;
   double setup_ms_ = 0;
   bool count_samples_ = false;
 };

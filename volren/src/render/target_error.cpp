@@ -10,13 +10,28 @@
 
 namespace volren {
 
-float round_to_half(float x) {
-  if (x == 0 || !std::isfinite(x)) return x;
+namespace {
+
+// The step of a half float's last place at x: 11 significant bits, down to
+// the subnormals' fixed step of 2^-24.
+float half_step(float x) {
   int exponent = 0;
   std::frexp(x, &exponent);  // x = m 2^exponent, 0.5 <= |m| < 1
-  // 11 significant bits, down to the subnormals' fixed step of 2^-24.
-  const float step = std::ldexp(1.0f, std::max(exponent - 11, -24));
+  return std::ldexp(1.0f, std::max(exponent - 11, -24));
+}
+
+}  // namespace
+
+float round_to_half(float x) {
+  if (x == 0 || !std::isfinite(x)) return x;
+  const float step = half_step(x);
   return std::nearbyint(x / step) * step;
+}
+
+float truncate_to_half(float x) {
+  if (x == 0 || !std::isfinite(x)) return x;
+  const float step = half_step(x);
+  return std::trunc(x / step) * step;
 }
 
 namespace {
@@ -45,12 +60,14 @@ TargetErrorPrediction run(const Sample& smp, int max_slices, Channels d, Step st
     for (int c = 0; c < 4; ++c) {
       const double e = std::abs(lsb(d[c]) - exact_after(smp.s[c], smp.s[3], k) * 255);
       if (e > p.lsb) p.lsb = e, p.slices = k;
+      if (k >= max_slices - 1) p.longest_lsb = std::max(p.longest_lsb, e);
     }
   };
   for (int k = 1; k <= max_slices; ++k) {
     const Channels before = d;
     step(d);
     if (d == before && k > 1) {
+      if (max_slices - 1 > k) check(max_slices - 1);
       check(max_slices);
       break;
     }
@@ -59,28 +76,57 @@ TargetErrorPrediction run(const Sample& smp, int max_slices, Channels d, Step st
   return p;
 }
 
-// rgba8: the sample rounded to 1/255, then each blend rounded (llvmpipe's
-// and the usual unorm8 blender's x/255: div255), saturating at 255.
-TargetErrorPrediction run_rgba8(const Sample& smp, int max_slices) {
+// x / 255 rounded as an exact unorm8 blender does, and as llvmpipe does
+// (which rounds some halves down: 48323 / 255 = 189.5 gives 189).
+uint32_t div255_exact(uint32_t x) { return div255(x); }
+uint32_t div255_llvmpipe(uint32_t x) { return (x + (x >> 8) + 128) >> 8; }
+
+// rgba8: the sample rounded to 1/255, then each blend rounded by `divide`,
+// saturating at 255.
+template <typename Divide>
+TargetErrorPrediction run_rgba8(const Sample& smp, int max_slices, Divide divide) {
   std::array<uint32_t, 4> s8;
   for (int c = 0; c < 4; ++c) s8[c] = to_unorm8(smp.s[c]);
   const uint32_t keep = 255 - s8[3];  // what a slice leaves of what is behind it, in 1/255
   return run(smp, max_slices, std::array<uint32_t, 4>{0, 0, 0, 0},
              [&](std::array<uint32_t, 4>& d) {
-               for (int c = 0; c < 4; ++c) d[c] = std::min<uint32_t>(255, s8[c] + div255(d[c] * keep));
+               for (int c = 0; c < 4; ++c) d[c] = std::min<uint32_t>(255, s8[c] + divide(d[c] * keep));
              },
              [](uint32_t v) { return double(v); });
 }
 
-// rgba16f: the blend in float, each result rounded to a half float.
-TargetErrorPrediction run_rgba16f(const Sample& smp, int max_slices) {
+// The larger of two predictions, field by field: the driver's rounding is
+// not known here, so each known one is run.
+TargetErrorPrediction larger(const TargetErrorPrediction& a, const TargetErrorPrediction& b) {
+  TargetErrorPrediction p = a.lsb >= b.lsb ? a : b;
+  p.longest_lsb = std::max(a.longest_lsb, b.longest_lsb);
+  return p;
+}
+
+TargetErrorPrediction run_rgba8(const Sample& smp, int max_slices) {
+  return larger(run_rgba8(smp, max_slices, div255_exact), run_rgba8(smp, max_slices, div255_llvmpipe));
+}
+
+// rgba16f: the blend with half-float operands, each result rounded to a
+// half float by `to_half`. The GL asks for round to nearest; llvmpipe
+// truncates what it stores (the sample and every result, though not the
+// blend factor 1 - a), which biases every slice the same way: measured on
+// uniform slabs, truncation predicts it to within 5%, round to nearest up to
+// 30 times too low.
+template <typename ToHalf>
+TargetErrorPrediction run_rgba16f(const Sample& smp, int max_slices, ToHalf to_half) {
   std::array<float, 4> s;
-  for (int c = 0; c < 4; ++c) s[c] = static_cast<float>(smp.s[c]);
+  for (int c = 0; c < 4; ++c) s[c] = to_half(static_cast<float>(smp.s[c]));
+  const float keep = round_to_half(1 - s[3]);
   return run(smp, max_slices, std::array<float, 4>{0, 0, 0, 0},
              [&](std::array<float, 4>& d) {
-               for (int c = 0; c < 4; ++c) d[c] = round_to_half(s[c] + (1 - s[3]) * d[c]);
+               for (int c = 0; c < 4; ++c) d[c] = to_half(s[c] + to_half(keep * d[c]));
              },
              [](float v) { return double(v) * 255; });
+}
+
+TargetErrorPrediction run_rgba16f(const Sample& smp, int max_slices) {
+  return larger(run_rgba16f(smp, max_slices, round_to_half), run_rgba16f(smp, max_slices, truncate_to_half));
 }
 
 }  // namespace
@@ -93,10 +139,13 @@ TargetErrorPrediction predict_target_error(const std::vector<float>& table, Targ
   for (size_t i = 0; i < entries; ++i) {
     const float* e = &table[i * 4];
     if (e[3] <= 0) continue;  // nothing is drawn
+    if (i > 0 && std::equal(e, e + 4, e - 4)) continue;  // the same ray as the entry before
     const Sample smp{{double(e[0]) * e[3], double(e[1]) * e[3], double(e[2]) * e[3], double(e[3])}};
     TargetErrorPrediction p = target == Target::rgba8 ? run_rgba8(smp, max_slices) : run_rgba16f(smp, max_slices);
+    worst.longest_lsb = std::max(worst.longest_lsb, p.longest_lsb);
     if (p.lsb > worst.lsb) {
       p.value = double(i) / double(entries - 1);
+      p.longest_lsb = worst.longest_lsb;
       worst = p;
     }
   }

@@ -8,7 +8,10 @@
 // 11-bit significand. Through constant data the renderer computes exactly
 // that recurrence, so running it for every entry of the table, in the
 // target's arithmetic and exactly, over up to the slice count of the longest
-// ray, predicts the largest error the target adds there.
+// ray, predicts the largest error the target adds there. The driver's
+// rounding is not known, so each known one runs (rgba8: exact, and
+// llvmpipe's; rgba16f: to nearest, and toward zero as llvmpipe does) and the
+// larger counts.
 #pragma once
 
 #include <vector>
@@ -18,9 +21,12 @@
 namespace volren {
 
 struct TargetErrorPrediction {
-  double lsb = 0;    // the largest |target - exact| of an output channel, in 1/255
-  double value = 0;  // where it is largest: the entry's data value (0..1)
-  int slices = 0;    // and after how many slices
+  double lsb = 0;          // the largest |target - exact| of an output channel, in 1/255, on rays of any length
+  double value = 0;        // where it is largest: the entry's data value (0..1)
+  int slices = 0;          // and after how many slices
+  // The largest on the longest rays: a chord crosses max_slices or one
+  // fewer planes, as the planes fall.
+  double longest_lsb = 0;
 };
 
 // `table`: RGBA per entry, colour not premultiplied, for one slice's opacity
@@ -28,7 +34,9 @@ struct TargetErrorPrediction {
 // `max_slices`: the slices along the longest ray through the volume.
 TargetErrorPrediction predict_target_error(const std::vector<float>& table, Target target, int max_slices);
 
-// Rounds to the nearest half float (11-bit significand, ties to even).
+// Rounds to the nearest half float (11-bit significand, ties to even), or
+// toward zero.
 float round_to_half(float x);
+float truncate_to_half(float x);
 
 }  // namespace volren

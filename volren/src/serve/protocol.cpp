@@ -150,6 +150,8 @@ std::string frame_message(const FrameReport& r, const std::vector<std::string>& 
               {"format", r.format},
               {"bytes", r.bytes},
               {"slices_per_voxel", r.slices_per_voxel},
+              {"target", r.target},
+              {"warning", r.warning},
               {"state", state_json(r.state, presets)},
               {"stats", stats}}
       .dump();

@@ -82,6 +82,8 @@ struct FrameReport {
   size_t bytes = 0;
   ViewState state;
   double slices_per_voxel = 1;  // rendered: fewer than the state's while interacting
+  std::string target;           // rendered to: the state's, or the target guard's promotion
+  std::string warning;          // the target guard's, empty when the state's target is within 1/255
   // Slowest rank's render and read-back, then compositing, encoding, and
   // the whole frame at rank 0; setup: renderers built for this frame.
   double render_ms = 0, readback_ms = 0, composite_ms = 0, encode_ms = 0, frame_ms = 0, setup_ms = 0;
