@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Plots volren-study's CSV: RMS error against time per frame, one panel per
-# scene, with each scene's Pareto front. Usage: plot_study.sh study.csv out.png
+# scene, with each scene's Pareto front; below them, the target guard's
+# predicted error against the rounding error measured. Usage:
+# plot_study.sh study.csv out.png
 set -euo pipefail
 csv=${1:?usage: plot_study.sh STUDY.csv OUT.png}
 png=${2:?usage: plot_study.sh STUDY.csv OUT.png}
@@ -20,12 +22,16 @@ for s in $scenes; do
     done
   done
   awk -F, -v s="$s" '$1==s && $9==1 {print $5, $6}' "$csv" | sort -g > "$tmp/$s.front"
+  # The target guard: predicted against measured rounding error (rgba8, rgba16f).
+  for t in rgba8 rgba16f; do
+    awk -F, -v s="$s" -v t="$t" '$1==s && $3==t && $12>0 {print $12, $10}' "$csv" > "$tmp/$s.guard.$t"
+  done
 done
 
 {
-  echo "set terminal pngcairo size $((520 * count)),520 font 'sans,10'"
+  echo "set terminal pngcairo size $((520 * count)),1040 font 'sans,10'"
   echo "set output '$png'"
-  echo "set multiplot layout 1,$count title 'volren: error against time per frame (256x256, llvmpipe); line = Pareto front'"
+  echo "set multiplot layout 2,$count title 'volren: error against time per frame (256x256, llvmpipe); line = Pareto front. Below: the target guard, predicted against measured rounding error'"
   echo "set logscale xy; set grid; set xlabel 'ms per frame'; set ylabel 'RMS error (8-bit LSB)'"
   echo "set key top right font 'sans,8'"
   for s in $scenes; do
@@ -42,6 +48,14 @@ done
       i=$((i + 1))
     done
     echo "$plot"
+  done
+  echo "set xlabel 'rounding error measured: max |target - rgba32f| (8-bit LSB)'; set ylabel 'predicted (8-bit LSB)'"
+  echo "set key top left font 'sans,8'"
+  for s in $scenes; do
+    echo "set title '$s: rgba8 and rgba16f, every classification and rate'"
+    echo "plot x with lines lc 'black' title 'predicted = measured', 4*x with lines dt 2 lc 'black' title '4 x measured'," \
+         "'$tmp/$s.guard.rgba8' using 1:2 with points pt 7 lc '#d62728' title 'rgba8'," \
+         "'$tmp/$s.guard.rgba16f' using 1:2 with points pt 9 lc '#1f77b4' title 'rgba16f'"
   done
   echo "unset multiplot"
 } > "$tmp/plot.gp"

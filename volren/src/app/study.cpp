@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "io/nrrd_reader.h"
 #include "reference/ray_caster.h"
 #include "render/slice_renderer.h"
+#include "render/target_guard.h"
 #include "scene/analytic.h"
 #include "scene/synthetic.h"
 
@@ -61,7 +63,8 @@ StudyScene make_scene(const std::string& name, const StudyOptions& o) {
   return s;
 }
 
-StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings& rs, int frames) {
+// Times a setting and compares it with the truth; *out: its image.
+StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings& rs, int frames, Image* out) {
   const RankScene rank = whole_volume_scene(s.volume, s.range, s.tf);
   SliceRenderer r(gl, rs, rank, s.view.width, s.view.height);
   const Camera cam(s.view, rank.whole.bounds());
@@ -76,7 +79,15 @@ StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings&
     ms.push_back(ms_since(t));
   }
   const ImageError e = compare_images(img, s.truth);
-  return {s.name, rs.classification, rs.target, rs.slices_per_voxel, median(ms), e.rms_lsb, e.max_lsb, e.psnr_db, false};
+  StudyRow row{s.name, rs.classification, rs.target, rs.slices_per_voxel, median(ms), e.rms_lsb, e.max_lsb, e.psnr_db};
+  *out = std::move(img);
+  return row;
+}
+
+double largest_difference_lsb(const Image& a, const Image& b) {
+  double worst = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(double(a.rgba[i]) - b.rgba[i]) * 255);
+  return worst;
 }
 
 }  // namespace
@@ -93,7 +104,7 @@ void mark_pareto_front(std::vector<StudyRow>& rows) {
 std::vector<StudyRow> run_study(const StudyOptions& o) {
   const GlContext gl(ContextPlatform::osmesa);
   const Classification modes[] = {Classification::pre, Classification::post, Classification::preintegrated};
-  const Target targets[] = {Target::rgba8, Target::rgba16f, Target::rgba32f};
+  const Target targets[] = {Target::rgba32f, Target::rgba8, Target::rgba16f};
   std::vector<StudyRow> rows;
   for (const std::string& name : o.scenes) {
     if (name == "stent" && !std::filesystem::exists(o.stent_path)) {
@@ -105,16 +116,27 @@ std::vector<StudyRow> run_study(const StudyOptions& o) {
     const int total = static_cast<int>(std::size(modes) * std::size(targets) * o.slices_per_voxel.size());
     ProgressBar progress(name, total);
     int done = 0;
+    const VolumeGeometry geometry = VolumeGeometry::of(scene.volume);
+    const Vec3 forward = Camera(scene.view, geometry.bounds()).forward();
     for (Classification c : modes)
-      for (Target t : targets)
-        for (double spv : o.slices_per_voxel) {
+      for (double spv : o.slices_per_voxel) {
+        Image exact, img;
+        for (Target t : targets) {  // rgba32f first: the others' rounding is measured against it
           RenderSettings rs;
           rs.classification = c;
           rs.target = t;
           rs.slices_per_voxel = spv;
-          rows.push_back(measure(gl, scene, rs, o.frames));
+          StudyRow row = measure(gl, scene, rs, o.frames, t == Target::rgba32f ? &exact : &img);
+          if (t != Target::rgba32f) {
+            const TargetChoice choice = choose_target(scene.tf, rs, longest_ray_slices(geometry, spv, &forward));
+            row.predicted_lsb = choice.predicted.lsb;
+            row.predicted_longest_lsb = choice.predicted.longest_lsb;
+            row.rounding_lsb = largest_difference_lsb(img, exact);
+          }
+          rows.push_back(row);
           progress.update(++done);
         }
+      }
   }
   mark_pareto_front(rows);
   return rows;
@@ -123,12 +145,14 @@ std::vector<StudyRow> run_study(const StudyOptions& o) {
 void write_study_csv(const std::string& path, const std::vector<StudyRow>& rows) {
   std::ofstream out(path);
   if (!out) throw InputError(path, "cannot write the CSV");
-  out << "scene,classification,target,slices_per_voxel,ms_per_frame,rms_lsb,max_lsb,psnr_db,pareto\n";
+  out << "scene,classification,target,slices_per_voxel,ms_per_frame,rms_lsb,max_lsb,psnr_db,pareto,"
+         "predicted_lsb,predicted_longest_lsb,rounding_lsb\n";
   for (const StudyRow& r : rows) {
-    char line[256];
-    std::snprintf(line, sizeof line, "%s,%s,%s,%g,%.3f,%.4f,%.4f,%.2f,%d\n", r.scene.c_str(),
+    char line[320];
+    std::snprintf(line, sizeof line, "%s,%s,%s,%g,%.3f,%.4f,%.4f,%.2f,%d,%.4f,%.4f,%.4f\n", r.scene.c_str(),
                   classification_name(r.classification), target_name(r.target), r.slices_per_voxel,
-                  r.ms_per_frame, r.rms_lsb, r.max_lsb, r.psnr_db, r.pareto ? 1 : 0);
+                  r.ms_per_frame, r.rms_lsb, r.max_lsb, r.psnr_db, r.pareto ? 1 : 0, r.predicted_lsb,
+                  r.predicted_longest_lsb, r.rounding_lsb);
     out << line;
   }
   if (!out) throw InputError(path, "write failed");

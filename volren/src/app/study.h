@@ -29,7 +29,12 @@ struct StudyRow {
   Target target;
   double slices_per_voxel;
   double ms_per_frame, rms_lsb, max_lsb, psnr_db;
-  bool pareto;  // no other setting of the scene is both faster and more accurate
+  bool pareto = false;  // no other setting of the scene is both faster and more accurate
+  // rgba8 and rgba16f: the target guard's predicted error (on rays of any
+  // length up to the longest, and on the longest) and the largest
+  // |image - the rgba32f image at the same settings| (the rounding alone,
+  // without the slicing error), in 1/255. Zero for rgba32f.
+  double predicted_lsb = 0, predicted_longest_lsb = 0, rounding_lsb = 0;
 };
 
 std::vector<StudyRow> run_study(const StudyOptions& o);
