@@ -65,6 +65,27 @@ TEST(TargetError, Rgba16fStaysWithinItsRoundingBound) {
   EXPECT_EQ(predict_target_error(white_at(0.01), Target::rgba32f, 1000).lsb, 0);
 }
 
+// The compiler's own float-to-half conversion (round to nearest even) is the
+// oracle, over the floats of 2^-26 .. 2 that steps of x 1.0001 visit, and
+// toward zero is never above it nor a half-float step below.
+TEST(TargetError, HalfFloatRoundingMatchesTheCompilersConversion) {
+#ifdef __FLT16_MAX__
+  int checked = 0;
+  for (float x = std::ldexp(1.0f, -26); x < 2; x *= 1.0001f, ++checked) {
+    ASSERT_EQ(round_to_half(x), static_cast<float>(static_cast<_Float16>(x))) << x;
+    ASSERT_EQ(round_to_half(-x), -round_to_half(x)) << x;
+    const float t = truncate_to_half(x);
+    ASSERT_LE(t, x) << x;
+    ASSERT_EQ(static_cast<float>(static_cast<_Float16>(t)), t) << x;  // a half float
+    const float step = t >= std::ldexp(1.0f, -14) ? std::ldexp(1.0f, std::ilogb(t) - 10) : std::ldexp(1.0f, -24);
+    ASSERT_LT(x - t, step) << x;  // the largest half float not above x
+  }
+  EXPECT_GT(checked, 180000);
+#else
+  GTEST_SKIP() << "no _Float16 in this compiler";
+#endif
+}
+
 TEST(TargetError, HalfFloatRounding) {
   EXPECT_EQ(round_to_half(1.0f), 1.0f);
   EXPECT_EQ(round_to_half(1.0f + std::ldexp(1.0f, -11)), 1.0f);  // a tie: to even

@@ -72,6 +72,7 @@ FramePipeline::Built& FramePipeline::built(const FrameRequest& r, double* setup_
   s.slices_per_voxel = k.slices_per_voxel;
   const TransferFunction& tf = tfs_.at(static_cast<size_t>(k.tf));
   const TargetChoice choice = choose_target(tf, s, longest_ray_slices(s.slices_per_voxel));
+  if (setup_ms) *setup_ms += choice.ms;
   s.target = choice.target;
   // The widest ray of the command line's camera at this size: zoom and
   // field of view stay the command line's, only the size changes.

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 #include "composite/over_kernels.h"
@@ -12,26 +13,38 @@ namespace volren {
 
 namespace {
 
-// The step of a half float's last place at x: 11 significant bits, down to
-// the subnormals' fixed step of 2^-24.
-float half_step(float x) {
-  int exponent = 0;
-  std::frexp(x, &exponent);  // x = m 2^exponent, 0.5 <= |m| < 1
-  return std::ldexp(1.0f, std::max(exponent - 11, -24));
+// Half floats keep 10 of a float's 23 fraction bits from 2^-14 up; below,
+// a fixed step of 2^-24 (the subnormals).
+constexpr float kHalfNormalMin = 0x1p-14f;
+constexpr uint32_t kDroppedBits = (1u << 13) - 1;
+
+uint32_t bits_of(float x) {
+  uint32_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+float float_of(uint32_t b) {
+  float x;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
 }
 
 }  // namespace
 
 float round_to_half(float x) {
   if (x == 0 || !std::isfinite(x)) return x;
-  const float step = half_step(x);
-  return std::nearbyint(x / step) * step;
+  if (std::abs(x) < kHalfNormalMin) return std::nearbyint(x * 0x1p24f) * 0x1p-24f;
+  const uint32_t b = bits_of(x);
+  // Ties to even: half of the dropped bits' range, less one unless the kept
+  // last bit is odd; a carry into the exponent is the right result.
+  return float_of((b + (kDroppedBits >> 1) + ((b >> 13) & 1)) & ~kDroppedBits);
 }
 
 float truncate_to_half(float x) {
   if (x == 0 || !std::isfinite(x)) return x;
-  const float step = half_step(x);
-  return std::trunc(x / step) * step;
+  if (std::abs(x) < kHalfNormalMin) return std::trunc(x * 0x1p24f) * 0x1p-24f;
+  return float_of(bits_of(x) & ~kDroppedBits);
 }
 
 namespace {
@@ -50,27 +63,34 @@ double exact_after(double s, double a, int k) {
 
 // Runs a target's recurrence (`step` maps the channels after k - 1 slices
 // to those after k) against the exact values, for 1..max_slices slices, and
-// returns the largest difference in 1/255 and where. Once the target's
-// channels stop changing (a stall, or the limit) only the exact ones move,
-// monotonically, so the last slice is the only one left to check.
+// returns the largest difference in 1/255 and where. The exact values follow
+// the same recurrence in double precision. Once the target's channels stop
+// changing (a stall, or the limit) only the exact ones move, monotonically,
+// so the last two slice counts are the only ones left to check.
 template <typename Channels, typename Step, typename ToLsb>
 TargetErrorPrediction run(const Sample& smp, int max_slices, Channels d, Step step, ToLsb lsb) {
   TargetErrorPrediction p;
+  std::array<double, 4> exact{0, 0, 0, 0};
   auto check = [&](int k) {
     for (int c = 0; c < 4; ++c) {
-      const double e = std::abs(lsb(d[c]) - exact_after(smp.s[c], smp.s[3], k) * 255);
+      const double e = std::abs(lsb(d[c]) - exact[c] * 255);
       if (e > p.lsb) p.lsb = e, p.slices = k;
       if (k >= max_slices - 1) p.longest_lsb = std::max(p.longest_lsb, e);
     }
   };
+  auto exact_at = [&](int k) {
+    for (int c = 0; c < 4; ++c) exact[c] = exact_after(smp.s[c], smp.s[3], k);
+  };
+  const double keep = 1 - smp.s[3];
   for (int k = 1; k <= max_slices; ++k) {
     const Channels before = d;
     step(d);
     if (d == before && k > 1) {
-      if (max_slices - 1 > k) check(max_slices - 1);
-      check(max_slices);
+      if (max_slices - 1 > k) exact_at(max_slices - 1), check(max_slices - 1);
+      exact_at(max_slices), check(max_slices);
       break;
     }
+    for (int c = 0; c < 4; ++c) exact[c] = smp.s[c] + keep * exact[c];
     check(k);
   }
   return p;

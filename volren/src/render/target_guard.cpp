@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "classify/tables.h"
+#include "core/timing.h"
 
 namespace volren {
 
@@ -40,10 +41,14 @@ std::string describe_target_choice(const TargetChoice& c) {
   };
   std::string text = predicted(c.asked, c.predicted);
   if (c.target != c.asked) text += "; rendered to " + predicted(c.target, c.rendered);
-  return text;
+  char took[40];
+  std::snprintf(took, sizeof took, "; %.1f ms", c.ms);
+  return text + took;
 }
 
-TargetChoice choose_target(const TransferFunction& tf, const RenderSettings& s, int slices) {
+namespace {
+
+TargetChoice choose(const TransferFunction& tf, const RenderSettings& s, int slices) {
   TargetChoice c;
   c.asked = c.target = s.target;
   c.slices = slices;
@@ -66,6 +71,15 @@ TargetChoice choose_target(const TransferFunction& tf, const RenderSettings& s, 
                 target_name(better));
   c.warning = text;
   if (s.promote_target) c.target = better, c.rendered = better_error;
+  return c;
+}
+
+}  // namespace
+
+TargetChoice choose_target(const TransferFunction& tf, const RenderSettings& s, int slices) {
+  const auto start = Clock::now();
+  TargetChoice c = choose(tf, s, slices);
+  c.ms = ms_since(start);
   return c;
 }
 

@@ -36,13 +36,14 @@ struct TargetChoice {
   TargetErrorPrediction rendered;    // the rendered target's error
   int slices = 0;                    // the longest ray the prediction ran over
   std::string warning;               // empty while the asked target is within the limit
+  double ms = 0;                     // the time the prediction took
 };
 
 // s: the asked target, slices per voxel, table size and promote_target.
 TargetChoice choose_target(const TransferFunction& tf, const RenderSettings& s, int longest_ray_slices);
 
 // For --stats: "rgba8 predicted 16.6/255 (data value 1, after 232 of 256
-// slices); rendered to rgba16f, predicted 0.0124/255".
+// slices); rendered to rgba16f predicted 0.0124/255; 3.1 ms".
 std::string describe_target_choice(const TargetChoice& c);
 
 }  // namespace volren
