@@ -452,6 +452,43 @@ TEST_F(IoTest, NrrdTimeIsTheFourthAxisOnly) {
   }
 }
 
+// "space directions" that rotate, shear or mirror the axes are not honoured
+// yet: they are named in one note (a warning), while directions that are
+// not a basis are an error. Axis-aligned ones give the spacing only.
+TEST_F(IoTest, NrrdSpaceDirectionsThatVolrenDoesNotHonourAreNamed) {
+  using Directions = std::array<std::array<double, 3>, 3>;
+  auto with_directions = [](const Directions& d) {
+    SaveOptions o;
+    o.tweak = [d](Nrrd* nrrd) {
+      nrrdSpaceSet(nrrd, nrrdSpace3DRightHanded);
+      for (int a = 0; a < 3; ++a)
+        for (int i = 0; i < 3; ++i) nrrd->axis[a].spaceDirection[i] = d[a][i];
+    };
+    return o;
+  };
+  const std::vector<size_t> sizes{2, 2, 2};
+  const std::string file = path("oriented.nrrd");
+  const double h = std::sqrt(0.5);
+  const std::pair<const char*, Directions> unhonoured[] = {
+      {"rotated 45 degrees about z", {{{h, h, 0}, {-h, h, 0}, {0, 0, 1}}}},
+      {"sheared", {{{1, 0, 0}, {0.5, 1, 0}, {0, 0, 1}}}},
+      {"mirrored (LPS from RAS)", {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}}},
+      {"axes swapped", {{{0, 1, 0}, {1, 0, 0}, {0, 0, 1}}}}};
+  for (const auto& [name, d] : unhonoured) {
+    save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes), with_directions(d));
+    EXPECT_NE(nrrd_orientation_note(file).find("rotate, shear or mirror"), std::string::npos) << name;
+    EXPECT_EQ(read_nrrd(file).voxel_count(), 8) << name;  // read, and rendered axis-aligned
+  }
+  save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes), with_directions({{{0.5, 0, 0}, {0, 1, 0}, {0, 0, 2}}}));
+  EXPECT_EQ(nrrd_orientation_note(file), "");
+  EXPECT_EQ(read_nrrd(file).spacing, (std::array<double, 3>{0.5, 1, 2}));
+  save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes), with_directions({{{1, 0, 0}, {2, 0, 0}, {0, 0, 1}}}));
+  EXPECT_NE(error_of([&] { read_nrrd(file); }, file).find("space directions are not a basis"), std::string::npos);
+  EXPECT_NE(error_of([&] { nrrd_orientation_note(file); }, file).find("not a basis"), std::string::npos);
+  save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes));  // no directions at all
+  EXPECT_EQ(nrrd_orientation_note(file), "");
+}
+
 // A fourth axis is time: each step reads as its own volume.
 TEST_F(IoTest, NrrdDimensionFourIsATimeSeries) {
   for (const NrrdEncoding* encoding : {nrrdEncodingRaw, nrrdEncodingGzip}) {

@@ -73,7 +73,11 @@ void write_outputs(const Options& o, Image img, int frame) {
 
 int run_frames(const Options& o) {
   const int steps = count_steps(o.scene);
-  if (o.output.reference) return run_reference(o, load_scene(options_for_step(o.scene, 0)));
+  if (o.output.reference) {
+    const SceneOptions first = options_for_step(o.scene, 0);
+    warn_about_orientation(first);
+    return run_reference(o, load_scene(first));
+  }
 
   RankVolume rv = load_whole_volume(o);
   const LoadedScene& scene = rv.scene;

@@ -1,6 +1,7 @@
 #include "app/scene_setup.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/error.h"
@@ -89,6 +90,12 @@ Volume load_volume(const SceneOptions& o) {
   if (!o.synthetic.empty()) return synthetic_volume(o.synthetic, o.synthetic_size, o.step * kTurbulenceTimeStep);
   if (o.raw) return read_raw(o.input, *o.raw);
   return read_nrrd(o.input, is_pattern(o.input) ? 0 : o.step);  // a 4-D file holds every step
+}
+
+void warn_about_orientation(const SceneOptions& o) {
+  if (o.demo || !o.synthetic.empty() || o.raw || o.input.empty()) return;
+  const std::string note = nrrd_orientation_note(o.input);
+  if (!note.empty()) std::fprintf(stderr, "volren: warning: %s: %s\n", o.input.c_str(), note.c_str());
 }
 
 LoadedScene load_scene(const SceneOptions& o) {

@@ -85,12 +85,43 @@ void check_kinds(const Nrrd* nrrd, const std::string& path) {
   }
 }
 
+// What the header's "space directions" say of the volume's placement that
+// volren does not honour yet: it renders the voxels on axis-aligned axes
+// (x, y, z ascending) and uses only the directions' lengths, so rotated,
+// sheared or mirrored axes are named here ("" when there are none). Three
+// directions that are not a basis are an error.
+std::string orientation_note(const Nrrd* nrrd, const std::string& path) {
+  if (nrrd->spaceDim != 3 || nrrd->dim < 3) return "";
+  double d[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 3; ++i) {
+      d[a][i] = nrrd->axis[a].spaceDirection[i];
+      if (!std::isfinite(d[a][i])) return "";  // an axis without a direction
+    }
+  const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) -
+                     d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                     d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+  double lengths = 1;
+  for (const auto& axis : d) lengths *= std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  if (!(std::abs(det) > 1e-6 * lengths))
+    throw InputError(path, "space directions are not a basis (they span less than three dimensions)");
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 3; ++i) {
+      const double norm = std::sqrt(d[a][0] * d[a][0] + d[a][1] * d[a][1] + d[a][2] * d[a][2]);
+      if (i == a ? d[a][i] <= 0 : std::abs(d[a][i]) > 1e-6 * norm)
+        return "space directions rotate, shear or mirror the axes, which volren does not honour yet: the voxels "
+               "are rendered on axis-aligned axes, with only the directions' lengths as spacing";
+    }
+  return "";
+}
+
 // Shape, spacing and type from a header; validates them all. A fourth axis
 // is time (its kind time, domain, space or none): `steps` volumes of the
 // first three axes' shape.
 struct NrrdShape {
   Volume volume;  // no values
   int64_t steps = 1;
+  std::string orientation_note;
 };
 
 NrrdShape describe(const Nrrd* nrrd, const std::string& path) {
@@ -109,6 +140,7 @@ NrrdShape describe(const Nrrd* nrrd, const std::string& path) {
   if (nrrd->dim == 4) shape.steps = static_cast<int64_t>(nrrd->axis[3].size);
   check_dims(v.dims, path);
   check_spacing(v.spacing, path);
+  shape.orientation_note = orientation_note(nrrd, path);
   return shape;
 }
 
@@ -336,6 +368,12 @@ std::optional<RawLayout> nrrd_raw_layout(const std::string& path, int64_t step) 
                                               header.nio->endian == airEndianBig,
                    v.spacing};
   return layout;
+}
+
+std::string nrrd_orientation_note(const std::string& path) {
+  check_input_file(path);
+  check_magic(path);
+  return read_header(path).orientation_note;
 }
 
 Volume read_nrrd(const std::string& path, int64_t step) {
