@@ -110,6 +110,17 @@ class BrowserTest(unittest.TestCase):
             Select(self.driver.find_element("id", "preset")).select_by_value("ct-bone")
             self.wait(lambda: self.body("preset") == "ct-bone", 90, "a frame with preset ct-bone")
 
+        with self.subTest("rgba8 is promoted by the target guard, and the page says so"):
+            warning = self.driver.find_element("id", "warning")
+            self.assertFalse(warning.is_displayed(), warning.text)
+            Select(self.driver.find_element("id", "target")).select_by_value("rgba8")
+            self.wait(lambda: warning.is_displayed() and "(asked rgba8)" in
+                      self.driver.find_element("id", "quality").text, 90, "a frame with the guard's warning")
+            self.assertRegex(warning.text, r"^--target rgba8: its rounding is predicted to move the image by "
+                                           r"[\d.]+/255 .*; rendering to rgba(16|32)f$")
+            Select(self.driver.find_element("id", "target")).select_by_value("rgba32f")
+            self.wait(lambda: not warning.is_displayed(), 90, "a frame without the warning")
+
         with self.subTest("the wheel zooms"):
             zoom_before = float(self.body("zoom"))
             ActionChains(self.driver).scroll_from_origin(ScrollOrigin.from_element(canvas), 0, -300).perform()
