@@ -19,13 +19,6 @@ Volume uniform_volume(Index3 dims) {
   return v;
 }
 
-// The largest |a - b| of any channel of any pixel, in 1/255.
-double max_difference_lsb(const Image& a, const Image& b) {
-  double worst = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(double(a.rgba[i]) - b.rgba[i]) * 255);
-  return worst;
-}
-
 struct SweepCase {
   int alpha_255;        // opacity per voxel, in 1/255
   double slices_per_voxel;
@@ -69,7 +62,7 @@ TEST_F(RenderTest, PredictedTargetErrorBoundsTheRenderedOneOnSlabs) {
           rs.target = t;
           const TargetChoice choice = choose_target(slab.tf, rs, slices);
           ASSERT_EQ(choice.target, t);
-          const double measured = max_difference_lsb(render(slab.volume, slab.tf, rs, slab.view), exact);
+          const double measured = compare_images(render(slab.volume, slab.tf, rs, slab.view), exact).max_lsb;
           // Every ray through the slab crosses the same slices: the
           // prediction for rays of that length is the one to check.
           const double predicted = choice.predicted.longest_lsb;

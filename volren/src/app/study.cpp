@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -84,12 +83,6 @@ StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings&
   return row;
 }
 
-double largest_difference_lsb(const Image& a, const Image& b) {
-  double worst = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(double(a.rgba[i]) - b.rgba[i]) * 255);
-  return worst;
-}
-
 }  // namespace
 
 void mark_pareto_front(std::vector<StudyRow>& rows) {
@@ -131,7 +124,7 @@ std::vector<StudyRow> run_study(const StudyOptions& o) {
             const TargetChoice choice = choose_target(scene.tf, rs, longest_ray_slices(geometry, spv, &forward));
             row.predicted_lsb = choice.predicted.lsb;
             row.predicted_longest_lsb = choice.predicted.longest_lsb;
-            row.rounding_lsb = largest_difference_lsb(img, exact);
+            row.rounding_lsb = compare_images(img, exact).max_lsb;
           }
           rows.push_back(row);
           progress.update(++done);
