@@ -44,9 +44,9 @@ TEST(Layer, RunsOfAKnownImage) {
   EXPECT_EQ(l.active_pixels(), 5);
   EXPECT_EQ(l.pixels()[3], 21);   // (2, 0)
   EXPECT_EQ(l.pixels()[19], 73);  // (7, 2)
-  const Message m = encode(l);
+  const Message m = l.message();
   EXPECT_EQ(m.size(), kLayerHeaderBytes + 10 * sizeof(uint32_t) + 5 * 4);
-  const Layer<uint8_t> back = decode<uint8_t>(m);
+  const Layer<uint8_t> back(m);
   EXPECT_EQ(runs_of(back), runs_of(l));
   EXPECT_EQ(pixels_of(back), pixels_of(l));
 }
@@ -147,16 +147,16 @@ Message with_runs(std::vector<int32_t> header, std::vector<uint32_t> runs, size_
 }
 
 TEST(Layer, MalformedMessagesThrow) {
-  EXPECT_THROW(decode<uint8_t>(Message(10)), std::runtime_error);                          // short
-  EXPECT_THROW(decode<uint8_t>(with_runs({0, 0, 2, 1, 0}, {}, 4)), std::runtime_error);    // a pixel short
-  EXPECT_THROW(decode<uint8_t>(with_runs({0, 0, 2, 1, -1}, {}, 8)), std::runtime_error);   // negative run count
-  EXPECT_THROW(decode<uint8_t>(with_runs({0, 0, 2, 1, 1}, {1, 0}, 0)), std::runtime_error); // row short
-  EXPECT_THROW(decode<uint8_t>(with_runs({0, 0, 2, 1, 1}, {1, 2}, 8)), std::runtime_error); // row long
-  EXPECT_THROW(decode<uint8_t>(with_runs({0, 0, 2, 1, 1}, {0, 2}, 4)), std::runtime_error); // data short
-  EXPECT_THROW(decode<uint8_t>(with_runs({0, 0, 2, 1, 2}, {0, 0}, 0)), std::runtime_error); // runs missing
-  EXPECT_THROW(decode<uint8_t>(with_runs({0, 0, 0, 0, 1}, {0, 0}, 0)), std::runtime_error); // runs of nothing
-  EXPECT_THROW(decode<uint8_t>(with_runs({0, 0, 2, 1, 1 << 30}, {}, 0)), std::runtime_error);
-  EXPECT_NO_THROW(decode<uint8_t>(with_runs({0, 0, 2, 1, 2}, {0, 0, 1, 1}, 4)));  // an empty pair is allowed
+  EXPECT_THROW(Layer<uint8_t>(Message(10)), std::runtime_error);                          // short
+  EXPECT_THROW(Layer<uint8_t>(with_runs({0, 0, 2, 1, 0}, {}, 4)), std::runtime_error);    // a pixel short
+  EXPECT_THROW(Layer<uint8_t>(with_runs({0, 0, 2, 1, -1}, {}, 8)), std::runtime_error);   // negative run count
+  EXPECT_THROW(Layer<uint8_t>(with_runs({0, 0, 2, 1, 1}, {1, 0}, 0)), std::runtime_error); // row short
+  EXPECT_THROW(Layer<uint8_t>(with_runs({0, 0, 2, 1, 1}, {1, 2}, 8)), std::runtime_error); // row long
+  EXPECT_THROW(Layer<uint8_t>(with_runs({0, 0, 2, 1, 1}, {0, 2}, 4)), std::runtime_error); // data short
+  EXPECT_THROW(Layer<uint8_t>(with_runs({0, 0, 2, 1, 2}, {0, 0}, 0)), std::runtime_error); // runs missing
+  EXPECT_THROW(Layer<uint8_t>(with_runs({0, 0, 0, 0, 1}, {0, 0}, 0)), std::runtime_error); // runs of nothing
+  EXPECT_THROW(Layer<uint8_t>(with_runs({0, 0, 2, 1, 1 << 30}, {}, 0)), std::runtime_error);
+  EXPECT_NO_THROW(Layer<uint8_t>(with_runs({0, 0, 2, 1, 2}, {0, 0, 1, 1}, 4)));  // an empty pair is allowed
 }
 
 // Random pixels with empty holes: blending the sparse layer behind and in

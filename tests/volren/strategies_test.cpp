@@ -5,6 +5,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -56,7 +57,8 @@ Image8 pixels_of(const Image& img, const Image8*) { return to_rgba8(img); }
 template <typename T = float>
 std::vector<ImageOf<T>> run_ranks(CompositeStrategy s, const std::vector<RankImage>& ranks, const std::vector<int>& order,
                                   std::vector<CompositeStats>& stats, int blend_threads = 1,
-                                  LayerFormat format = LayerFormat::dense) {
+                                  LayerFormat format = LayerFormat::dense,
+                                  const OverKernels& kernels = over_kernels(best_kernel_isa())) {
   const int n = static_cast<int>(ranks.size());
   LocalTransportHub hub(n);
   std::vector<ImageOf<T>> out(n);
@@ -66,7 +68,7 @@ std::vector<ImageOf<T>> run_ranks(CompositeStrategy s, const std::vector<RankIma
     threads.emplace_back([&, r] {
       const ImageOf<T> mine = pixels_of(ranks[r].image, static_cast<const ImageOf<T>*>(nullptr));
       CompositeJob<T> job{&mine, ranks[r].valid, order, format};
-      out[r] = composite(s, hub.endpoint(r), job, Blender{&over_kernels(best_kernel_isa()), blend_threads}, &stats[r]);
+      out[r] = composite(s, hub.endpoint(r), job, Blender{&kernels, blend_threads}, &stats[r]);
     });
   for (auto& t : threads) t.join();
   return out;
@@ -257,6 +259,50 @@ TEST_P(StrategyTest, ASparseLayerTheSizeOfADenseRegionStillLandsRight) {
     const Image out = run_ranks(GetParam(), ranks, order, stats, 1, LayerFormat::sparse)[0];
     EXPECT_LE(max_difference(out, serial_composite(ranks, order)), 2e-6f) << n << " ranks";
   }
+}
+
+// Over kernels that count the pixels they blend (summed over every rank).
+std::atomic<long long> g_blended{0};
+const OverKernels& counting_kernels() {
+  static const OverKernels k{
+      [](const uint8_t* f, const uint8_t* b, uint8_t* o, size_t n) {
+        g_blended += static_cast<long long>(n);
+        over_kernels(KernelIsa::scalar).rgba8(f, b, o, n);
+      },
+      [](const float* f, const float* b, float* o, size_t n) {
+        g_blended += static_cast<long long>(n);
+        over_kernels(KernelIsa::scalar).rgba32f(f, b, o, n);
+      }};
+  return k;
+}
+
+// Empty pixels are skipped on the accumulator's side too: where only one
+// rank covers a pixel, it is copied, not blended. Two ranks whose active
+// columns overlap in 10 of 64: only those 10 columns are blended, dense or
+// sparse, in front or behind, whatever the strategy.
+TEST_P(StrategyTest, PixelsThatOnlyOneRankCoversAreCopiedNotBlended) {
+  const int w = 64, h = 16;
+  std::vector<RankImage> ranks{{Image(w, h), {0, 0, 40, h}}, {Image(w, h), {30, 0, w, h}}};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.05f, 1.0f);
+  for (RankImage& r : ranks)
+    for (int y = 0; y < h; ++y)
+      for (int x = r.valid.x0; x < r.valid.x1; ++x) {
+        float* p = r.image.pixel(x, y);
+        p[3] = u(rng);
+        for (int c = 0; c < 3; ++c) p[c] = p[3] * u(rng);
+      }
+  for (const std::vector<int>& order : {std::vector<int>{0, 1}, std::vector<int>{1, 0}})
+    for (LayerFormat format : {LayerFormat::dense, LayerFormat::sparse}) {
+      std::vector<CompositeStats> stats;
+      g_blended = 0;
+      const Image out = run_ranks(GetParam(), ranks, order, stats, 1, format, counting_kernels())[0];
+      EXPECT_EQ(g_blended, 10 * h) << layer_format_name(format) << ", rank " << order[0] << " in front";
+      EXPECT_EQ(max_difference(out, serial_composite(ranks, order)), 0.0f) << layer_format_name(format);
+      g_blended = 0;
+      const Image8 out8 = run_ranks<uint8_t>(GetParam(), ranks, order, stats, 1, format, counting_kernels())[0];
+      EXPECT_EQ(g_blended, 10 * h) << "8 bits, " << layer_format_name(format);
+    }
 }
 
 // --composite-threads splits rows, never pixels: any count gives the same bits.

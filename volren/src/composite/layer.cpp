@@ -211,6 +211,34 @@ void blend_run(const OverKernels& k, T* d, const T* s, size_t n) {
     over_row(k, d, s, d, n);
 }
 
+template <typename T>
+void copy_run(T* d, const T* s, int n) {
+  if (n > 0) std::memcpy(d, s, size_t(n) * 4 * sizeof(T));
+}
+
+// The source's active pixels [x0, x1) of row y (s: the one at x0) into dst:
+// blended where dst's row may be active, copied where it is empty.
+template <bool kSourceInFront, typename T>
+void blend_span(const OverKernels& k, PixelView<T> dst, ActiveColumns* active, int y, int x0, int x1, const T* s) {
+  if (x0 >= x1) return;
+  if (!active) return blend_run<kSourceInFront>(k, dst.pixel(x0, y), s, size_t(x1 - x0));
+  const ColumnSpan d = active->row(y);
+  const int b0 = std::clamp(d.x0, x0, x1), b1 = std::clamp(d.x1, b0, x1);
+  copy_run(dst.pixel(x0, y), s, b0 - x0);
+  if (b0 < b1) blend_run<kSourceInFront>(k, dst.pixel(b0, y), s + size_t(b0 - x0) * 4, size_t(b1 - b0));
+  copy_run(dst.pixel(b1, y), s + size_t(b1 - x0) * 4, x1 - b1);
+  active->add(y, x0, x1);
+}
+
+// Row y of src from its first active pixel to its last, inside [x0, x1).
+template <typename T>
+ColumnSpan active_span(PixelView<const T> src, int y, int x0, int x1) {
+  int a = x0, b = x1;
+  while (a < b && empty_pixel(src.pixel(a, y))) ++a;
+  while (b > a && empty_pixel(src.pixel(b - 1, y))) --b;
+  return {a, b};
+}
+
 // Rows [y0, y1) of r, shared among b.threads threads when there are enough
 // pixels to pay for them; each takes a band of rows, so the result does not
 // depend on the thread count.
@@ -227,90 +255,109 @@ void for_rows(const ScreenRect& r, long long pixels, const Blender& b, F rows) {
 }
 
 template <bool kSourceInFront, typename T>
-void composite_dense(PixelView<T> dst, PixelView<const T> src, const Blender& b) {
+void composite_dense(PixelView<T> dst, PixelView<const T> src, const Blender& b, ActiveColumns* active) {
   const ScreenRect r = intersect(src.rect, dst.rect);
   for_rows(r, r.pixels(), b, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
-      blend_run<kSourceInFront>(*b.kernels, dst.pixel(r.x0, y), src.pixel(r.x0, y), size_t(r.x1 - r.x0));
+    for (int y = y0; y < y1; ++y) {
+      const ColumnSpan a = active_span(src, y, r.x0, r.x1);
+      blend_span<kSourceInFront>(*b.kernels, dst, active, y, a.x0, a.x1, src.pixel(a.x0, y));
+    }
   });
 }
 
 }  // namespace
 
 template <typename T>
-void composite_pair(PixelView<T> dst, PixelView<const T> front, PixelView<const T> back, const Blender& b) {
+void composite_pair(PixelView<T> dst, PixelView<const T> front, PixelView<const T> back, const Blender& b,
+                    ActiveColumns* active) {
   const ScreenRect r = intersect(front.rect, dst.rect);
   for_rows(r, r.pixels(), b, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
+    for (int y = y0; y < y1; ++y) {
       over_row(*b.kernels, front.pixel(r.x0, y), back.pixel(r.x0, y), dst.pixel(r.x0, y), size_t(r.x1 - r.x0));
+      if (active) active->add(y, r.x0, r.x1);
+    }
   });
 }
 
 namespace {
 
+// Calls f(y, x0, x1, pixels) for each active run of l inside r (clipped to
+// it), rows [y0, y1) of r only.
+template <typename T, typename F>
+void for_active_runs(const Layer<T>& l, const std::vector<RowStart>& rows, const ScreenRect& r, int y0, int y1, F f) {
+  const ScreenRect& lr = l.rect();
+  const uint32_t* runs = l.runs();
+  for (int y = y0; y < y1; ++y) {
+    const RowStart& row = rows[size_t(y - lr.y0)];
+    const T* s = l.pixels() + row.pixel * 4;
+    int x = lr.x0;
+    for (size_t pair = row.pair; pair < rows[size_t(y - lr.y0) + 1].pair; ++pair) {
+      x += static_cast<int>(runs[2 * pair]);
+      const int n = static_cast<int>(runs[2 * pair + 1]);
+      const int from = std::max(x, r.x0), to = std::min(x + n, r.x1);
+      if (from < to) f(y, from, to, s + size_t(from - x) * 4);
+      s += size_t(n) * 4;
+      x += n;
+    }
+  }
+}
+
 // Blends only the active runs: empty pixels blend as nothing.
 template <bool kSourceInFront, typename T>
-void composite_sparse(PixelView<T> dst, const Layer<T>& l, const Blender& b) {
+void composite_sparse(PixelView<T> dst, const Layer<T>& l, const Blender& b, ActiveColumns* active) {
   const ScreenRect r = intersect(l.rect(), dst.rect);
   if (r.empty()) return;
   const std::vector<RowStart> rows = row_starts(l);
-  const ScreenRect& lr = l.rect();
-  const uint32_t* runs = l.runs();
   for_rows(r, l.active_pixels(), b, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const RowStart& row = rows[size_t(y - lr.y0)];
-      const T* s = l.pixels() + row.pixel * 4;
-      int x = lr.x0;
-      for (size_t pair = row.pair; pair < rows[size_t(y - lr.y0) + 1].pair; ++pair) {
-        x += static_cast<int>(runs[2 * pair]);
-        const int n = static_cast<int>(runs[2 * pair + 1]);
-        const int from = std::max(x, r.x0), to = std::min(x + n, r.x1);
-        if (from < to) blend_run<kSourceInFront>(*b.kernels, dst.pixel(from, y), s + size_t(from - x) * 4, size_t(to - from));
-        s += size_t(n) * 4;
-        x += n;
-      }
-    }
+    for_active_runs(l, rows, r, y0, y1, [&](int y, int from, int to, const T* s) {
+      blend_span<kSourceInFront>(*b.kernels, dst, active, y, from, to, s);
+    });
   });
 }
 
 template <bool kSourceInFront, typename T>
-void composite_layer(PixelView<T> dst, const Layer<T>& l, const Blender& b) {
+void composite_layer(PixelView<T> dst, const Layer<T>& l, const Blender& b, ActiveColumns* active) {
   if (l.sparse())
-    composite_sparse<kSourceInFront>(dst, l, b);
+    composite_sparse<kSourceInFront>(dst, l, b, active);
   else if (!l.rect().empty())
-    composite_dense<kSourceInFront>(dst, view_of(l), b);
+    composite_dense<kSourceInFront>(dst, view_of(l), b, active);
 }
 
 }  // namespace
 
 template <typename T>
-void composite_behind(PixelView<T> dst, const Layer<T>& back, const Blender& b) {
-  composite_layer<false>(dst, back, b);
+void composite_behind(PixelView<T> dst, const Layer<T>& back, const Blender& b, ActiveColumns* active) {
+  composite_layer<false>(dst, back, b, active);
 }
 template <typename T>
-void composite_behind(PixelView<T> dst, PixelView<const T> back, const Blender& b) {
-  composite_dense<false>(dst, back, b);
+void composite_behind(PixelView<T> dst, PixelView<const T> back, const Blender& b, ActiveColumns* active) {
+  composite_dense<false>(dst, back, b, active);
 }
 template <typename T>
-void composite_in_front(PixelView<T> dst, const Layer<T>& front, const Blender& b) {
-  composite_layer<true>(dst, front, b);
+void composite_in_front(PixelView<T> dst, const Layer<T>& front, const Blender& b, ActiveColumns* active) {
+  composite_layer<true>(dst, front, b, active);
 }
 template <typename T>
-void composite_in_front(PixelView<T> dst, PixelView<const T> front, const Blender& b) {
-  composite_dense<true>(dst, front, b);
+void composite_in_front(PixelView<T> dst, PixelView<const T> front, const Blender& b, ActiveColumns* active) {
+  composite_dense<true>(dst, front, b, active);
 }
 
 template <typename T>
-void paste(PixelView<T> dst, PixelView<const T> src) {
+void paste(PixelView<T> dst, PixelView<const T> src, ActiveColumns* active) {
   const ScreenRect r = intersect(src.rect, dst.rect);
-  for (int y = r.y0; y < r.y1; ++y)
+  for (int y = r.y0; y < r.y1; ++y) {
     std::memcpy(dst.pixel(r.x0, y), src.pixel(r.x0, y), size_t(r.x1 - r.x0) * 4 * sizeof(T));
+    if (active) {
+      const ColumnSpan a = active_span(src, y, r.x0, r.x1);
+      active->add(y, a.x0, a.x1);
+    }
+  }
 }
 
 template <typename T>
-void paste(PixelView<T> dst, const Layer<T>& l) {
+void paste(PixelView<T> dst, const Layer<T>& l, ActiveColumns* active) {
   if (!l.sparse()) {
-    if (!l.rect().empty()) paste(dst, view_of(l));
+    if (!l.rect().empty()) paste(dst, view_of(l), active);
     return;
   }
   const ScreenRect& lr = l.rect();
@@ -327,7 +374,10 @@ void paste(PixelView<T> dst, const Layer<T>& l) {
         x += empty;
         // (an empty run may end the row, and a layer of empty runs has no pixels at all)
         const int from = std::max(x, r.x0), to = std::min(x + n, r.x1);
-        if (from < to) std::memcpy(dst.pixel(from, y), s + size_t(from - x) * 4, size_t(to - from) * 4 * sizeof(T));
+        if (from < to) {
+          copy_run(dst.pixel(from, y), s + size_t(from - x) * 4, to - from);
+          if (active) active->add(y, from, to);
+        }
       } else {
         x += empty;
       }
@@ -352,18 +402,19 @@ void clear_around(PixelView<T> dst, const ScreenRect& outer, const ScreenRect& i
   clear(dst, {inner.x1, inner.y0, outer.x1, inner.y1});  // right
 }
 
-#define VOLREN_LAYER_FOR(T)                                                                  \
-  template class Layer<T>;                                                                   \
-  template Layer<T> crop(PixelView<const T>, const ScreenRect&, LayerFormat);                \
-  template void composite_behind(PixelView<T>, const Layer<T>&, const Blender&);             \
-  template void composite_behind(PixelView<T>, PixelView<const T>, const Blender&);          \
-  template void composite_in_front(PixelView<T>, const Layer<T>&, const Blender&);           \
-  template void composite_in_front(PixelView<T>, PixelView<const T>, const Blender&);        \
-  template void composite_pair(PixelView<T>, PixelView<const T>, PixelView<const T>, const Blender&); \
-  template void paste(PixelView<T>, const Layer<T>&);                                        \
-  template void paste(PixelView<T>, PixelView<const T>);                                     \
-  template void clear(PixelView<T>, const ScreenRect&);                                      \
-  template void clear_around(PixelView<T>, const ScreenRect&, const ScreenRect&);            \
+#define VOLREN_LAYER_FOR(T)                                                                               \
+  template class Layer<T>;                                                                                \
+  template Layer<T> crop(PixelView<const T>, const ScreenRect&, LayerFormat);                             \
+  template void composite_behind(PixelView<T>, const Layer<T>&, const Blender&, ActiveColumns*);          \
+  template void composite_behind(PixelView<T>, PixelView<const T>, const Blender&, ActiveColumns*);       \
+  template void composite_in_front(PixelView<T>, const Layer<T>&, const Blender&, ActiveColumns*);        \
+  template void composite_in_front(PixelView<T>, PixelView<const T>, const Blender&, ActiveColumns*);     \
+  template void composite_pair(PixelView<T>, PixelView<const T>, PixelView<const T>, const Blender&,      \
+                               ActiveColumns*);                                                           \
+  template void paste(PixelView<T>, const Layer<T>&, ActiveColumns*);                                     \
+  template void paste(PixelView<T>, PixelView<const T>, ActiveColumns*);                                  \
+  template void clear(PixelView<T>, const ScreenRect&);                                                   \
+  template void clear_around(PixelView<T>, const ScreenRect&, const ScreenRect&);                         \
   template LayerFormat resolve_format(PixelView<const T>, const ScreenRect&, LayerFormat);
 VOLREN_LAYER_FOR(float)
 VOLREN_LAYER_FOR(uint8_t)

@@ -9,7 +9,9 @@
 // are zero, which blends as nothing, so skipping it changes no bit.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "composite/over_kernels.h"
 #include "composite/transport.h"
@@ -116,11 +118,31 @@ template <typename T>
 Layer<T> crop(const ImageOf<T>& img, const ScreenRect& r, LayerFormat format = LayerFormat::dense) {
   return crop(view_of(img), r, format);
 }
-// A copy of the layer's message, and a layer read from one.
-template <typename T>
-Message encode(const Layer<T>& l) { return l.message(); }
-template <typename T>
-Layer<T> decode(Message m) { return Layer<T>(std::move(m)); }
+// Per row of a canvas, the columns [x0, x1) that may hold active pixels:
+// every pixel of the row outside them is empty (or is cleared before it is
+// drawn on). A source's active pixel that lands outside them is the
+// result as it is, copied rather than blended: empty runs are skipped on
+// the canvas's side too, not only on the source's.
+struct ColumnSpan {
+  int x0 = 0, x1 = 0;
+  bool empty() const { return x0 >= x1; }
+};
+class ActiveColumns {
+ public:
+  explicit ActiveColumns(const ScreenRect& canvas)
+      : y0_(canvas.y0), rows_(static_cast<size_t>(std::max(0, canvas.y1 - canvas.y0))) {}
+  ColumnSpan& row(int y) { return rows_[static_cast<size_t>(y - y0_)]; }
+  // Row y may now hold active pixels in [x0, x1) too.
+  void add(int y, int x0, int x1) {
+    if (x0 >= x1) return;
+    ColumnSpan& s = row(y);
+    s = s.empty() ? ColumnSpan{x0, x1} : ColumnSpan{std::min(s.x0, x0), std::max(s.x1, x1)};
+  }
+
+ private:
+  int y0_;
+  std::vector<ColumnSpan> rows_;
+};
 
 // The kernels to blend with, and how many threads share the rows (the
 // seed thesis blended on both CPUs of its dual-processor nodes).
@@ -131,15 +153,19 @@ struct Blender {
 
 // Blending a layer, or dense pixels, into dst (clipped to dst's rect).
 // Behind: dst's pixels inside the source's rect become dst over source (dst
-// is in front). In front: they become source over dst.
+// is in front). In front: they become source over dst. Only the source's
+// active pixels are read: a sparse layer's active runs, a dense row from
+// its first active pixel to its last. With `active` (dst's active columns,
+// updated), those outside dst's active columns are copied, not blended.
 template <typename T>
-void composite_behind(PixelView<T> dst, const Layer<T>& back, const Blender& b);
+void composite_behind(PixelView<T> dst, const Layer<T>& back, const Blender& b, ActiveColumns* active = nullptr);
 template <typename T>
-void composite_behind(PixelView<T> dst, PixelView<const T> back, const Blender& b);
+void composite_behind(PixelView<T> dst, PixelView<const T> back, const Blender& b, ActiveColumns* active = nullptr);
 template <typename T>
-void composite_in_front(PixelView<T> dst, const Layer<T>& front, const Blender& b);
+void composite_in_front(PixelView<T> dst, const Layer<T>& front, const Blender& b, ActiveColumns* active = nullptr);
 template <typename T>
-void composite_in_front(PixelView<T> dst, PixelView<const T> front, const Blender& b);
+void composite_in_front(PixelView<T> dst, PixelView<const T> front, const Blender& b,
+                        ActiveColumns* active = nullptr);
 template <typename T>
 void composite_behind(ImageOf<T>& dst, const Layer<T>& back, const Blender& b) {
   composite_behind(view_of(dst), back, b);
@@ -151,13 +177,14 @@ void composite_in_front(ImageOf<T>& dst, const Layer<T>& front, const Blender& b
 // dst's pixels inside front's rect (which must be back's) become front over
 // back: two sources blended in one pass, without reading dst.
 template <typename T>
-void composite_pair(PixelView<T> dst, PixelView<const T> front, PixelView<const T> back, const Blender& b);
+void composite_pair(PixelView<T> dst, PixelView<const T> front, PixelView<const T> back, const Blender& b,
+                    ActiveColumns* active = nullptr);
 // dst's pixels inside the source's rect (clipped to dst's) become the
 // source's (a sparse layer's empty runs: transparent).
 template <typename T>
-void paste(PixelView<T> dst, const Layer<T>& l);
+void paste(PixelView<T> dst, const Layer<T>& l, ActiveColumns* active = nullptr);
 template <typename T>
-void paste(PixelView<T> dst, PixelView<const T> src);
+void paste(PixelView<T> dst, PixelView<const T> src, ActiveColumns* active = nullptr);
 template <typename T>
 void paste(ImageOf<T>& dst, const Layer<T>& l) { paste(view_of(dst), l); }
 // Makes dst's pixels inside r transparent; the second, those inside `outer`

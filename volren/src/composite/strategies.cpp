@@ -1,6 +1,7 @@
 #include "composite/strategies.h"
 
 #include <algorithm>
+#include <exception>
 #include <optional>
 #include <stdexcept>
 
@@ -20,15 +21,10 @@ class Link {
  public:
   Link(Transport& t, const Blender& blend, LayerFormat format, CompositeStats* stats)
       : t_(t), blend_(blend), format_(format), stats_(stats ? stats : &own_) {}
-  // The part of src inside r, in the format layers travel in.
-  template <typename T>
-  Layer<T> layer(PixelView<const T> src, const ScreenRect& r) const { return crop(src, r, format_); }
   template <typename T>
   void send(int to, int tag, Layer<T> l) {
     const auto start = Clock::now();
-    stats_->bytes_sent += static_cast<long long>(l.message().size());
-    stats_->active_pixels_sent += l.active_pixels();
-    ++stats_->messages_sent;
+    count_sent(l.message().size(), l.active_pixels());
     t_.send(to, tag, std::move(l).take_message());  // the layer is its message: no copy
     if (collecting_) stats_->collect_ms += ms_since(start);
   }
@@ -37,13 +33,13 @@ class Link {
   template <typename T>
   void send_part(int to, int tag, PixelView<const T> src, const ScreenRect& r) {
     const ScreenRect rect = intersect(r, src.rect);
-    if (resolve_format(src, rect, format_) == LayerFormat::sparse) return send(to, tag, layer(src, rect));
+    // (resolved once: with auto, each resolution samples the pixels)
+    if (resolve_format(src, rect, format_) == LayerFormat::sparse)
+      return send(to, tag, crop(src, rect, LayerFormat::sparse));
     const auto start = Clock::now();
     const size_t row_bytes = size_t(rect.x1 - rect.x0) * 4 * sizeof(T);
     Message header = dense_layer_header(rect);
-    stats_->bytes_sent += static_cast<long long>(header.size() + row_bytes * size_t(rect.y1 - rect.y0));
-    stats_->active_pixels_sent += rect.pixels();
-    ++stats_->messages_sent;
+    count_sent(header.size() + row_bytes * size_t(rect.y1 - rect.y0), rect.pixels());
     const uint8_t* first_row = rect.empty() ? nullptr : reinterpret_cast<const uint8_t*>(src.pixel(rect.x0, rect.y0));
     t_.send_rows(to, tag, std::move(header), first_row, row_bytes, src.stride * 4 * sizeof(T),
                  size_t(rect.y1 - rect.y0));
@@ -82,14 +78,20 @@ class Link {
     return l.rect();
   }
   template <typename T, typename Source>
-  void behind(PixelView<T> acc, const Source& back) { timed_blend([&] { composite_behind(acc, back, blend_); }); }
+  void behind(PixelView<T> acc, const Source& back, ActiveColumns* active) {
+    timed_blend([&] { composite_behind(acc, back, blend_, active); });
+  }
   template <typename T, typename Source>
-  void in_front(PixelView<T> acc, const Source& front) { timed_blend([&] { composite_in_front(acc, front, blend_); }); }
+  void in_front(PixelView<T> acc, const Source& front, ActiveColumns* active) {
+    timed_blend([&] { composite_in_front(acc, front, blend_, active); });
+  }
   template <typename T, typename Source>
-  void paste_into(PixelView<T> acc, const Source& s) { timed_blend([&] { paste(acc, s); }); }
+  void paste_into(PixelView<T> acc, const Source& s, ActiveColumns* active = nullptr) {
+    timed_blend([&] { paste(acc, s, active); });
+  }
   template <typename T>
-  void pair(PixelView<T> acc, PixelView<const T> front, PixelView<const T> back) {
-    timed_blend([&] { composite_pair(acc, front, back, blend_); });
+  void pair(PixelView<T> acc, PixelView<const T> front, PixelView<const T> back, ActiveColumns* active) {
+    timed_blend([&] { composite_pair(acc, front, back, blend_, active); });
   }
   template <typename T>
   void clear_around(PixelView<T> acc, const ScreenRect& outer, const ScreenRect& inner) {
@@ -99,6 +101,11 @@ class Link {
   void start_collecting() { collecting_ = true; }
 
  private:
+  void count_sent(size_t bytes, long long active_pixels) {
+    stats_->bytes_sent += static_cast<long long>(bytes);
+    stats_->active_pixels_sent += active_pixels;
+    ++stats_->messages_sent;
+  }
   template <typename F>
   void timed_blend(F f) {
     const auto start = Clock::now();
@@ -121,7 +128,20 @@ class Link {
 template <typename T>
 class Accumulator {
  public:
-  Accumulator(Link& link, PixelView<T> canvas) : link_(link), canvas_(canvas), region_(canvas.rect) {}
+  Accumulator(Link& link, PixelView<T> canvas)
+      : link_(link), canvas_(canvas), region_(canvas.rect), active_(canvas.rect) {}
+  // Sends read their pixels in place until finish_sends, some of them from
+  // this canvas: when an exception unwinds the strategy, they end before
+  // the canvas goes (it is declared before the accumulator).
+  ~Accumulator() {
+    if (std::uncaught_exceptions() == 0) return;
+    try {
+      link_.finish_sends();
+    } catch (...) {
+    }
+  }
+  Accumulator(const Accumulator&) = delete;
+  Accumulator& operator=(const Accumulator&) = delete;
   bool started() const { return started_; }
   const ScreenRect& filled() {
     settle();
@@ -178,7 +198,7 @@ class Accumulator {
     const PixelView<const T> first = clip(*pending_, region_);
     if (is_sparse(s) || r != first.rect) return settle(), false;
     const PixelView<const T> second = clip(dense_view(s), region_);
-    link_.pair(clip(canvas_, region_), in_front ? second : first, in_front ? first : second);
+    link_.pair(clip(canvas_, region_), in_front ? second : first, in_front ? first : second, &active_);
     filled_ = r;
     drop_pending();
     return true;
@@ -204,20 +224,21 @@ class Accumulator {
     if (r.empty()) return;
     const PixelView<T> target = clip(canvas_, region_);
     if (filled_.empty()) {
-      link_.paste_into(target, s);
+      link_.paste_into(target, s, &active_);
     } else {
       const ScreenRect grown = bounding(filled_, r);
       link_.clear_around(target, grown, filled_);
       if (in_front)
-        link_.in_front(target, s);
+        link_.in_front(target, s, &active_);
       else
-        link_.behind(target, s);
+        link_.behind(target, s, &active_);
     }
     filled_ = bounding(filled_, r);
   }
   Link& link_;
   PixelView<T> canvas_;
   ScreenRect region_, filled_;
+  ActiveColumns active_;  // of the canvas's rows, inside filled_
   bool started_ = false;
   std::optional<PixelView<const T>> pending_;  // the first source, while it waits
   std::optional<Layer<T>> pending_layer_;      // what it points into, when it was received
@@ -246,7 +267,7 @@ struct Holder {
 // Rank 0 collects every holder's region into its canvas, whose own region
 // (if it holds one) is already in place; the holders' regions tile the image.
 template <typename T>
-ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T> canvas, Accumulator<T>& acc,
+ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T>& canvas, Accumulator<T>& acc,
                           const std::vector<Holder>& holders) {
   link.start_collecting();
   const int me = t.rank();
@@ -266,7 +287,7 @@ ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T> canvas, Accumulat
     link.clear_around(view_of(canvas), h.region, intersect(got, h.region));
   }
   link.finish_sends();
-  return canvas;
+  return std::move(canvas);
 }
 
 // Each rank blends a band of rows from every rank, front to back; rank 0
@@ -289,20 +310,9 @@ ImageOf<T> direct_send(Transport& t, const CompositeJob<T>& job, Link& link, con
     else
       acc.add_behind(link.receive<T>(r, kPart));
   }
-  link.start_collecting();
-  if (me != 0) {
-    link.send_part(0, kGather, acc.pixels(), acc.filled());
-    link.finish_sends();
-    return {};
-  }
-  acc.finish();
-  for (int b = 1; b < n; ++b) {
-    const ScreenRect their_band = rows_of(mine.rect, b, n);
-    const ScreenRect got = link.receive_into(b, kGather, view_of(out), their_band);
-    link.clear_around(view_of(out), their_band, intersect(got, their_band));
-  }
-  link.finish_sends();
-  return out;
+  std::vector<Holder> holders;
+  for (int b = 0; b < n; ++b) holders.push_back({b, rows_of(mine.rect, b, n)});
+  return gather_regions(t, link, out, acc, holders);
 }
 
 // The half of `region` that virtual position v keeps at the stage of `bit`.
@@ -363,7 +373,7 @@ ImageOf<T> binary_swap(Transport& t, const CompositeJob<T>& job, Link& link, con
     for (int bit = 1; bit < p; bit <<= 1) r = kept_half(r, u, bit);
     holders.push_back({rank_of(u), r});
   }
-  return gather_regions(t, link, std::move(canvas), acc, holders);
+  return gather_regions(t, link, canvas, acc, holders);
 }
 
 // Radix-k (Peterka et al., SC09): rounds of groups of k_i ranks, adjacent in
@@ -417,7 +427,7 @@ ImageOf<T> radix_k(Transport& t, const CompositeJob<T>& job, Link& link, const C
     for (const RadixRound& round : radix_plan(position_of(r, order), n, s.radix)) h = rows_of(h, round.digit, round.k);
     holders.push_back({r, h});
   }
-  return gather_regions(t, link, std::move(canvas), acc, holders);
+  return gather_regions(t, link, canvas, acc, holders);
 }
 
 template <typename T>
