@@ -3,7 +3,7 @@
 # and the stent's frame breakdown (bench-composite).
 find_package(CLI11 REQUIRED CONFIG)
 add_executable(composite_bench composite_bench.cpp)
-target_link_libraries(composite_bench PRIVATE volren_parallel CLI11::CLI11)
+target_link_libraries(composite_bench PRIVATE volren_app CLI11::CLI11)
 set(composite_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_composite.py
     --mpirun ${MPIEXEC_EXECUTABLE} --bench $<TARGET_FILE:composite_bench> --volren $<TARGET_FILE:volren>
     --stent ${VOLREN_STENT})

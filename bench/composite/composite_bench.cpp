@@ -9,6 +9,11 @@
 //     and the direct-send model (2t + c)(N-1)/N from t (one full image sent
 //     between two ranks) and c (one full image pair blended), measured in the
 //     same run.
+//   composite_bench volume [--reps R] [--runs K] [--sparse ...] [--radix ...] -- VOLREN_OPTIONS
+//     the same, on each rank's real layer: volren's renderer draws this
+//     rank's brick of the scene VOLREN_OPTIONS give (--input, --tf, --size,
+//     --view, ...) once, and the strategies composite it in the bricks'
+//     visibility order.
 //   composite_bench p2p [--max-bytes B]
 //     pairwise MPI_Sendrecv between ranks 2k and 2k+1: one JSON line per
 //     message size with the one-way bandwidth.
@@ -16,15 +21,20 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <numeric>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "app/frame_pipeline.h"
+#include "app/options.h"
+#include "app/rank_volume.h"
 #include "composite/layer.h"
 #include "composite/over_kernels.h"
 #include "composite/strategies.h"
+#include "core/error.h"
 #include "core/timing.h"
 #include "parallel/mpi_transport.h"
 
@@ -96,22 +106,46 @@ struct Model {
   double direct_send_s(int n) const { return (2 * t_s + c_s) * (n - 1) / n; }
 };
 
+void over_all(const OverKernels& k, float* front, const float* back, size_t n) { k.rgba32f(front, back, front, n); }
+void over_all(const OverKernels& k, uint8_t* front, const uint8_t* back, size_t n) { k.rgba8(front, back, front, n); }
+
 template <typename T>
 Model measure_model(const ImageOf<T>& mine, int n, int reps) {
   const Blender blend{&fastest_over_kernels(), 1};
   Model m;
   m.t_s = n > 1 ? one_way_s(mine.rgba.size() * sizeof(T), reps) : 0.0;
+  // Every pixel blended, active or not: the model's image is full.
   ImageOf<T> acc = mine;
-  const Layer<T> back = crop(mine, {0, 0, mine.width, mine.height});
+  const size_t pixels = size_t(mine.width) * size_t(mine.height);
   const auto start = Clock::now();
-  for (int i = 0; i < reps; ++i) composite_behind(acc, back, blend);
+  for (int i = 0; i < reps; ++i) over_all(*blend.kernels, acc.rgba.data(), mine.rgba.data(), pixels);
   m.c_s = ms_since(start) / 1e3 / reps;
   return m;
 }
 
+// What every rank composites: its image, the rectangle it drew in, and the
+// ranks' visibility order.
+template <typename T>
+struct RankLayers {
+  const char* scene;  // "disc", or the volume's file
+  double active;      // the active share asked for (discs), or found (the mean over ranks)
+  ImageOf<T> image;
+  ScreenRect valid;
+  std::vector<int> order;
+};
+
+// Synthetic layers: every rank's disc covers the same pixels, so any order
+// costs the same.
+template <typename T>
+RankLayers<T> disc_layers(int ranks, double active, ImageOf<T> image) {
+  const ScreenRect whole{0, 0, image.width, image.height};
+  std::vector<int> order(static_cast<size_t>(ranks));
+  std::iota(order.begin(), order.end(), 0);
+  return {"disc", active, std::move(image), whole, std::move(order)};
+}
+
 struct Case {
   const char* pixels;
-  double active;
   CompositeStrategy strategy;
   LayerFormat format;
 };
@@ -124,39 +158,43 @@ struct Timings {
 };
 
 template <typename T>
-void time_case(Transport& t, const ImageOf<T>& mine, const Case& c, int reps, Timings& out) {
-  const int n = t.size(), size = mine.width;
-  std::vector<int> order(n);  // every rank's layer covers the same pixels, so any order costs the same
-  std::iota(order.begin(), order.end(), 0);
+void time_case(Transport& t, const RankLayers<T>& layers, const Case& c, int reps, Timings& out) {
   const Blender blend{&fastest_over_kernels(), 1};
-  const CompositeJob<T> job{&mine, {0, 0, size, size}, order, c.format};
+  const CompositeJob<T> job{&layers.image, layers.valid, layers.order, c.format};
   out.stats = {};
   out.seconds.push_back(slowest_mean_s(reps, [&] { composite(c.strategy, t, job, blend, &out.stats); }));
 }
 
+// The mean over ranks of each value.
+template <size_t N>
+std::array<double, N> mean_over_ranks(std::array<double, N> mine, int ranks) {
+  std::array<double, N> total{};
+  MPI_Allreduce(mine.data(), total.data(), int(N), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  for (double& v : total) v /= ranks;
+  return total;
+}
+
 // One JSON line: the median over the runs, bytes and active pixels sent per
-// rank (mean over ranks), and rank 0's split of its time (transport, blend,
-// and the final gather apart).
+// rank and the active pixels in each rank's layer (means over ranks), and
+// rank 0's split of its time (transport, blend, and the final gather apart).
 template <typename T>
-void print_case(Transport& t, const ImageOf<T>& mine, const Case& c, const Model& model, int reps,
+void print_case(Transport& t, const RankLayers<T>& layers, const Case& c, const Model& model, int reps,
                 const Timings& timings) {
-  const int n = t.size(), size = mine.width;
+  const int n = t.size();
   const CompositeStats& stats = timings.stats;
-  double mine_sent[3] = {double(stats.bytes_sent) / reps, double(stats.active_pixels_sent) / reps,
-                         double(stats.messages_sent) / reps};
-  double total[3] = {0, 0, 0};
-  MPI_Allreduce(mine_sent, total, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  const double layer_active = double(active_pixels_of(mine));
+  const auto sent = mean_over_ranks<4>({double(stats.bytes_sent) / reps, double(stats.active_pixels_sent) / reps,
+                                        double(stats.messages_sent) / reps, double(active_pixels_of(layers.image))},
+                                       n);
   if (t.rank() == 0)
-    std::printf("{\"ranks\": %d, \"size\": %d, \"strategy\": \"%s\", \"radix\": %d, \"pixels\": \"%s\", "
-                "\"active\": %.2f, \"sparse\": \"%s\", \"ms\": %.3f, \"bytes_per_rank\": %.0f, "
+    std::printf("{\"ranks\": %d, \"size\": %d, \"layers\": \"%s\", \"strategy\": \"%s\", \"radix\": %d, "
+                "\"pixels\": \"%s\", \"active\": %.3f, \"sparse\": \"%s\", \"ms\": %.3f, \"bytes_per_rank\": %.0f, "
                 "\"active_pixels_sent_per_rank\": %.0f, \"messages_per_rank\": %.1f, "
                 "\"layer_active_pixels\": %.0f, \"bytes_per_pixel\": %d, \"t_ms\": %.3f, \"c_ms\": %.3f, "
                 "\"direct_model_ms\": %.3f, \"rank0_transport_ms\": %.3f, \"rank0_blend_ms\": %.3f, "
                 "\"rank0_collect_ms\": %.3f}\n",
-                n, size, composite_strategy_name(c.strategy), c.strategy.radix, c.pixels, c.active,
-                layer_format_name(c.format), median(timings.seconds) * 1e3, total[0] / n, total[1] / n, total[2] / n,
-                layer_active, int(4 * sizeof(T)), model.t_s * 1e3, model.c_s * 1e3, model.direct_send_s(n) * 1e3,
+                n, layers.image.width, layers.scene, composite_strategy_name(c.strategy), c.strategy.radix, c.pixels,
+                layers.active, layer_format_name(c.format), median(timings.seconds) * 1e3, sent[0], sent[1], sent[2],
+                sent[3], int(4 * sizeof(T)), model.t_s * 1e3, model.c_s * 1e3, model.direct_send_s(n) * 1e3,
                 stats.transport_ms / reps, stats.blend_ms / reps, stats.collect_ms / reps);
   std::fflush(stdout);
 }
@@ -172,26 +210,49 @@ struct StrategyOptions {
 // Every strategy and layer format, the runs interleaved (run 1 of each case,
 // then run 2, ...) so that the machine's drift falls on all cases alike.
 template <typename T>
-void strategies_for(Transport& t, const ImageOf<T>& mine, const char* pixels, double active, const StrategyOptions& so) {
-  const Model model = measure_model(mine, t.size(), so.reps);
+void strategies_for(Transport& t, const RankLayers<T>& layers, const char* pixels, const StrategyOptions& so) {
+  const Model model = measure_model(layers.image, t.size(), so.reps);
   std::vector<Case> cases;
   for (const CompositeStrategyInfo& info : composite_strategies())
     for (int radix : std::string(info.name) == "radixk" ? so.radix : std::vector<int>{0})
       for (const std::string& sparse : so.sparse)
-        cases.push_back({pixels, active, parse_composite_strategy(info.name, radix), parse_layer_format(sparse)});
+        cases.push_back({pixels, parse_composite_strategy(info.name, radix), parse_layer_format(sparse)});
   std::vector<Timings> timings(cases.size());
   for (int run = 0; run < so.runs; ++run)
-    for (size_t i = 0; i < cases.size(); ++i) time_case(t, mine, cases[i], so.reps, timings[i]);
-  for (size_t i = 0; i < cases.size(); ++i) print_case(t, mine, cases[i], model, so.reps, timings[i]);
+    for (size_t i = 0; i < cases.size(); ++i) time_case(t, layers, cases[i], so.reps, timings[i]);
+  for (size_t i = 0; i < cases.size(); ++i) print_case(t, layers, cases[i], model, so.reps, timings[i]);
+}
+
+// Both pixel types: float as given, and rounded to 8 bits.
+void strategies_for_both(Transport& t, RankLayers<float> layers, const StrategyOptions& so) {
+  RankLayers<uint8_t> eight{layers.scene, layers.active, to_rgba8(layers.image), layers.valid, layers.order};
+  strategies_for(t, layers, "rgba32f", so);
+  strategies_for(t, eight, "rgba8", so);
 }
 
 void strategies(MpiSession& mpi, const StrategyOptions& so) {
+  Transport& t = mpi.transport();
   for (int size : so.sizes)
-    for (double active : so.active) {
-      const Image mine = layer_image(size, active, mpi.transport().rank() + 1);
-      strategies_for(mpi.transport(), mine, "rgba32f", active, so);
-      strategies_for(mpi.transport(), to_rgba8(mine), "rgba8", active, so);
-    }
+    for (double active : so.active) strategies_for_both(t, disc_layers(t.size(), active, layer_image(size, active, t.rank() + 1)), so);
+}
+
+// This rank's layer of the scene that volren's options describe, rendered
+// once by volren's own pipeline.
+void volume_strategies(MpiSession& mpi, std::vector<std::string> volren_args, const StrategyOptions& so) {
+  volren_args.insert(volren_args.begin(), "volren");
+  std::vector<char*> argv;
+  for (std::string& a : volren_args) argv.push_back(a.data());
+  const std::optional<Options> o = parse_options(static_cast<int>(argv.size()), argv.data());
+  if (!o) return;
+  RankVolume loaded = load_rank_volume(*o, mpi);
+  std::vector<TransferFunction> tfs{loaded.scene.tf};
+  FramePipeline pipeline(*o, &mpi, std::move(loaded), std::move(tfs));
+  RankLayer layer = pipeline.render_layer(pipeline.request(o->view));
+  Transport& t = mpi.transport();
+  const double pixels = double(layer.image.width) * layer.image.height;
+  const double active = mean_over_ranks<1>({double(active_pixels_of(layer.image)) / pixels}, t.size())[0];
+  strategies_for_both(t, {o->scene.input.c_str(), active, std::move(layer.image), layer.rect, layer.front_to_back},
+                      so);
 }
 
 void point_to_point(long long max_bytes) {
@@ -230,11 +291,35 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1 << 20));
   st->add_option("--reps", so.reps, "composites per timing")->check(CLI::Range(1, 10000));
   st->add_option("--runs", so.runs, "timings per case (the median is printed)")->check(CLI::Range(1, 1000));
+  auto* volume = app.add_subcommand("volume", "the same, on each rank's real layer of a scene: volren's options after --");
+  volume->add_option("--sparse", so.sparse, "layer formats to try: on, off, auto")->delimiter(',')
+      ->check(CLI::IsMember({"on", "off", "auto"}));
+  volume->add_option("--radix", so.radix, "radix-k's k values to try (0: its default)")->delimiter(',')
+      ->check(CLI::Range(0, 1 << 20));
+  volume->add_option("--reps", so.reps, "composites per timing")->check(CLI::Range(1, 10000));
+  volume->add_option("--runs", so.runs, "timings per case (the median is printed)")->check(CLI::Range(1, 1000));
   auto* p2p = app.add_subcommand("p2p", "pairwise MPI_Sendrecv bandwidth against message size");
   p2p->add_option("--max-bytes", max_bytes, "largest message")->check(CLI::Range(1024LL, 1LL << 30));
+  // volren's options, after "--", are volren's to parse.
+  std::vector<std::string> volren_args;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--") {
+      volren_args.assign(argv + i + 1, argv + argc);
+      argc = i;
+      break;
+    }
   CLI11_PARSE(app, argc, argv);
   MpiSession mpi(&argc, &argv);
-  if (st->parsed()) strategies(mpi, so);
-  if (p2p->parsed()) point_to_point(max_bytes);
-  return 0;
+  try {
+    if (st->parsed()) strategies(mpi, so);
+    if (volume->parsed()) volume_strategies(mpi, volren_args, so);
+    if (p2p->parsed()) point_to_point(max_bytes);
+    return 0;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "composite_bench: error: %s: %s\n", e.where().c_str(), e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "composite_bench: error: %s\n", e.what());
+  }
+  mpi.abort(1);
+  return 1;
 }

@@ -8,7 +8,8 @@ Usage: run_composite.py --mpirun MPIRUN --bench COMPOSITE_BENCH --volren VOLREN 
    sparse_crossover in volren/src/composite/layer.h.
 2. Strategies against image size (256^2 to 2048^2, N = 4) and against N
    (2, 3, 4, 6, 8 at 1024^2), for layers with 10%, 50% and 100% of their
-   pixels active, dense and automatic, beside the direct-send model
+   pixels active and (against N) for the stent's real per-rank layers,
+   dense and automatic, beside the direct-send model
    (2t + c)(N-1)/N, with t and c measured in the same run; rank 0's final
    gather apart; bytes sent per rank beside the active pixels they carry.
    With --plots: the seed thesis's figures 3.4 and 3.5 as PNGs (gnuplot).
@@ -44,11 +45,14 @@ def json_lines(text):
     return [json.loads(line) for line in text.splitlines() if line.startswith("{")]
 
 
-def bench(args, ranks, **options):
-    """composite_bench strategies with --name value options (lists joined by commas)."""
-    cmd = [args.bench, "strategies"]
+def bench(args, ranks, subcommand="strategies", volren=(), **options):
+    """composite_bench strategies (or volume, with volren's options) with --name value options
+    (lists joined by commas)."""
+    cmd = [args.bench, subcommand]
     for name, value in options.items():
         cmd += ["--" + name, ",".join(map(str, value)) if isinstance(value, (list, tuple)) else str(value)]
+    if volren:
+        cmd += ["--", *volren]
     return json_lines(mpirun(args, ranks, *cmd))
 
 
@@ -141,6 +145,21 @@ def strategies(args):
     strategy_table(f"Strategies against N, {256 if args.quick else 1024}² (model × N / {CORES} cores where N > {CORES})",
                    rows)
     plot(args, rows, "ranks", "ranks N", "composite_ranks.png", "Compositing time against N, 1024² (figure 3.5)")
+    stent_strategies(args)
+
+
+def stent_strategies(args):
+    """The strategies on the stent's real layers: each rank's brick rendered by volren once."""
+    if not args.stent or not os.path.exists(args.stent):
+        print(f"\n(strategies on the stent's layers skipped: no stent volume at {args.stent})")
+        return
+    size = 256 if args.quick else 1024
+    rows = []
+    for n in (2,) if args.quick else (2, 3, 4, 6, 8):
+        rows += bench(args, n, "volume", volren=("--input", args.stent, "--tf", "ct-bone", "--size", f"{size}x{size}"),
+                      sparse=("off", "auto"), reps=2 if args.quick else 3, runs=1 if args.quick else 3)
+    strategy_table(f"Strategies against N, the stent's layers ({size}², ct-bone, the default view; "
+                   f"active: the mean share of a rank's viewport)", rows)
 
 
 def radix_k(args):

@@ -102,26 +102,28 @@ double FramePipeline::show_step(int step) {
   return ms_since(start);
 }
 
-Image FramePipeline::composite(const Image& mine, const ScreenRect& rect, const Camera& cam, Target rendered,
-                               CompositeStats* cs) {
-  const std::vector<size_t> order = front_to_back(rv_.bricks, cam);
-  return composite_frame(o_, rendered, mpi_->transport(), mine, rect, std::vector<int>(order.begin(), order.end()),
-                         blend_, cs);
+RankLayer FramePipeline::render_layer(const FrameRequest& r, FrameStats* stats) {
+  show_step(r.step);
+  SliceRenderer& renderer = *built(r, nullptr).renderer;
+  const Camera cam(r.view, rv_.whole.bounds());
+  RankLayer out{Image(r.view.width, r.view.height), {}, {}};
+  FrameStats own;
+  out.rect = renderer.render(cam, out.image, stats ? *stats : own);
+  for (size_t rank : front_to_back(rv_.bricks, cam)) out.front_to_back.push_back(static_cast<int>(rank));
+  return out;
 }
 
 FrameResult FramePipeline::render(const FrameRequest& r) {
   FrameResult out;
   out.step_upload_ms = show_step(r.step);
   const Built& entry = built(r, &out.setup_ms);
-  SliceRenderer& renderer = *entry.renderer;
   out.target = entry.target.target;
   out.target_warning = entry.target.warning;
   const auto start = Clock::now();
-  const Camera cam(r.view, rv_.whole.bounds());
-  Image mine(r.view.width, r.view.height);
-  out.rect = renderer.render(cam, mine, out.render);
+  RankLayer mine = render_layer(r, &out.render);
+  out.rect = mine.rect;
   if (!mpi_) {
-    out.image = std::move(mine);
+    out.image = std::move(mine.image);
     out.frame_ms = ms_since(start);
     return out;
   }
@@ -130,7 +132,8 @@ FrameResult FramePipeline::render(const FrameRequest& r) {
   mpi_->barrier();
   out.sync_wait_ms = ms_since(wait_start);
   const auto composite_start = Clock::now();
-  out.image = composite(mine, out.rect, cam, out.target, &out.composite);
+  out.image = composite_frame(o_, out.target, mpi_->transport(), mine.image, mine.rect, mine.front_to_back, blend_,
+                              &out.composite);
   out.composite_ms = ms_since(composite_start);
   out.frame_ms = ms_since(start);
   return out;

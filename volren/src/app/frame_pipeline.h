@@ -50,6 +50,13 @@ struct FrameResult {
   double frame_ms = 0;        // rendering to composite, wall clock (no step upload, no setup)
 };
 
+// This rank's part of a frame before compositing.
+struct RankLayer {
+  Image image;                     // the whole viewport, empty outside rect
+  ScreenRect rect;                 // what it read back
+  std::vector<int> front_to_back;  // every rank, in visibility order
+};
+
 class FramePipeline {
  public:
   // mpi: null for one process, which then renders rv as its one brick.
@@ -62,6 +69,10 @@ class FramePipeline {
 
   // Collective under mpirun: every rank asks for the same frame.
   FrameResult render(const FrameRequest& r);
+
+  // This rank's image of a frame and the visibility order, not composited
+  // (bench/composite times every strategy on the stent's real layers).
+  RankLayer render_layer(const FrameRequest& r, FrameStats* stats = nullptr);
 
   // The renderer of a request, built when new, with the target the guard
   // chose (rank 0 prints its warning, each text once). Adds the time taken
@@ -94,7 +105,6 @@ class FramePipeline {
   Built& built(const FrameRequest& r, double* setup_ms);
   int longest_ray_slices(double slices_per_voxel) const;
   double show_step(int step);
-  Image composite(const Image& mine, const ScreenRect& rect, const Camera& cam, Target rendered, CompositeStats* cs);
 
   const Options& o_;
   MpiSession* mpi_;
