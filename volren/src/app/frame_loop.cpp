@@ -23,7 +23,7 @@ int run_reference(const Options& o, const LoadedScene& scene) {
   rs.samples_per_voxel = o.output.reference_rate > 0 ? o.output.reference_rate : o.render.slices_per_voxel;
   rs.lighting = o.render.lighting;
   const auto t = Clock::now();
-  const Image img = render_reference(field, scene.tf, Camera(o.view, field.geometry().bounds()), rs);
+  const Image img = render_reference(field, scene.tf, Camera(o.view, field.geometry()), rs);
   if (o.output.stats)
     std::printf("reference: %s, %g samples per voxel, %.1f ms\n", scene.description.c_str(),
                 rs.samples_per_voxel, ms_since(t));

@@ -50,7 +50,7 @@ void FramePipeline::set_count_samples(bool on) {
 // other run (an orbit, the viewer, perspective rays) may cross the diagonal.
 int FramePipeline::longest_ray_slices(double slices_per_voxel) const {
   const bool one_direction = !o_.serve.enabled && o_.output.frames == 1 && o_.view.fov_deg <= 0;
-  const Vec3 forward = Camera(o_.view, rv_.whole.bounds()).forward();
+  const Vec3 forward = Camera(o_.view, rv_.whole).forward();
   return volren::longest_ray_slices(rv_.whole, slices_per_voxel, one_direction ? &forward : nullptr);
 }
 
@@ -79,7 +79,7 @@ FramePipeline::Built& FramePipeline::built(const FrameRequest& r, double* setup_
   ViewParams widest = o_.view;
   widest.width = k.width;
   widest.height = k.height;
-  s.max_ray_stretch = Camera(widest, rv_.whole.bounds()).max_ray_stretch();
+  s.max_ray_stretch = Camera(widest, rv_.whole).max_ray_stretch();
   const RankScene scene{rv_.whole, rv_.bricks[static_cast<size_t>(rank())], &rv_.region, rv_.scene.range, &tf};
   if (renderers_.size() >= kRenderersKept) renderers_.pop_back();  // before building: one fewer texture at a time
   renderers_.push_front({k, choice, std::make_unique<SliceRenderer>(gl_, s, scene, k.width, k.height)});
@@ -105,7 +105,7 @@ double FramePipeline::show_step(int step) {
 RankLayer FramePipeline::render_layer(const FrameRequest& r, FrameStats* stats) {
   show_step(r.step);
   SliceRenderer& renderer = *built(r, nullptr).renderer;
-  const Camera cam(r.view, rv_.whole.bounds());
+  const Camera cam(r.view, rv_.whole);
   RankLayer out{Image(r.view.width, r.view.height), {}, {}};
   FrameStats own;
   out.rect = renderer.render(cam, out.image, stats ? *stats : own);

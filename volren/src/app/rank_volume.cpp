@@ -29,6 +29,7 @@ std::optional<RawLayout> raw_layout_of(const SceneOptions& so) {
 struct SceneGeometry {
   int64_t dims[3];
   double spacing[3];
+  double axes[3][3];  // VolumeGeometry::axes, by columns
   double range_lo, range_hi;
 };
 
@@ -70,7 +71,8 @@ Volume scatter_bricks(const Volume* whole, const std::vector<Brick>& bricks, Tra
 
 // The grid and bricks of `rv.whole` for this camera and rank count.
 void cut_into_bricks(RankVolume& rv, const Options& o, int ranks) {
-  rv.settings.max_ray_stretch = Camera(o.view, rv.whole.bounds()).max_ray_stretch();
+  rv.settings.max_ray_stretch = Camera(o.view, rv.whole).max_ray_stretch();
+  rv.settings.frame_stretch = rv.whole.frame_stretch();
   rv.grid = rank_grid(rv.whole.dims, ranks);
   rv.bricks = split_into_bricks(rv.whole, rv.grid, rv.settings.ghost_voxels());
 }
@@ -78,7 +80,7 @@ void cut_into_bricks(RankVolume& rv, const Options& o, int ranks) {
 // Raw data: each rank reads its brick; the range is agreed with MPI.
 void read_own_brick(RankVolume& rv, const Options& o, const RawLayout& layout, const std::string& input,
                     MpiSession& mpi) {
-  rv.whole = {layout.format.dims, layout.format.spacing};
+  rv.whole = {layout.format.dims, layout.format.spacing, layout.format.axes};
   rv.scene.description += " " + dims_text(rv.whole.dims) + " " + voxel_type_name(layout.format.type);
   cut_into_bricks(rv, o, mpi.transport().size());
   const Brick& mine = rv.bricks[static_cast<size_t>(mpi.transport().rank())];
@@ -100,18 +102,25 @@ void receive_brick_from_root(RankVolume& rv, const Options& o, const SceneOption
     rv.scene = load_scene(first);
     rv.whole = VolumeGeometry::of(rv.scene.volume);
     g = {{rv.whole.dims[0], rv.whole.dims[1], rv.whole.dims[2]},
-         {rv.whole.spacing[0], rv.whole.spacing[1], rv.whole.spacing[2]}, rv.scene.range.lo, rv.scene.range.hi};
+         {rv.whole.spacing[0], rv.whole.spacing[1], rv.whole.spacing[2]},
+         {},
+         rv.scene.range.lo,
+         rv.scene.range.hi};
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) g.axes[c][r] = rv.whole.axes.col[size_t(c)][r];
     for (int r = 1; r < t.size(); ++r) t.send(r, kGeometry, bytes_of(g));
   } else {
     const Message m = t.receive(0, kGeometry);
     if (m.size() != sizeof g) throw std::runtime_error("scatter: geometry message of the wrong size");
     std::memcpy(&g, m.data(), sizeof g);
-    rv.whole = {{g.dims[0], g.dims[1], g.dims[2]}, {g.spacing[0], g.spacing[1], g.spacing[2]}};
+    rv.whole = {{g.dims[0], g.dims[1], g.dims[2]}, {g.spacing[0], g.spacing[1], g.spacing[2]}, {}};
+    for (int c = 0; c < 3; ++c) rv.whole.axes.col[size_t(c)] = {g.axes[c][0], g.axes[c][1], g.axes[c][2]};
     rv.scene.range = {g.range_lo, g.range_hi};
   }
   cut_into_bricks(rv, o, t.size());
   rv.region = scatter_bricks(t.rank() == 0 ? &rv.scene.volume : nullptr, rv.bricks, t);
   rv.region.spacing = rv.whole.spacing;
+  rv.region.axes = rv.whole.axes;
   rv.scene.volume = Volume{};  // only the brick is kept
 }
 
@@ -133,6 +142,7 @@ RankVolume load_whole_volume(const Options& o) {
   warn_about_orientation(first);
   RankVolume rv{load_scene(first), {}, o.render, {1, 1, 1}, {}, {}};
   rv.whole = VolumeGeometry::of(rv.scene.volume);
+  rv.settings.frame_stretch = rv.whole.frame_stretch();
   rv.bricks = {whole_volume_scene(rv.scene.volume, rv.scene.range, rv.scene.tf).brick};
   rv.region = std::move(rv.scene.volume);
   return rv;

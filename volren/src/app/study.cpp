@@ -42,7 +42,7 @@ StudyScene make_scene(const std::string& name, const StudyOptions& o) {
     constexpr int n = 64;
     StudyScene s{name, sphere_field(n), {0, 1}, TransferFunction::step(0.5, kAnalyticInside), view, {}};
     s.truth = render_analytic({AnalyticShape::sphere, n, kAnalyticInside},
-                              Camera(view, VolumeGeometry::of(s.volume).bounds()));
+                              Camera(view, VolumeGeometry::of(s.volume)));
     return s;
   }
   SceneOptions so;
@@ -58,7 +58,7 @@ StudyScene make_scene(const std::string& name, const StudyOptions& o) {
   ReferenceSettings rs;
   rs.samples_per_voxel = o.truth_rate;
   const FieldSampler field(s.volume, s.range);
-  s.truth = render_reference(field, s.tf, Camera(view, field.geometry().bounds()), rs);
+  s.truth = render_reference(field, s.tf, Camera(view, field.geometry()), rs);
   return s;
 }
 
@@ -66,7 +66,7 @@ StudyScene make_scene(const std::string& name, const StudyOptions& o) {
 StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings& rs, int frames, Image* out) {
   const RankScene rank = whole_volume_scene(s.volume, s.range, s.tf);
   SliceRenderer r(gl, rs, rank, s.view.width, s.view.height);
-  const Camera cam(s.view, rank.whole.bounds());
+  const Camera cam(s.view, rank.whole);
   Image img(s.view.width, s.view.height);
   FrameStats st;
   r.render(cam, img, st);  // warm-up: shader compile and first upload
@@ -110,7 +110,7 @@ std::vector<StudyRow> run_study(const StudyOptions& o) {
     ProgressBar progress(name, total);
     int done = 0;
     const VolumeGeometry geometry = VolumeGeometry::of(scene.volume);
-    const Vec3 forward = Camera(scene.view, geometry.bounds()).forward();
+    const Vec3 forward = Camera(scene.view, geometry).forward();
     for (Classification c : modes)
       for (double spv : o.slices_per_voxel) {
         Image exact, img;

@@ -1,6 +1,7 @@
 #include "core/bricks.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace volren {
@@ -8,6 +9,20 @@ namespace volren {
 Box VolumeGeometry::box_of(const Index3& lo, const Index3& hi) const {
   return {{world(0, lo[0]), world(1, lo[1]), world(2, lo[2])},
           {world(0, hi[0]), world(1, hi[1]), world(2, hi[2])}};
+}
+
+double VolumeGeometry::frame_stretch() const {
+  bool orthonormal = true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      orthonormal = orthonormal && std::abs(dot(axes.col[size_t(i)], axes.col[size_t(j)]) - (i == j)) < 1e-12;
+  if (orthonormal) return 1;
+  // The largest singular value of axes^-1, by power iteration on
+  // axes^-T axes^-1; it converges from below, hence the margin.
+  const Mat3 inverse_t = axes.inverse_transposed();
+  Vec3 v{1, 1, 1};
+  for (int i = 0; i < 200; ++i) v = normalize(inverse_t * inverse_t.transposed_times(v));
+  return 1.001 * length(inverse_t.transposed_times(v));
 }
 
 double VolumeGeometry::min_spacing() const {

@@ -18,10 +18,17 @@ namespace volren {
 struct VolumeGeometry {
   Index3 dims{1, 1, 1};
   std::array<double, 3> spacing{1, 1, 1};
+  // The world directions of the volume's x, y and z (unit length): world =
+  // axes * p for p in the volume's own frame, where boxes are axis-aligned.
+  Mat3 axes;
 
-  static VolumeGeometry of(const Volume& v) { return {v.dims, v.spacing}; }
-  // World coordinate of voxel-unit position u (voxel i spans [i, i+1]).
+  static VolumeGeometry of(const Volume& v) { return {v.dims, v.spacing, v.axes}; }
+  // Coordinate in the volume's frame (centred, in world units) of
+  // voxel-unit position u (voxel i spans [i, i+1]).
   double world(int axis, double u) const { return (u - 0.5 * dims[axis]) * spacing[axis]; }
+  // The most a world length grows in the volume's frame: 1 when the axes
+  // are orthonormal (rotated or mirrored), more when they shear.
+  double frame_stretch() const;
   Box box_of(const Index3& lo, const Index3& hi) const;
   Box bounds() const { return box_of({0, 0, 0}, dims); }
   double min_spacing() const;

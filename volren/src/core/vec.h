@@ -23,6 +23,27 @@ inline Vec3 cross(Vec3 a, Vec3 b) {
 inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
 inline Vec3 normalize(Vec3 a) { return a * (1.0 / length(a)); }
 
+// A 3x3 matrix by its columns: M * v = col[0] v.x + col[1] v.y + col[2] v.z.
+struct Mat3 {
+  std::array<Vec3, 3> col{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  Vec3 operator*(Vec3 v) const { return col[0] * v.x + col[1] * v.y + col[2] * v.z; }
+  // The transpose's product: (dot(col[0], v), dot(col[1], v), dot(col[2], v)).
+  Vec3 transposed_times(Vec3 v) const { return {dot(col[0], v), dot(col[1], v), dot(col[2], v)}; }
+  double determinant() const { return dot(col[0], cross(col[1], col[2])); }
+  // The inverse's transpose (its columns are the inverse's rows), so that
+  // M^-1 v = inverse_transposed().transposed_times(v).
+  Mat3 inverse_transposed() const {
+    const double det = determinant();
+    return {{cross(col[1], col[2]) * (1 / det), cross(col[2], col[0]) * (1 / det), cross(col[0], col[1]) * (1 / det)}};
+  }
+  bool operator==(const Mat3& o) const {
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r)
+        if (col[c][r] != o.col[c][r]) return false;
+    return true;
+  }
+};
+
 // Column-major 4x4, as GL expects it: m[col * 4 + row].
 struct Mat4 {
   std::array<double, 16> m{};

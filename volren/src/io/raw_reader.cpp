@@ -115,6 +115,7 @@ Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& 
   Volume v;
   v.dims = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
   v.spacing = f.spacing;
+  v.axes = f.axes;
   v.source_type = f.type;
   std::FILE* file = std::fopen(layout.path.c_str(), "rb");
   if (!file) throw InputError(where, std::string("cannot open: ") + std::strerror(errno));
@@ -145,6 +146,7 @@ Volume read_raw(const std::string& path, const RawFormat& format) {
   Volume v;
   v.dims = format.dims;
   v.spacing = format.spacing;
+  v.axes = format.axes;
   v.source_type = format.type;
   const size_t element = voxel_type_size(format.type);
   const uint64_t needed = static_cast<uint64_t>(v.voxel_count()) * element;

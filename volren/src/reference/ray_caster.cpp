@@ -48,10 +48,10 @@ void cast_pixel(const FieldSampler& field, const TransferFunction& tf, const Cam
     if (!bounds.contains(p)) continue;
     const Rgba c = tf.at(field.at(p));
     if (c.a <= 0) continue;
-    // |direction| is the ray length per unit of depth (1 when orthographic).
-    const double alpha = correct_opacity(c.a, ratio * length(direction));
+    // The ray's world length per unit of depth (1 when orthographic).
+    const double alpha = correct_opacity(c.a, ratio * cam.world_length(direction));
     double factor = 1, highlight = 0;
-    if (s.lighting) headlight(field.gradient(p), cam.forward(), factor, highlight);
+    if (s.lighting) headlight(cam.world_gradient(field.gradient(p)), cam.world_forward(), factor, highlight);
     const double w = transmittance * alpha;
     r += w * (c.r * factor + highlight);
     g += w * (c.g * factor + highlight);

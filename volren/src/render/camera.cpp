@@ -9,50 +9,65 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 }
 
-Camera::Camera(const ViewParams& p, const Box& bounds)
-    : perspective_(p.fov_deg > 0), width_(p.width), height_(p.height) {
+Camera::Camera(const ViewParams& p, const Box& bounds, const Mat3& axes)
+    : perspective_(p.fov_deg > 0), width_(p.width), height_(p.height), axes_(axes),
+      inverse_t_(axes.inverse_transposed()), placed_(!(axes == Mat3{})) {
   const double az = p.azimuth_deg * kDeg, el = p.elevation_deg * kDeg;
   const Vec3 to_eye{std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el)};
-  forward_ = to_eye * -1.0;
-  right_ = {std::cos(az), std::sin(az), 0.0};
-  up_ = cross(right_, forward_);
-  target_ = bounds.centre();
-  const double radius = 0.5 * length(bounds.hi - bounds.lo);
+  // The world camera first: about the volume's centre, fitting the sphere
+  // around its corners as placed.
+  const Vec3 forward = to_eye * -1.0;
+  const Vec3 right{std::cos(az), std::sin(az), 0.0};
+  const Vec3 up = cross(right, forward);
+  // (Without a placement every step below is skipped, not multiplied by
+  // the identity, so the numbers are the axis-aligned camera's to the bit.)
+  const bool placed = placed_;
+  const Vec3 target = placed ? axes_ * bounds.centre() : bounds.centre();
+  // Half the longest diagonal of the placed box.
+  const Vec3 extent = bounds.hi - bounds.lo;
+  double radius = 0;
+  for (int signs = 0; signs < 4; ++signs) {
+    const Vec3 diagonal{extent.x, signs & 1 ? -extent.y : extent.y, signs & 2 ? -extent.z : extent.z};
+    radius = std::max(radius, 0.5 * length(placed ? axes_ * diagonal : diagonal));
+  }
   const double aspect = static_cast<double>(width_) / height_;
   // The bounding sphere fits the shorter side of the image at zoom 1.
   const double fit = radius / std::min(1.0, aspect);
 
+  Vec3 eye, pixel_dx, pixel_dy;
   double near_d, far_d;
   if (perspective_) {
     const double tan_half = std::tan(0.5 * p.fov_deg * kDeg);
     const double distance = fit / std::sin(std::atan(tan_half)) / p.zoom;
-    eye_ = target_ + to_eye * std::max(distance, radius * 1e-3);
+    eye = target + to_eye * std::max(distance, radius * 1e-3);
     const double half_h = tan_half;  // at depth 1
-    pixel_dy_ = up_ * (2.0 * half_h / height_);
-    pixel_dx_ = right_ * (2.0 * half_h * aspect / width_);
+    pixel_dy = up * (2.0 * half_h / height_);
+    pixel_dx = right * (2.0 * half_h * aspect / width_);
     // No depth buffer is used, so the near plane can sit very close: slice
     // planes just in front of an eye inside the volume must not be clipped.
-    near_d = std::max(1e-6 * radius, length(eye_ - target_) - radius * 1.01);
-    far_d = length(eye_ - target_) + radius * 1.01;
+    near_d = std::max(1e-6 * radius, length(eye - target) - radius * 1.01);
+    far_d = length(eye - target) + radius * 1.01;
+    // (the ray through the corner of pixel (0, 0))
+    max_ray_stretch_ = length(forward + (pixel_dx * (0 - 0.5 * width_) + pixel_dy * (0 - 0.5 * height_)));
   } else {
     const double half_h = fit / p.zoom;
-    eye_ = target_ + to_eye * (radius * 1.01);
-    pixel_dy_ = up_ * (2.0 * half_h / height_);
-    pixel_dx_ = right_ * (2.0 * half_h * aspect / width_);
+    eye = target + to_eye * (radius * 1.01);
+    pixel_dy = up * (2.0 * half_h / height_);
+    pixel_dx = right * (2.0 * half_h * aspect / width_);
     near_d = 0;
     far_d = radius * 2.02;
   }
 
   // View matrix: rows right, up, -forward; translation from the eye.
   Mat4 view = Mat4::identity();
-  const Vec3 axes[3] = {right_, up_, forward_ * -1.0};
+  const Vec3 view_axes[3] = {right, up, forward * -1.0};
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) view.at(r, c) = axes[r][c];
-    view.at(r, 3) = -dot(axes[r], eye_);
+    for (int c = 0; c < 3; ++c) view.at(r, c) = view_axes[r][c];
+    view.at(r, 3) = -dot(view_axes[r], eye);
   }
   Mat4 proj;
-  const double sx = 2.0 / (width_ * length(pixel_dx_));
-  const double sy = 2.0 / (height_ * length(pixel_dy_));
+  const double sx = 2.0 / (width_ * length(pixel_dx));
+  const double sy = 2.0 / (height_ * length(pixel_dy));
   if (perspective_) {
     proj.at(0, 0) = sx;
     proj.at(1, 1) = sy;
@@ -67,6 +82,26 @@ Camera::Camera(const ViewParams& p, const Box& bounds)
     proj.at(3, 3) = 1.0;
   }
   view_projection_ = proj * view;
+  if (placed) {
+    Mat4 placement = Mat4::identity();  // the volume's frame to the world
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) placement.at(r, c) = axes_.col[size_t(c)][r];
+    view_projection_ = view_projection_ * placement;
+  }
+
+  // Then the same camera in the volume's frame: points and directions by
+  // the inverse, the plane normal and image coordinates by the transpose.
+  world_forward_ = forward;
+  auto point = [&](Vec3 v) { return placed ? inverse_t_.transposed_times(v) : v; };
+  auto covector = [&](Vec3 v) { return placed ? axes_.transposed_times(v) : v; };
+  forward_ = point(forward);
+  normal_ = covector(forward);
+  right_ = covector(right);
+  up_ = covector(up);
+  eye_ = point(eye);
+  target_ = bounds.centre();
+  pixel_dx_ = point(pixel_dx);
+  pixel_dy_ = point(pixel_dy);
 }
 
 Vec3 Camera::point_on_plane(double fx, double fy, double depth) const {
@@ -74,13 +109,6 @@ Vec3 Camera::point_on_plane(double fx, double fy, double depth) const {
   pixel_ray(fx, fy, origin, direction);
   if (perspective_) return origin + direction * depth;
   return origin + forward_ * (depth - this->depth(origin));
-}
-
-double Camera::max_ray_stretch() const {
-  if (!perspective_) return 1;
-  Vec3 origin, direction;
-  pixel_ray(0, 0, origin, direction);
-  return length(direction);
 }
 
 void Camera::pixel_ray(double fx, double fy, Vec3& origin, Vec3& direction) const {

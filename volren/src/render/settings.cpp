@@ -43,7 +43,7 @@ int RenderSettings::ghost_voxels() const {
   // The front and back samples lie half a plane spacing along the ray: at
   // most stretch / (2 * slices_per_voxel) voxels of the smallest spacing.
   if (classification == Classification::preintegrated)
-    g += static_cast<int>(std::ceil(0.5 * max_ray_stretch / slices_per_voxel));
+    g += static_cast<int>(std::ceil(0.5 * max_ray_stretch * frame_stretch / slices_per_voxel));
   return g;
 }
 

@@ -38,6 +38,9 @@ struct RenderSettings {
   // samples reach this much further. The renderer refuses cameras wider than
   // it was built for.
   double max_ray_stretch = 1;
+  // VolumeGeometry::frame_stretch() of the volume: how much further
+  // pre-integration's samples reach in the volume's frame when its axes shear.
+  double frame_stretch = 1;
 
   // Nodes of the table the classification looks up (post or pre-integrated).
   int table_nodes() const { return classification == Classification::preintegrated ? preintegrated_size : table_size; }

@@ -44,6 +44,10 @@ uniform vec3 tex_origin;   // world position of the texture's lower corner
 uniform vec3 tex_scale;    // 1 / texture extent in world units
 uniform vec3 voxel;        // world spacing of the voxels
 uniform vec2 table_map;    // normalized value -> table coordinate
+#if PLACED
+uniform mat3 to_world;         // the volume's frame to the world (its NRRD space directions)
+uniform mat3 normal_to_world;  // its inverse's transpose, for gradients
+#endif
 uniform sampler3D volume;  // normalized values (pre: classified RGBA)
 uniform sampler3D scalars; // pre with lighting: the normalized values
 uniform sampler1D table;
@@ -79,7 +83,13 @@ void shade(vec3 p, out float factor, out float highlight) {
   vec3 g = vec3(scalar_at(p + vec3(voxel.x, 0, 0)) - scalar_at(p - vec3(voxel.x, 0, 0)),
                 scalar_at(p + vec3(0, voxel.y, 0)) - scalar_at(p - vec3(0, voxel.y, 0)),
                 scalar_at(p + vec3(0, 0, voxel.z)) - scalar_at(p - vec3(0, 0, voxel.z))) / (2.0 * voxel);
+#if PLACED
+  // The world's gradient; dot(g, forward) is already the world's dot
+  // product with the view (forward is the rays' direction in this frame).
+  float len = length(normal_to_world * g);
+#else
   float len = length(g);
+#endif
   factor = 1.0;
   highlight = 0.0;
   if (len >= MIN_GRADIENT) {
@@ -111,7 +121,11 @@ void main() {
 #if STRETCHED_RAYS
   if (perspective) {
     vec3 offset = gl_FragCoord.x * pixel_dx + gl_FragCoord.y * pixel_dy;
+#if PLACED
+    float a = stretch_opacity(c.a, length(to_world * (ray_forward + offset)));
+#else
     float a = stretch_opacity(c.a, length(ray_forward + offset));
+#endif
 #if CLASSIFY_PREINTEGRATED
     c.rgb *= a / c.a;  // the slab's colour is premultiplied
 #endif
@@ -133,7 +147,7 @@ void main() {
 
 }  // namespace
 
-std::string slice_fragment_shader(Classification c, bool lighting, bool stretched_rays) {
+std::string slice_fragment_shader(Classification c, bool lighting, bool stretched_rays, bool placed) {
   std::string s = "#version 330 core\n";
   s += "#define STRETCHED_RAYS " + std::string(stretched_rays ? "1" : "0") + "\n";
   s += "#define CLASSIFY_PRE " + std::string(c == Classification::pre ? "1" : "0") + "\n";
@@ -145,6 +159,7 @@ std::string slice_fragment_shader(Classification c, bool lighting, bool stretche
   s += "#define SPECULAR " + std::to_string(Shading::specular) + "\n";
   s += "#define SHININESS " + std::to_string(Shading::shininess) + "\n";
   s += "#define MIN_GRADIENT " + std::to_string(Shading::min_gradient) + "\n";
+  s += "#define PLACED " + std::string(placed ? "1" : "0") + "\n";
   return s + kFragmentBody;
 }
 

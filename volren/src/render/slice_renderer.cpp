@@ -71,7 +71,7 @@ struct SliceRenderer::Impl {
       : scene(s), settings(rs), width(w), height(h),
         plane_spacing(s.whole.min_spacing() / rs.slices_per_voxel),
         program(slice_vertex_shader(),
-                slice_fragment_shader(rs.classification, rs.lighting, rs.max_ray_stretch > 1)),
+                slice_fragment_shader(rs.classification, rs.lighting, rs.max_ray_stretch > 1, !(s.whole.axes == Mat3{}))),
         framebuffer(w, h, internal_format(rs.target)) {
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
@@ -209,6 +209,16 @@ void SliceRenderer::Impl::set_uniforms(const Camera& cam, const SubBrick& sb) {
     vec3("ray_forward", cam.forward());
   }
   vec3("forward", cam.forward());
+  if (cam.placed()) {
+    auto mat3 = [&](const char* name, const Mat3& m) {
+      float f[9];
+      for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) f[c * 3 + r] = static_cast<float>(m.col[size_t(c)][r]);
+      glUniformMatrix3fv(program.uniform(name), 1, GL_FALSE, f);
+    };
+    mat3("to_world", cam.axes());
+    mat3("normal_to_world", cam.axes_inverse_transposed());
+  }
   vec3("pixel_dx", cam.pixel_dx());
   vec3("pixel_dy", cam.pixel_dy());
   glUniform1f(program.uniform("plane_spacing"), static_cast<float>(plane_spacing));
@@ -270,6 +280,8 @@ SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requeste
     throw InputError("--size", "image " + std::to_string(width) + "x" + std::to_string(height) +
                                    " is outside 1.." + std::to_string(gl.max_image_size()) +
                                    " per side (this driver's limit)");
+  if (settings_.frame_stretch < scene.whole.frame_stretch())
+    throw std::logic_error("SliceRenderer: RenderSettings::frame_stretch is below the volume's (its ghost is too thin)");
   impl_ = std::make_unique<Impl>(scene, settings_, width, height);
 
   max_3d_texture_size_ = gl.max_3d_texture_size();
