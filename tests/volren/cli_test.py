@@ -184,21 +184,6 @@ class CommandLineTest(unittest.TestCase):
                 self.assertLessEqual(worst * 255, 1.0, context)
                 self.assertGreater(max(images[context]), 0.1, f"{context}: the demo is not empty")
 
-    def test_rotated_space_directions_are_warned_once(self):
-        # The issue's 16^3 volume rotated 45 degrees about z by its header:
-        # not honoured yet, so the image is not where the header puts the
-        # volume, and that is said rather than silent.
-        with tempfile.TemporaryDirectory(prefix="volren-rotated-") as d:
-            rotated = os.path.join(d, "rotated.nrrd")
-            with open(rotated, "wb") as f:
-                f.write(b"NRRD0004\ntype: uint8\ndimension: 3\nspace: right-anterior-superior\nsizes: 16 16 16\n"
-                        b"space directions: (0.7071,0.7071,0) (-0.7071,0.7071,0) (0,0,1)\nencoding: raw\n\n" +
-                        bytes(range(256)) * 16)
-            r = run("--input", rotated, "--size", "16x16", "-o", os.path.join(d, "r.png"))
-            self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertRegex(r.stderr, r"^volren: warning: \S*rotated.nrrd: space directions rotate, shear or "
-                                       r"mirror the axes, which volren does not honour yet: [^\n]*\n$")
-
     def test_the_faint_cube_warns_and_is_promoted(self):
         """32^3 voxels of 255 in a one-voxel border of 0, white to alpha 5/255
         per voxel, 8 slices per voxel along an axis: rgba8 is 14/255 too

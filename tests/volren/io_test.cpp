@@ -452,10 +452,12 @@ TEST_F(IoTest, NrrdTimeIsTheFourthAxisOnly) {
   }
 }
 
-// "space directions" that rotate, shear or mirror the axes are not honoured
-// yet: they are named in one note (a warning), while directions that are
-// not a basis are an error. Axis-aligned ones give the spacing only.
-TEST_F(IoTest, NrrdSpaceDirectionsThatVolrenDoesNotHonourAreNamed) {
+// "space directions" place the volume: their lengths are the spacing and
+// their directions (made unit) the volume's axes in the world, for
+// rotated, sheared, mirrored and swapped axes alike, whole or read by a
+// rank (the raw layout); axis-aligned ones are exactly the identity, and
+// directions that are not a basis are an error.
+TEST_F(IoTest, NrrdSpaceDirectionsPlaceTheVolume) {
   using Directions = std::array<std::array<double, 3>, 3>;
   auto with_directions = [](const Directions& d) {
     SaveOptions o;
@@ -469,24 +471,36 @@ TEST_F(IoTest, NrrdSpaceDirectionsThatVolrenDoesNotHonourAreNamed) {
   const std::vector<size_t> sizes{2, 2, 2};
   const std::string file = path("oriented.nrrd");
   const double h = std::sqrt(0.5);
-  const std::pair<const char*, Directions> unhonoured[] = {
+  const std::pair<const char*, Directions> placed[] = {
       {"rotated 45 degrees about z", {{{h, h, 0}, {-h, h, 0}, {0, 0, 1}}}},
-      {"sheared", {{{1, 0, 0}, {0.5, 1, 0}, {0, 0, 1}}}},
+      {"sheared", {{{1, 0, 0}, {0.5, 1, 0}, {0, 0, 2}}}},
       {"mirrored (LPS from RAS)", {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}}},
+      {"left-handed", {{{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}},
       {"axes swapped", {{{0, 1, 0}, {1, 0, 0}, {0, 0, 1}}}}};
-  for (const auto& [name, d] : unhonoured) {
+  for (const auto& [name, d] : placed) {
     save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes), with_directions(d));
-    EXPECT_NE(nrrd_orientation_note(file).find("rotate, shear or mirror"), std::string::npos) << name;
-    EXPECT_EQ(read_nrrd(file).voxel_count(), 8) << name;  // read, and rendered axis-aligned
+    for (const Volume& v : {read_nrrd(file), read_raw_region(*nrrd_raw_layout(file), {0, 0, 0}, {2, 2, 2}, file)}) {
+      for (int a = 0; a < 3; ++a) {
+        const double len = std::sqrt(d[a][0] * d[a][0] + d[a][1] * d[a][1] + d[a][2] * d[a][2]);
+        EXPECT_NEAR(v.spacing[size_t(a)], len, 1e-12) << name;
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(v.axes.col[size_t(a)][i], d[a][i] / len, 1e-12) << name << " axis " << a;
+      }
+      const double det = v.axes.determinant();
+      const double expected_sign = std::string(name).find("handed") != std::string::npos ||
+                                           std::string(name).find("swapped") != std::string::npos
+                                       ? -1
+                                       : 1;
+      EXPECT_GT(det * expected_sign, 0) << name;
+      EXPECT_FALSE(v.axes == Mat3{}) << name;
+    }
   }
-  save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes), with_directions({{{0.5, 0, 0}, {0, 1, 0}, {0, 0, 2}}}));
-  EXPECT_EQ(nrrd_orientation_note(file), "");
-  EXPECT_EQ(read_nrrd(file).spacing, (std::array<double, 3>{0.5, 1, 2}));
+  save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes), with_directions({{{0.7, 0, 0}, {0, 1, 0}, {0, 0, 2}}}));
+  EXPECT_TRUE(read_nrrd(file).axes == Mat3{});
+  EXPECT_EQ(read_nrrd(file).spacing, (std::array<double, 3>{0.7, 1, 2}));
   save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes), with_directions({{{1, 0, 0}, {2, 0, 0}, {0, 0, 1}}}));
   EXPECT_NE(error_of([&] { read_nrrd(file); }, file).find("space directions are not a basis"), std::string::npos);
-  EXPECT_NE(error_of([&] { nrrd_orientation_note(file); }, file).find("not a basis"), std::string::npos);
   save_nrrd(file, nrrdTypeFloat, sizes, zeros(sizes));  // no directions at all
-  EXPECT_EQ(nrrd_orientation_note(file), "");
+  EXPECT_TRUE(read_nrrd(file).axes == Mat3{});
 }
 
 // A fourth axis is time: each step reads as its own volume.

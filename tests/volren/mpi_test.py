@@ -133,6 +133,55 @@ class MpiTest(unittest.TestCase):
         self.expect_same_as_one_rank(persp, (2, 8), "stent-persp")
         self.expect_same_as_one_rank(persp, (2, 8), "stent8-persp", pixels="rgba8")
 
+    def write_placed(self, name, dims, voxels, directions, encoding="raw"):
+        """A uint8 NRRD whose header places its axes (space directions)."""
+        path = os.path.join(self.tmp.name, name + ".nrrd")
+        data = gzip.compress(bytes(voxels)) if encoding == "gzip" else bytes(voxels)
+        with open(path, "wb") as f:
+            f.write(("NRRD0004\ntype: uint8\ndimension: 3\nspace: right-anterior-superior\n"
+                     f"sizes: {dims[0]} {dims[1]} {dims[2]}\nspace directions: "
+                     + " ".join("(" + ",".join(repr(c) for c in d) + ")" for d in directions)
+                     + f"\nencoding: {encoding}\n\n").encode() + data)
+        return path
+
+    def test_axes_placed_by_the_header_on_one_and_two_ranks(self):
+        # A volume rotated 45 degrees about z by its header, at azimuth a, is
+        # the axis-aligned volume at a - 45: within 1e-5, orthographic and
+        # perspective, one process and two ranks, read by each rank (raw)
+        # or scattered from rank 0 (gzip). A sheared slab gives one rank's
+        # image on two (tests/volren/placement_test.cpp checks it against
+        # its exact integral).
+        dims = (20, 24, 16)
+        voxels = bytearray()
+        for z in range(dims[2]):
+            for y in range(dims[1]):
+                for x in range(dims[0]):
+                    r2 = (x - 6) ** 2 + 0.5 * (y - 15) ** 2 + 2 * (z - 9) ** 2
+                    voxels.append(round(255 * (0.8 * math.exp(-r2 / 30) + 0.2 * x / dims[0])))
+        c = math.cos(math.radians(45))
+        aligned = self.write_placed("aligned", dims, voxels, ((1, 0, 0), (0, 0.8, 0), (0, 0, 1.25)))
+        tf = os.path.join(self.tmp.name, "colourful.tf")
+        with open(tf, "w") as f:
+            f.write("0 0 0 0 0\n0.35 1 0.5 0.2 0.05\n1 0.2 0.6 1 0.5\n")
+        for encoding, fov in (("raw", "0"), ("gzip", "40")):
+            rotated = self.write_placed("rotated-" + encoding, dims, voxels,
+                                        ((c, c, 0), (-0.8 * c, 0.8 * c, 0), (0, 0, 1.25)), encoding)
+            common = ["--tf", tf, "--size", "64x56", "--fov", fov, "--lighting"]
+            turned = floats(self.render(None, ["--input", aligned, "--view", "30,20", *common], "turned" + fov))
+            unrotated = floats(self.render(None, ["--input", aligned, "--view", "75,20", *common], "plain" + fov))
+            for ranks in (None, 2):
+                with self.subTest(encoding=encoding, fov=fov, ranks=ranks):
+                    placed = floats(self.render(ranks, ["--input", rotated, "--view", "75,20", *common],
+                                                f"placed{fov}-{ranks}"))
+                    self.assertLessEqual(worst_difference(placed, turned), 1e-5)
+                    self.assertGreater(worst_difference(placed, unrotated), 0.05)
+        slab = bytearray(24 ** 3)
+        slab[8 * 24 * 24:16 * 24 * 24] = b"\xff" * (8 * 24 * 24)
+        sheared = self.write_placed("sheared", (24, 24, 24), slab,
+                                    ((0.9, 0.3, 0.1), (-0.2, 1.0, 0.25), (0.15, -0.3, 1.0)))
+        for i, view in enumerate((["--view", "30,20"], ["--view", "-50,35", "--fov", "40"])):
+            self.expect_same_as_one_rank(["--input", sheared, "--size", "64x56", *view], (2,), f"sheared{i}")
+
     def test_each_rank_reads_only_its_brick_of_raw_data(self):
         # A smooth uint16 field as a big-endian raw file, an attached raw NRRD and a detached one.
         nx, ny, nz = 30, 22, 36

@@ -27,12 +27,14 @@ class RenderTest : public ::testing::Test {
   static Image render(const Volume& v, const TransferFunction& tf, const RenderSettings& rs,
                       const ViewParams& view, ValueRange r = {0, 1}, FrameStats* stats = nullptr) {
     RenderSettings settings = rs;
-    settings.max_ray_stretch = Camera(view, VolumeGeometry::of(v).bounds()).max_ray_stretch();
+    const Camera cam(view, VolumeGeometry::of(v));  // where the volume's axes place it
+    settings.max_ray_stretch = cam.max_ray_stretch();
+    settings.frame_stretch = VolumeGeometry::of(v).frame_stretch();
     SliceRenderer renderer(gl(), settings, whole(v, r, tf), view.width, view.height);
     renderer.set_count_samples(stats != nullptr);
     Image img(view.width, view.height);
     FrameStats st;
-    renderer.render(Camera(view, VolumeGeometry::of(v).bounds()), img, st);
+    renderer.render(cam, img, st);
     if (stats) *stats = st;
     return img;
   }
@@ -43,7 +45,7 @@ class RenderTest : public ::testing::Test {
     ReferenceSettings s;
     s.samples_per_voxel = samples_per_voxel;
     s.lighting = lighting;
-    return render_reference(field, tf, Camera(view, field.geometry().bounds()), s);
+    return render_reference(field, tf, Camera(view, field.geometry()), s);
   }
 
  private:

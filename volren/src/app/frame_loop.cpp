@@ -75,7 +75,6 @@ int run_frames(const Options& o) {
   const int steps = count_steps(o.scene);
   if (o.output.reference) {
     const SceneOptions first = options_for_step(o.scene, 0);
-    warn_about_orientation(first);
     return run_reference(o, load_scene(first));
   }
 

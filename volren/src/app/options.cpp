@@ -112,7 +112,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
       ->check(CLI::Range(int64_t(0), int64_t(1) << 20))->capture_default_str();
 
   app.add_option("--size", size, "image WIDTHxHEIGHT")->capture_default_str();
-  app.add_option("--view", view, "camera azimuth,elevation in degrees")->delimiter(',')->expected(2)
+  app.add_option("--view", view, "camera azimuth,elevation in degrees: azimuth about the world's z, elevation "
+                               "towards +z (a NRRD's space directions place the volume in the world)")->delimiter(',')->expected(2)
       ->check(kFinite);
   app.add_option("--zoom", o.view.zoom,
                  "magnification (perspective: the eye moves in, and may enter the volume)")

@@ -128,7 +128,6 @@ void receive_brick_from_root(RankVolume& rv, const Options& o, const SceneOption
 
 RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
   const SceneOptions first = options_for_step(o.scene, 0);
-  if (mpi.transport().rank() == 0) warn_about_orientation(first);
   RankVolume rv{LoadedScene{Volume{}, ValueRange{}, transfer_function_for(o.scene), first.input}, {}, o.render, {}, {}, {}};
   if (const std::optional<RawLayout> layout = raw_layout_of(first))
     read_own_brick(rv, o, *layout, first.input, mpi);
@@ -139,7 +138,6 @@ RankVolume load_rank_volume(const Options& o, MpiSession& mpi) {
 
 RankVolume load_whole_volume(const Options& o) {
   const SceneOptions first = options_for_step(o.scene, 0);
-  warn_about_orientation(first);
   RankVolume rv{load_scene(first), {}, o.render, {1, 1, 1}, {}, {}};
   rv.whole = VolumeGeometry::of(rv.scene.volume);
   rv.settings.frame_stretch = rv.whole.frame_stretch();

@@ -92,12 +92,6 @@ Volume load_volume(const SceneOptions& o) {
   return read_nrrd(o.input, is_pattern(o.input) ? 0 : o.step);  // a 4-D file holds every step
 }
 
-void warn_about_orientation(const SceneOptions& o) {
-  if (o.demo || !o.synthetic.empty() || o.raw || o.input.empty()) return;
-  const std::string note = nrrd_orientation_note(o.input);
-  if (!note.empty()) std::fprintf(stderr, "volren: warning: %s: %s\n", o.input.c_str(), note.c_str());
-}
-
 LoadedScene load_scene(const SceneOptions& o) {
   LoadedScene s{load_volume(o), ValueRange{}, TransferFunction::preset("grey-ramp"), ""};
   s.description = o.demo ? std::string("demo: ") + kDemoSynthetic

@@ -30,10 +30,6 @@ SceneOptions options_for_step(const SceneOptions& o, int step);
 // The voxels of one step only (for later steps: same range and TF).
 Volume load_volume(const SceneOptions& o);
 
-// A NRRD input whose header rotates, shears or mirrors the axes: one
-// warning on stderr (what volren renders instead). Nothing for other inputs.
-void warn_about_orientation(const SceneOptions& o);
-
 // --tf: a preset, a file, or (empty) the default for the scene.
 TransferFunction transfer_function_for(const SceneOptions& o);
 

@@ -85,34 +85,30 @@ void check_kinds(const Nrrd* nrrd, const std::string& path) {
   }
 }
 
-// What the header's "space directions" say of the volume's placement that
-// volren does not honour yet: it renders the voxels on axis-aligned axes
-// (x, y, z ascending) and uses only the directions' lengths, so rotated,
-// sheared or mirrored axes are named here ("" when there are none). Three
-// directions that are not a basis are an error.
-std::string orientation_note(const Nrrd* nrrd, const std::string& path) {
-  if (nrrd->spaceDim != 3 || nrrd->dim < 3) return "";
-  double d[3][3];
-  for (int a = 0; a < 3; ++a)
-    for (int i = 0; i < 3; ++i) {
-      d[a][i] = nrrd->axis[a].spaceDirection[i];
-      if (!std::isfinite(d[a][i])) return "";  // an axis without a direction
-    }
-  const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) -
-                     d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
-                     d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+// The world directions of the first three axes from "space directions",
+// made unit (their lengths are the spacing): rotated, sheared and mirrored
+// axes are the volume's placement. The identity when the header gives
+// none. Three directions that are not a basis are an error.
+Mat3 axes_of(const Nrrd* nrrd, const std::string& path) {
+  if (nrrd->spaceDim != 3 || nrrd->dim < 3) return {};
+  Mat3 axes;
+  for (int a = 0; a < 3; ++a) {
+    const double* d = nrrd->axis[a].spaceDirection;
+    if (!std::isfinite(d[0]) || !std::isfinite(d[1]) || !std::isfinite(d[2])) return {};  // an axis without one
+    axes.col[size_t(a)] = {d[0], d[1], d[2]};
+  }
   double lengths = 1;
-  for (const auto& axis : d) lengths *= std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-  if (!(std::abs(det) > 1e-6 * lengths))
+  for (const Vec3& c : axes.col) lengths *= length(c);
+  if (!(std::abs(axes.determinant()) > 1e-6 * lengths))
     throw InputError(path, "space directions are not a basis (they span less than three dimensions)");
-  for (int a = 0; a < 3; ++a)
-    for (int i = 0; i < 3; ++i) {
-      const double norm = std::sqrt(d[a][0] * d[a][0] + d[a][1] * d[a][1] + d[a][2] * d[a][2]);
-      if (i == a ? d[a][i] <= 0 : std::abs(d[a][i]) > 1e-6 * norm)
-        return "space directions rotate, shear or mirror the axes, which volren does not honour yet: the voxels "
-               "are rendered on axis-aligned axes, with only the directions' lengths as spacing";
-    }
-  return "";
+  for (int a = 0; a < 3; ++a) {
+    Vec3& c = axes.col[size_t(a)];
+    c = normalize(c);
+    Vec3 e{};
+    e[a] = 1;
+    if (length(c - e) <= 1e-12) c = e;  // axis-aligned: exactly the world's axis, as without directions
+  }
+  return axes;
 }
 
 // Shape, spacing and type from a header; validates them all. A fourth axis
@@ -121,7 +117,6 @@ std::string orientation_note(const Nrrd* nrrd, const std::string& path) {
 struct NrrdShape {
   Volume volume;  // no values
   int64_t steps = 1;
-  std::string orientation_note;
 };
 
 NrrdShape describe(const Nrrd* nrrd, const std::string& path) {
@@ -140,7 +135,7 @@ NrrdShape describe(const Nrrd* nrrd, const std::string& path) {
   if (nrrd->dim == 4) shape.steps = static_cast<int64_t>(nrrd->axis[3].size);
   check_dims(v.dims, path);
   check_spacing(v.spacing, path);
-  shape.orientation_note = orientation_note(nrrd, path);
+  v.axes = axes_of(nrrd, path);
   return shape;
 }
 
@@ -366,14 +361,8 @@ std::optional<RawLayout> nrrd_raw_layout(const std::string& path, int64_t step) 
   layout.offset = static_cast<uint64_t>(std::ftell(data)) + static_cast<uint64_t>(step) * step_bytes;
   layout.format = {v.dims, v.source_type, header.nrrd->type != nrrdTypeChar && header.nrrd->type != nrrdTypeUChar &&
                                               header.nio->endian == airEndianBig,
-                   v.spacing};
+                   v.spacing, v.axes};
   return layout;
-}
-
-std::string nrrd_orientation_note(const std::string& path) {
-  check_input_file(path);
-  check_magic(path);
-  return read_header(path).orientation_note;
 }
 
 Volume read_nrrd(const std::string& path, int64_t step) {

@@ -16,11 +16,6 @@ namespace volren {
 // A 4-D file is a time series (time the last axis): `step` picks the volume.
 Volume read_nrrd(const std::string& path, int64_t step = 0);
 
-// What volren does not honour of the placement "space directions" give
-// (rotated, sheared or mirrored axes), for one warning; "" when nothing.
-// Directions that are not a basis are an InputError, here and when read.
-std::string nrrd_orientation_note(const std::string& path);
-
 // The size of the time axis of a 4-D file; 1 for 1- to 3-D files.
 int64_t nrrd_time_steps(const std::string& path);
 
