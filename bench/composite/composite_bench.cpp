@@ -285,19 +285,18 @@ int main(int argc, char** argv) {
   st->add_option("--sizes", so.sizes, "square image sizes")->delimiter(',')->check(CLI::Range(1, 8192));
   st->add_option("--active", so.active, "shares of each layer's pixels that are active")
       ->delimiter(',')->check(CLI::Range(0.0, 1.0));
-  st->add_option("--sparse", so.sparse, "layer formats to try: on, off, auto")->delimiter(',')
-      ->check(CLI::IsMember({"on", "off", "auto"}));
-  st->add_option("--radix", so.radix, "radix-k's k values to try (0: its default)")->delimiter(',')
-      ->check(CLI::Range(0, 1 << 20));
-  st->add_option("--reps", so.reps, "composites per timing")->check(CLI::Range(1, 10000));
-  st->add_option("--runs", so.runs, "timings per case (the median is printed)")->check(CLI::Range(1, 1000));
+  // What both strategy subcommands try, and how often.
+  auto add_case_options = [&so](CLI::App* sub) {
+    sub->add_option("--sparse", so.sparse, "layer formats to try: on, off, auto")->delimiter(',')
+        ->check(CLI::IsMember({"on", "off", "auto"}));
+    sub->add_option("--radix", so.radix, "radix-k's k values to try (0: its default)")->delimiter(',')
+        ->check(CLI::Range(0, 1 << 20));
+    sub->add_option("--reps", so.reps, "composites per timing")->check(CLI::Range(1, 10000));
+    sub->add_option("--runs", so.runs, "timings per case (the median is printed)")->check(CLI::Range(1, 1000));
+  };
+  add_case_options(st);
   auto* volume = app.add_subcommand("volume", "the same, on each rank's real layer of a scene: volren's options after --");
-  volume->add_option("--sparse", so.sparse, "layer formats to try: on, off, auto")->delimiter(',')
-      ->check(CLI::IsMember({"on", "off", "auto"}));
-  volume->add_option("--radix", so.radix, "radix-k's k values to try (0: its default)")->delimiter(',')
-      ->check(CLI::Range(0, 1 << 20));
-  volume->add_option("--reps", so.reps, "composites per timing")->check(CLI::Range(1, 10000));
-  volume->add_option("--runs", so.runs, "timings per case (the median is printed)")->check(CLI::Range(1, 1000));
+  add_case_options(volume);
   auto* p2p = app.add_subcommand("p2p", "pairwise MPI_Sendrecv bandwidth against message size");
   p2p->add_option("--max-bytes", max_bytes, "largest message")->check(CLI::Range(1024LL, 1LL << 30));
   // volren's options, after "--", are volren's to parse.
