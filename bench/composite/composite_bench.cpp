@@ -109,18 +109,30 @@ struct Model {
 void over_all(const OverKernels& k, float* front, const float* back, size_t n) { k.rgba32f(front, back, front, n); }
 void over_all(const OverKernels& k, uint8_t* front, const uint8_t* back, size_t n) { k.rgba8(front, back, front, n); }
 
+// t and c are medians of 5 timings, c taken on each rank in turn while the
+// others wait: the model is one pair of ranks on idle cores, and the table
+// stretches it by N / cores where the ranks share them.
 template <typename T>
 Model measure_model(const ImageOf<T>& mine, int n, int reps) {
+  constexpr int kTimings = 5;
   const Blender blend{&fastest_over_kernels(), 1};
-  Model m;
-  m.t_s = n > 1 ? one_way_s(mine.rgba.size() * sizeof(T), reps) : 0.0;
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  std::vector<double> t, c;
+  for (int i = 0; i < kTimings; ++i) t.push_back(n > 1 ? one_way_s(mine.rgba.size() * sizeof(T), reps) : 0.0);
   // Every pixel blended, active or not: the model's image is full.
   ImageOf<T> acc = mine;
   const size_t pixels = size_t(mine.width) * size_t(mine.height);
-  const auto start = Clock::now();
-  for (int i = 0; i < reps; ++i) over_all(*blend.kernels, acc.rgba.data(), mine.rgba.data(), pixels);
-  m.c_s = ms_since(start) / 1e3 / reps;
-  return m;
+  for (int turn = 0; turn < n; ++turn) {
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (turn != rank) continue;
+    for (int i = 0; i < kTimings; ++i) {
+      const auto start = Clock::now();
+      for (int r = 0; r < reps; ++r) over_all(*blend.kernels, acc.rgba.data(), mine.rgba.data(), pixels);
+      c.push_back(ms_since(start) / 1e3 / reps);
+    }
+  }
+  return {median(t), median(c)};
 }
 
 // What every rank composites: its image, the rectangle it drew in, and the
