@@ -11,6 +11,17 @@ Box VolumeGeometry::box_of(const Index3& lo, const Index3& hi) const {
           {world(0, hi[0]), world(1, hi[1]), world(2, hi[2])}};
 }
 
+double placed_diagonal(const Box& b, const Mat3& axes) {
+  const bool placed = !(axes == Mat3{});
+  const Vec3 extent = b.hi - b.lo;
+  double longest = 0;
+  for (int signs = 0; signs < 4; ++signs) {
+    const Vec3 d{extent.x, signs & 1 ? -extent.y : extent.y, signs & 2 ? -extent.z : extent.z};
+    longest = std::max(longest, length(placed ? axes * d : d));
+  }
+  return longest;
+}
+
 double VolumeGeometry::frame_stretch() const {
   bool orthonormal = true;
   for (int i = 0; i < 3; ++i)

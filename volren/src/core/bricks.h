@@ -15,6 +15,10 @@
 
 namespace volren {
 
+// The longest diagonal of box b in the world, where axes place it (the
+// identity: length(b.hi - b.lo), to the bit).
+double placed_diagonal(const Box& b, const Mat3& axes);
+
 struct VolumeGeometry {
   Index3 dims{1, 1, 1};
   std::array<double, 3> spacing{1, 1, 1};
@@ -29,6 +33,8 @@ struct VolumeGeometry {
   // The most a world length grows in the volume's frame: 1 when the axes
   // are orthonormal (rotated or mirrored), more when they shear.
   double frame_stretch() const;
+  // The longest diagonal of the whole volume as placed in the world.
+  double diagonal() const { return placed_diagonal(bounds(), axes); }
   Box box_of(const Index3& lo, const Index3& hi) const;
   Box bounds() const { return box_of({0, 0, 0}, dims); }
   double min_spacing() const;

@@ -23,13 +23,7 @@ Camera::Camera(const ViewParams& p, const Box& bounds, const Mat3& axes)
   // the identity, so the numbers are the axis-aligned camera's to the bit.)
   const bool placed = placed_;
   const Vec3 target = placed ? axes_ * bounds.centre() : bounds.centre();
-  // Half the longest diagonal of the placed box.
-  const Vec3 extent = bounds.hi - bounds.lo;
-  double radius = 0;
-  for (int signs = 0; signs < 4; ++signs) {
-    const Vec3 diagonal{extent.x, signs & 1 ? -extent.y : extent.y, signs & 2 ? -extent.z : extent.z};
-    radius = std::max(radius, 0.5 * length(placed ? axes_ * diagonal : diagonal));
-  }
+  const double radius = 0.5 * placed_diagonal(bounds, axes_);
   const double aspect = static_cast<double>(width_) / height_;
   // The bounding sphere fits the shorter side of the image at zoom 1.
   const double fit = radius / std::min(1.0, aspect);

@@ -21,7 +21,7 @@ int longest_ray_slices(const VolumeGeometry& g, double slices_per_voxel, const V
     for (int a = 0; a < 3; ++a)
       if (d[a] > 1e-12) chord = std::min(chord, extent[a] / d[a]);
   } else {
-    chord = std::sqrt(extent[0] * extent[0] + extent[1] * extent[1] + extent[2] * extent[2]);
+    chord = g.diagonal();  // as placed: a shear lengthens one diagonal
   }
   const double spacing = g.min_spacing() / slices_per_voxel;
   // Planes sit at whole multiples of the spacing: a chord of length t holds

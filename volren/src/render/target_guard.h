@@ -24,9 +24,10 @@ namespace volren {
 constexpr double kTargetErrorLimitLsb = 1.0;
 
 // The most slice planes a ray through the volume's box crosses, planes being
-// min_spacing / slices_per_voxel apart: along `forward` (a unit vector, the
-// one direction of an orthographic view), or without it along the box's
-// diagonal, the longest chord of any view.
+// min_spacing / slices_per_voxel apart: along `forward` (Camera::forward()
+// of an orthographic view, its rays' one direction in the volume's frame,
+// per unit of depth), or without it along the box's longest diagonal as
+// placed, the longest chord of any view.
 int longest_ray_slices(const VolumeGeometry& g, double slices_per_voxel, const Vec3* forward);
 
 struct TargetChoice {
