@@ -26,6 +26,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/frame_pipeline.h"
@@ -109,9 +110,10 @@ struct Model {
 void over_all(const OverKernels& k, float* front, const float* back, size_t n) { k.rgba32f(front, back, front, n); }
 void over_all(const OverKernels& k, uint8_t* front, const uint8_t* back, size_t n) { k.rgba8(front, back, front, n); }
 
-// t and c are medians of 5 timings, c taken on each rank in turn while the
-// others wait: the model is one pair of ranks on idle cores, and the table
-// stretches it by N / cores where the ranks share them.
+// t and c are medians of 5 timings. c is taken on as many ranks at once as
+// the node has cores, the others waiting: the ranks of a run blend at once
+// and share the memory bus, but more ranks than cores share the cores too,
+// which the table counts by stretching the model by N / cores.
 template <typename T>
 Model measure_model(const ImageOf<T>& mine, int n, int reps) {
   constexpr int kTimings = 5;
@@ -123,9 +125,10 @@ Model measure_model(const ImageOf<T>& mine, int n, int reps) {
   // Every pixel blended, active or not: the model's image is full.
   ImageOf<T> acc = mine;
   const size_t pixels = size_t(mine.width) * size_t(mine.height);
-  for (int turn = 0; turn < n; ++turn) {
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  for (int turn = 0; turn * cores < n; ++turn) {
     MPI_Barrier(MPI_COMM_WORLD);
-    if (turn != rank) continue;
+    if (rank / cores != turn) continue;
     for (int i = 0; i < kTimings; ++i) {
       const auto start = Clock::now();
       for (int r = 0; r < reps; ++r) over_all(*blend.kernels, acc.rgba.data(), mine.rgba.data(), pixels);
