@@ -111,8 +111,8 @@ def plot(args, rows, x_key, x_label, name, title):
             series = {}
             for r in mine:
                 series.setdefault(f"{label(r)} {r['sparse']}", []).append((r[x_key], r["ms"]))
-                series.setdefault("direct-send model", {})
-            model = sorted({(r[x_key], r["direct_model_ms"]) for r in mine})
+            # As in the tables: N ranks on fewer cores stretch the model by N / cores.
+            model = sorted({(r[x_key], r["direct_model_ms"] * max(1.0, r["ranks"] / CORES)) for r in mine})
             series["direct-send model"] = model
             plots = []
             for j, (title_, points) in enumerate(series.items()):
