@@ -181,6 +181,14 @@ class MpiTest(unittest.TestCase):
                                     ((0.9, 0.3, 0.1), (-0.2, 1.0, 0.25), (0.15, -0.3, 1.0)))
         for i, view in enumerate((["--view", "30,20"], ["--view", "-50,35", "--fov", "40"])):
             self.expect_same_as_one_rank(["--input", sheared, "--size", "64x56", *view], (2,), f"sheared{i}")
+        # A shear that stretches lengths 5x in the volume's frame along x = y:
+        # pre-integration's front and back samples reach that much further, so
+        # each brick's ghost must be thicker (a power iteration started on
+        # x = y had missed it).
+        stretched = self.write_placed("stretched", dims, voxels, ((0.8, 0.6, 0), (0.6, 0.8, 0), (0, 0, 1)))
+        self.expect_same_as_one_rank(["--input", stretched, "--tf", tf, "--size", "64x56", "--view", "40,20",
+                                      "--classify", "preintegrated", "--slices-per-voxel", "1"], (2, 4),
+                                     "stretched")
 
     def test_each_rank_reads_only_its_brick_of_raw_data(self):
         # A smooth uint16 field as a big-endian raw file, an attached raw NRRD and a detached one.

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "render_fixture.h"
+#include "scene/synthetic.h"
 
 namespace volren::testing {
 namespace {
@@ -248,6 +249,28 @@ TEST_F(RenderTest, MirroredAxesLookLikeAMirroredPicture) {
     const Image placed = render(asymmetric_volume(mirror), colourful(), rs, view_of(30, 20, 64, 56, fov));
     const Image plain = render(asymmetric_volume(), colourful(), rs, view_of(-30, 20, 64, 56, fov));
     EXPECT_LE(largest_difference(placed, mirrored_left_right(plain)), 1e-5f) << "fov " << fov;
+  }
+}
+
+// Shear with lighting: gradients go to the world by the axes' inverse
+// transpose (not their inverse, as for a rotation, where the two agree), in
+// the shader and in the ray caster alike; the tolerances of the unplaced
+// LightingMatchesTheReference (extremes_test).
+TEST_F(RenderTest, ShearedLightingMatchesTheReference) {
+  Volume v = marschner_lobb(32);
+  v.axes = rotated_and_sheared();
+  const TransferFunction tf({{0.0, {0, 0, 0, 0}}, {0.5, {0.3, 0.5, 1, 0}}, {0.6, {1, 0.7, 0.3, 0.4}}, {1.0, {1, 1, 1, 0.4}}});
+  for (double fov : {0.0, 40.0}) {
+    const ViewParams view = view_of(30, 25, 80, 80, fov);
+    RenderSettings rs;
+    rs.lighting = true;
+    const ImageError e = compare_images(render(v, tf, rs, view), reference(v, tf, view, 1, true));
+    std::printf("sheared, lit, fov %.0f: slicing vs reference rms %.4f max %.4f LSB\n", fov, e.rms_lsb, e.max_lsb);
+    EXPECT_LE(e.rms_lsb, 0.5) << "fov " << fov;
+    EXPECT_LE(e.max_lsb, 4.0) << "fov " << fov;
+    // And the shading is visible: unlit differs.
+    rs.lighting = false;
+    EXPECT_GT(compare_images(render(v, tf, rs, view), reference(v, tf, view, 1, true)).rms_lsb, 2.0) << "fov " << fov;
   }
 }
 

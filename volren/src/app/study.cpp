@@ -65,7 +65,9 @@ StudyScene make_scene(const std::string& name, const StudyOptions& o) {
 // Times a setting and compares it with the truth; *out: its image.
 StudyRow measure(const GlContext& gl, const StudyScene& s, const RenderSettings& rs, int frames, Image* out) {
   const RankScene rank = whole_volume_scene(s.volume, s.range, s.tf);
-  SliceRenderer r(gl, rs, rank, s.view.width, s.view.height);
+  RenderSettings settings = rs;
+  settings.frame_stretch = rank.whole.frame_stretch();  // a sheared input's ghost
+  SliceRenderer r(gl, settings, rank, s.view.width, s.view.height);
   const Camera cam(s.view, rank.whole);
   Image img(s.view.width, s.view.height);
   FrameStats st;

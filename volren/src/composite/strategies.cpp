@@ -1,7 +1,6 @@
 #include "composite/strategies.h"
 
 #include <algorithm>
-#include <exception>
 #include <optional>
 #include <stdexcept>
 
@@ -130,16 +129,9 @@ class Accumulator {
  public:
   Accumulator(Link& link, PixelView<T> canvas)
       : link_(link), canvas_(canvas), region_(canvas.rect), active_(canvas.rect) {}
-  // Sends read their pixels in place until finish_sends, some of them from
-  // this canvas: when an exception unwinds the strategy, they end before
-  // the canvas goes (it is declared before the accumulator).
-  ~Accumulator() {
-    if (std::uncaught_exceptions() == 0) return;
-    try {
-      link_.finish_sends();
-    } catch (...) {
-    }
-  }
+  // (An exception does not wait for the in-place sends from this canvas:
+  // a peer that failed too may never receive them, and waiting would hang
+  // the job that the error is about to abort.)
   Accumulator(const Accumulator&) = delete;
   Accumulator& operator=(const Accumulator&) = delete;
   bool started() const { return started_; }

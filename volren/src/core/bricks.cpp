@@ -28,12 +28,12 @@ double VolumeGeometry::frame_stretch() const {
     for (int j = 0; j < 3; ++j)
       orthonormal = orthonormal && std::abs(dot(axes.col[size_t(i)], axes.col[size_t(j)]) - (i == j)) < 1e-12;
   if (orthonormal) return 1;
-  // The largest singular value of axes^-1, by power iteration on
-  // axes^-T axes^-1; it converges from below, hence the margin.
+  // The Frobenius norm of axes^-1 bounds its largest singular value from
+  // above, whatever the shear: the ghost may be thicker than needed, never
+  // thinner (a power iteration can stall in a symmetric subspace).
   const Mat3 inverse_t = axes.inverse_transposed();
-  Vec3 v{1, 1, 1};
-  for (int i = 0; i < 200; ++i) v = normalize(inverse_t * inverse_t.transposed_times(v));
-  return 1.001 * length(inverse_t.transposed_times(v));
+  return std::sqrt(dot(inverse_t.col[0], inverse_t.col[0]) + dot(inverse_t.col[1], inverse_t.col[1]) +
+                   dot(inverse_t.col[2], inverse_t.col[2]));
 }
 
 double VolumeGeometry::min_spacing() const {

@@ -30,8 +30,9 @@ struct VolumeGeometry {
   // Coordinate in the volume's frame (centred, in world units) of
   // voxel-unit position u (voxel i spans [i, i+1]).
   double world(int axis, double u) const { return (u - 0.5 * dims[axis]) * spacing[axis]; }
-  // The most a world length grows in the volume's frame: 1 when the axes
-  // are orthonormal (rotated or mirrored), more when they shear.
+  // At least the most a world length grows in the volume's frame: 1 when
+  // the axes are orthonormal (rotated or mirrored), an upper bound (the
+  // inverse's Frobenius norm) when they shear.
   double frame_stretch() const;
   // The longest diagonal of the whole volume as placed in the world.
   double diagonal() const { return placed_diagonal(bounds(), axes); }

@@ -106,7 +106,9 @@ Mat3 axes_of(const Nrrd* nrrd, const std::string& path) {
     c = normalize(c);
     Vec3 e{};
     e[a] = 1;
-    if (length(c - e) <= 1e-12) c = e;  // axis-aligned: exactly the world's axis, as without directions
+    // Within 1e-6 of an axis (headers converted from DICOM carry such
+    // noise): exactly the world's axis, as without directions.
+    if (length(c - e) <= 1e-6) c = e;
   }
   return axes;
 }

@@ -366,6 +366,8 @@ int64_t SliceRenderer::voxels_visible() const {
 ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stats) {
   Impl& im = *impl_;
   stats = {};
+  if (!(cam.axes() == impl_->scene.whole.axes))
+    throw std::logic_error("SliceRenderer: the camera was not built for this volume's placement (Camera(view, geometry))");
   if (cam.max_ray_stretch() > settings_.max_ray_stretch * (1 + 1e-9))
     throw std::logic_error("SliceRenderer: the camera's field of view is wider than RenderSettings::max_ray_stretch");
   im.framebuffer.bind();
