@@ -45,8 +45,7 @@ TEST_F(RenderTest, PredictedTargetErrorBoundsTheRenderedOneOnSlabs) {
   const double rates[] = {0.5, 1, 2, 4, 8, 16};
   const int paths[] = {4, 16, 64, 256};
   int cases = 0, over_limit = 0;
-  double worst_ratio = 0, worst_any_length = 0, worst_shortfall = 0;
-  constexpr double kSlackLsb = 0.05;
+  double worst_ratio = 0, worst_any_length = 0, worst_shortfall = 0, worst_rounding = 0;
   for (int a : alphas)
     for (double spv : rates)
       for (int path : paths) {
@@ -72,10 +71,14 @@ TEST_F(RenderTest, PredictedTargetErrorBoundsTheRenderedOneOnSlabs) {
                                     std::to_string(slices) + " slices): predicted " + std::to_string(predicted) +
                                     ", measured " + std::to_string(measured);
           ++cases;
-          // The rgba32f image is itself rounded, and the driver's sub-LSB
-          // arithmetic is not modelled to the last bit: a bound to 0.05/255.
-          EXPECT_GE(predicted + kSlackLsb, measured) << "(a) not an upper bound: " << where;
+          // The error is measured against the rgba32f image, which is
+          // itself rounded: each float blend moves it by at most 2^-23
+          // (two operations, half an ulp of a value below 1 each), so it is
+          // within slices * 2^-23 of the exact colour the prediction uses.
+          const double reference_rounding = slices * 0x1p-23 * 255;
+          EXPECT_GE(predicted + reference_rounding, measured) << "(a) not an upper bound: " << where;
           worst_shortfall = std::max(worst_shortfall, measured - predicted);
+          worst_rounding = std::max(worst_rounding, reference_rounding);
           if (measured > kTargetErrorLimitLsb) {
             ++over_limit;
             worst_ratio = std::max(worst_ratio, predicted / measured);
@@ -85,8 +88,9 @@ TEST_F(RenderTest, PredictedTargetErrorBoundsTheRenderedOneOnSlabs) {
         }
       }
   std::printf("%d cases, %d over 1/255; the prediction at the slab's length is at most %.2f x the error there, "
-              "the guard's (rays of any length up to it) %.2f x; it falls short of the error by at most %.3g/255\n",
-              cases, over_limit, worst_ratio, worst_any_length, worst_shortfall);
+              "the guard's (rays of any length up to it) %.2f x; it falls short of the error by at most %.3g/255 "
+              "(the rgba32f reference's own rounding: up to %.3g/255)\n",
+              cases, over_limit, worst_ratio, worst_any_length, worst_shortfall, worst_rounding);
 }
 
 // The cube of the issue: 32^3 voxels at 1 inside a one-voxel border of 0, a

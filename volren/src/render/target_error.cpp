@@ -127,20 +127,22 @@ TargetErrorPrediction run_rgba8(const Sample& smp, int max_slices) {
   return larger(run_rgba8(smp, max_slices, div255_exact), run_rgba8(smp, max_slices, div255_llvmpipe));
 }
 
-// rgba16f: the blend with half-float operands, each result rounded to a
-// half float by `to_half`. The GL asks for round to nearest; llvmpipe
-// truncates what it stores (the sample and every result, though not the
-// blend factor 1 - a), which biases every slice the same way: measured on
-// uniform slabs, truncation predicts it to within 5%, round to nearest up to
-// 30 times too low.
+// rgba16f: the blend computed in float from half-float operands (the stored
+// sample and destination), its result rounded to a half float by `to_half`.
+// The GL asks for round to nearest; llvmpipe truncates what it stores, which
+// biases every slice the same way. The blend factor 1 - a is not stored, so
+// it is not rounded, nor is the product before the sum: a model that rounds
+// them too (as an earlier one did) falls below llvmpipe's error by up to
+// 2.5 times on short faint slabs (alpha 8/255, 9 slices: 0.021/255 against
+// 0.051/255 measured).
 template <typename ToHalf>
 TargetErrorPrediction run_rgba16f(const Sample& smp, int max_slices, ToHalf to_half) {
   std::array<float, 4> s;
   for (int c = 0; c < 4; ++c) s[c] = to_half(static_cast<float>(smp.s[c]));
-  const float keep = round_to_half(1 - s[3]);
+  const float keep = 1 - s[3];
   return run(smp, max_slices, std::array<float, 4>{0, 0, 0, 0},
              [&](std::array<float, 4>& d) {
-               for (int c = 0; c < 4; ++c) d[c] = to_half(s[c] + to_half(keep * d[c]));
+               for (int c = 0; c < 4; ++c) d[c] = to_half(s[c] + keep * d[c]);
              },
              [](float v) { return double(v) * 255; });
 }
