@@ -24,7 +24,7 @@ struct VolumeGeometry {
   std::array<double, 3> spacing{1, 1, 1};
   // The world directions of the volume's x, y and z (unit length): world =
   // axes * p for p in the volume's own frame, where boxes are axis-aligned.
-  Mat3 axes;
+  Mat3 axes{};
 
   static VolumeGeometry of(const Volume& v) { return {v.dims, v.spacing, v.axes}; }
   // Coordinate in the volume's frame (centred, in world units) of

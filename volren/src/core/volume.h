@@ -25,7 +25,7 @@ const char* voxel_type_name(VoxelType t);
 struct Volume {
   Index3 dims{0, 0, 0};                 // voxels along x, y, z (x fastest)
   std::array<double, 3> spacing{1, 1, 1};  // world units per voxel, > 0
-  Mat3 axes;                               // world directions of x, y, z (unit; NRRD space directions)
+  Mat3 axes{};                             // world directions of x, y, z (unit; NRRD space directions)
   VoxelType source_type = VoxelType::f32;
   std::vector<float> values;           // dims[0]*dims[1]*dims[2], raw units
 

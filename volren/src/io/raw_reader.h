@@ -15,7 +15,7 @@ struct RawFormat {
   VoxelType type = VoxelType::u8;
   bool big_endian = false;
   std::array<double, 3> spacing{1, 1, 1};
-  Mat3 axes;  // world directions of x, y, z (a NRRD header's)
+  Mat3 axes{};  // world directions of x, y, z (a NRRD header's)
 };
 
 // The file must hold exactly dims product x type size bytes, x fastest.
