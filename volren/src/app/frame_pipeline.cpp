@@ -102,15 +102,18 @@ double FramePipeline::show_step(int step) {
   return ms_since(start);
 }
 
-RankLayer FramePipeline::render_layer(const FrameRequest& r, FrameStats* stats) {
-  show_step(r.step);
-  SliceRenderer& renderer = *built(r, nullptr).renderer;
+RankLayer FramePipeline::draw_layer(SliceRenderer& renderer, const FrameRequest& r, FrameStats& stats) {
   const Camera cam(r.view, rv_.whole);
   RankLayer out{Image(r.view.width, r.view.height), {}, {}};
-  FrameStats own;
-  out.rect = renderer.render(cam, out.image, stats ? *stats : own);
+  out.rect = renderer.render(cam, out.image, stats);
   for (size_t rank : front_to_back(rv_.bricks, cam)) out.front_to_back.push_back(static_cast<int>(rank));
   return out;
+}
+
+RankLayer FramePipeline::render_layer(const FrameRequest& r, FrameStats* stats) {
+  show_step(r.step);
+  FrameStats own;
+  return draw_layer(*built(r, nullptr).renderer, r, stats ? *stats : own);
 }
 
 FrameResult FramePipeline::render(const FrameRequest& r) {
@@ -120,7 +123,7 @@ FrameResult FramePipeline::render(const FrameRequest& r) {
   out.target = entry.target.target;
   out.target_warning = entry.target.warning;
   const auto start = Clock::now();
-  RankLayer mine = render_layer(r, &out.render);
+  RankLayer mine = draw_layer(*entry.renderer, r, out.render);
   out.rect = mine.rect;
   if (!mpi_) {
     out.image = std::move(mine.image);

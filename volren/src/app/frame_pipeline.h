@@ -105,6 +105,8 @@ class FramePipeline {
   Built& built(const FrameRequest& r, double* setup_ms);
   int longest_ray_slices(double slices_per_voxel) const;
   double show_step(int step);
+  // The layer of a request with its renderer, the step already shown.
+  RankLayer draw_layer(SliceRenderer& renderer, const FrameRequest& r, FrameStats& stats);
 
   const Options& o_;
   MpiSession* mpi_;
