@@ -1,5 +1,6 @@
 #include "core/buffer_allocator.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <list>
 #include <mutex>
@@ -46,7 +47,15 @@ void* system_allocate(size_t bytes) {
 
 }  // namespace
 
-void* pool_allocate(size_t bytes) {
+size_t pooled_capacity(size_t bytes) {
+  size_t power = 1;
+  while (power <= bytes / 2) power *= 2;  // the largest power of two not above bytes
+  const size_t step = std::max<size_t>(power / 8, 1);
+  return (bytes + step - 1) / step * step;
+}
+
+void* pool_allocate(size_t requested) {
+  const size_t bytes = pooled_capacity(requested);
   if (kPooling) {
     Pool& pl = pool();
     std::lock_guard<std::mutex> lock(pl.mutex);
@@ -61,7 +70,8 @@ void* pool_allocate(size_t bytes) {
   return system_allocate(bytes);
 }
 
-void pool_release(void* p, size_t bytes) {
+void pool_release(void* p, size_t requested) {
+  const size_t bytes = pooled_capacity(requested);
   if (!kPooling || bytes > kPoolLimitBytes) return std::free(p);
   Pool& pl = pool();
   std::lock_guard<std::mutex> lock(pl.mutex);

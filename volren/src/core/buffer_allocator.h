@@ -5,7 +5,10 @@
 // (images, layers, messages). Fresh ones from the system are mapped pages
 // that fault in and are zeroed on first touch, every frame; a freed buffer
 // of at least kPooledBytes goes to a pool instead, and the next request of
-// the same size gets it back with its pages still in place.
+// the same size class gets it back with its pages still in place. Classes
+// are eight steps per doubling (a buffer is at most 12.5% larger than asked):
+// a layer's rectangle and a sparse message change size from frame to frame
+// as the view turns, and an exact match would miss the pool every frame.
 #pragma once
 
 #include <cstddef>
@@ -20,8 +23,9 @@ constexpr size_t kPooledBytes = size_t(1) << 20;
 // a larger buffer goes straight back to the system.
 constexpr size_t kPoolLimitBytes = size_t(256) << 20;
 
-void* pool_allocate(size_t bytes);             // a pooled buffer of exactly `bytes`, or a new one
-void pool_release(void* p, size_t bytes);      // keeps it for the next request of that size
+size_t pooled_capacity(size_t bytes);          // the size class of a request: what its buffer holds
+void* pool_allocate(size_t bytes);             // a pooled buffer of bytes' class, or a new one
+void pool_release(void* p, size_t bytes);      // keeps it for the next request of that class
 size_t pooled_bytes();                         // what the pool holds now
 bool buffer_pool_enabled();                    // false under AddressSanitizer
 
