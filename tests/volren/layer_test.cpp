@@ -130,13 +130,26 @@ TEST(Layer, APairBlendsLikeACopyAndABlend) {
   EXPECT_NE(paired.pixel(3, 2)[3], front.pixel(3, 2)[3]) << "the back must show through somewhere";
 }
 
-// A byte of a pixel other than alpha keeps it active: nothing is lost.
+// A byte of a pixel other than alpha keeps it active: nothing is lost, past
+// the first 16 pixels too (empty runs are found a chunk of 16 at a time),
+// in sparse runs and in a dense layer's blend.
 TEST(Layer, OnlyAllZeroPixelsAreEmpty) {
-  Image img(3, 1);
-  img.pixel(1, 0)[0] = -0.0f;  // a sign bit
-  img.pixel(2, 0)[2] = 1e-40f;  // a denormal colour, alpha 0
-  const Layer<float> l = crop(img, {0, 0, 3, 1}, LayerFormat::sparse);
-  EXPECT_EQ(runs_of(l), (std::vector<uint32_t>{1, 2}));
+  Image img(64, 1);
+  img.pixel(1, 0)[0] = -0.0f;    // a sign bit
+  img.pixel(20, 0)[2] = 1e-40f;  // a denormal colour, alpha 0
+  img.pixel(30, 0)[1] = 0.25f;   // a colour with alpha 0 (emission)
+  EXPECT_EQ(runs_of(crop(img, {0, 0, 64, 1}, LayerFormat::sparse)), (std::vector<uint32_t>{1, 1, 18, 1, 9, 1, 33, 0}));
+  Image8 img8(64, 1);
+  img8.pixel(45, 0)[0] = 1;  // a red byte, alpha 0
+  EXPECT_EQ(runs_of(crop(img8, {0, 0, 64, 1}, LayerFormat::sparse)), (std::vector<uint32_t>{45, 1, 18, 0}));
+
+  const Blender b{&over_kernels(best_kernel_isa()), 1};
+  Image acc(64, 1);
+  composite_behind(acc, crop(img, {0, 0, 64, 1}, LayerFormat::dense), b);
+  EXPECT_EQ(acc.pixel(30, 0)[1], 0.25f);
+  Image8 acc8(64, 1);
+  composite_behind(acc8, crop(img8, {0, 0, 64, 1}, LayerFormat::dense), b);
+  EXPECT_EQ(acc8.pixel(45, 0)[0], 1);
 }
 
 Message with_runs(std::vector<int32_t> header, std::vector<uint32_t> runs, size_t data_bytes) {

@@ -35,6 +35,42 @@ inline bool empty_pixel(const uint8_t* p) {
   return w == 0;
 }
 
+// Runs of empty pixels are found a chunk at a time: OR-ing a chunk's bytes
+// vectorizes, where a test per pixel reads a mostly empty 1024-pixel row at
+// a quarter of the memory's speed (a 10% disc's rgba8 layer composited
+// slower than a full one).
+constexpr int kEmptyChunk = 16;
+
+template <typename T>
+bool chunk_empty(const T* p) {
+  constexpr size_t kWords = kEmptyChunk * 4 * sizeof(T) / sizeof(uint64_t);
+  uint64_t any = 0;
+  for (size_t i = 0; i < kWords; ++i) {
+    uint64_t w;
+    std::memcpy(&w, reinterpret_cast<const unsigned char*>(p) + i * sizeof w, sizeof w);
+    any |= w;
+  }
+  return any == 0;
+}
+
+// The first of the n pixels from p that is active; n if none is.
+template <typename T>
+int first_active(const T* p, int n) {
+  int i = 0;
+  while (i + kEmptyChunk <= n && chunk_empty(p + size_t(i) * 4)) i += kEmptyChunk;
+  while (i < n && empty_pixel(p + size_t(i) * 4)) ++i;
+  return i;
+}
+
+// One past the last of the n pixels from p that is active; 0 if none is.
+template <typename T>
+int end_of_active(const T* p, int n) {
+  int e = n;
+  while (e >= kEmptyChunk && chunk_empty(p + size_t(e - kEmptyChunk) * 4)) e -= kEmptyChunk;
+  while (e > 0 && empty_pixel(p + size_t(e - 1) * 4)) --e;
+  return e;
+}
+
 template <typename T>
 Layer<T> crop_dense(PixelView<const T> img, const ScreenRect& rect) {
   Layer<T> l(rect, 0, rect.pixels());
@@ -57,7 +93,7 @@ Layer<T> crop_sparse(PixelView<const T> img, const ScreenRect& rect) {
     const T* row = img.pixel(rect.x0, y);
     for (int x = 0; x < w;) {
       const int start = x;
-      while (x < w && empty_pixel(row + size_t(x) * 4)) ++x;
+      x += first_active(row + size_t(x) * 4, w - x);
       const int active_start = x;
       while (x < w && !empty_pixel(row + size_t(x) * 4)) ++x;
       runs.push_back(static_cast<uint32_t>(active_start - start));
@@ -196,13 +232,6 @@ Layer<T> crop(PixelView<const T> img, const ScreenRect& r, LayerFormat format) {
 
 namespace {
 
-void over_row(const OverKernels& k, const float* front, const float* back, float* out, size_t n) {
-  k.rgba32f(front, back, out, n);
-}
-void over_row(const OverKernels& k, const uint8_t* front, const uint8_t* back, uint8_t* out, size_t n) {
-  k.rgba8(front, back, out, n);
-}
-
 template <bool kSourceInFront, typename T>
 void blend_run(const OverKernels& k, T* d, const T* s, size_t n) {
   if (kSourceInFront)
@@ -233,10 +262,9 @@ void blend_span(const OverKernels& k, PixelView<T> dst, ActiveColumns* active, i
 // Row y of src from its first active pixel to its last, inside [x0, x1).
 template <typename T>
 ColumnSpan active_span(PixelView<const T> src, int y, int x0, int x1) {
-  int a = x0, b = x1;
-  while (a < b && empty_pixel(src.pixel(a, y))) ++a;
-  while (b > a && empty_pixel(src.pixel(b - 1, y))) --b;
-  return {a, b};
+  if (x0 >= x1) return {x0, x0};
+  const int a = x0 + first_active(src.pixel(x0, y), x1 - x0);
+  return {a, a + end_of_active(src.pixel(a, y), x1 - a)};
 }
 
 // Rows [y0, y1) of r, shared among b.threads threads when there are enough
@@ -273,6 +301,9 @@ void composite_pair(PixelView<T> dst, PixelView<const T> front, PixelView<const 
   const ScreenRect r = intersect(front.rect, dst.rect);
   for_rows(r, r.pixels(), b, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
+      // The whole row, empty pixels too: the kernel streams at the memory's
+      // speed, where finding both sources' spans first made a 10% disc's
+      // pair 2.5 times slower than a full one.
       over_row(*b.kernels, front.pixel(r.x0, y), back.pixel(r.x0, y), dst.pixel(r.x0, y), size_t(r.x1 - r.x0));
       if (active) active->add(y, r.x0, r.x1);
     }
@@ -281,10 +312,12 @@ void composite_pair(PixelView<T> dst, PixelView<const T> front, PixelView<const 
 
 namespace {
 
-// Calls f(y, x0, x1, pixels) for each active run of l inside r (clipped to
-// it), rows [y0, y1) of r only.
-template <typename T, typename F>
-void for_active_runs(const Layer<T>& l, const std::vector<RowStart>& rows, const ScreenRect& r, int y0, int y1, F f) {
+// Walks the runs of l inside r (clipped to it), rows [y0, y1) of r only:
+// on_empty(y, x0, x1) for each empty run, on_active(y, x0, x1, pixels) for
+// each active one.
+template <typename T, typename Empty, typename Active>
+void for_runs(const Layer<T>& l, const std::vector<RowStart>& rows, const ScreenRect& r, int y0, int y1,
+              Empty on_empty, Active on_active) {
   const ScreenRect& lr = l.rect();
   const uint32_t* runs = l.runs();
   for (int y = y0; y < y1; ++y) {
@@ -292,14 +325,22 @@ void for_active_runs(const Layer<T>& l, const std::vector<RowStart>& rows, const
     const T* s = l.pixels() + row.pixel * 4;
     int x = lr.x0;
     for (size_t pair = row.pair; pair < rows[size_t(y - lr.y0) + 1].pair; ++pair) {
-      x += static_cast<int>(runs[2 * pair]);
-      const int n = static_cast<int>(runs[2 * pair + 1]);
+      const int empty = static_cast<int>(runs[2 * pair]), n = static_cast<int>(runs[2 * pair + 1]);
+      const int e0 = std::max(x, r.x0), e1 = std::min(x + empty, r.x1);
+      if (e0 < e1) on_empty(y, e0, e1);
+      x += empty;
+      // (an empty run may end the row, and a layer of empty runs has no pixels at all)
       const int from = std::max(x, r.x0), to = std::min(x + n, r.x1);
-      if (from < to) f(y, from, to, s + size_t(from - x) * 4);
+      if (from < to) on_active(y, from, to, s + size_t(from - x) * 4);
       s += size_t(n) * 4;
       x += n;
     }
   }
+}
+
+template <typename T, typename F>
+void for_active_runs(const Layer<T>& l, const std::vector<RowStart>& rows, const ScreenRect& r, int y0, int y1, F f) {
+  for_runs(l, rows, r, y0, y1, [](int, int, int) {}, f);
 }
 
 // Blends only the active runs: empty pixels blend as nothing.
@@ -360,30 +401,15 @@ void paste(PixelView<T> dst, const Layer<T>& l, ActiveColumns* active) {
     if (!l.rect().empty()) paste(dst, view_of(l), active);
     return;
   }
-  const ScreenRect& lr = l.rect();
-  const ScreenRect r = intersect(lr, dst.rect);
-  const T* s = l.pixels();
-  const uint32_t* runs = l.runs();
-  size_t pair = 0;
-  for (int y = lr.y0; y < lr.y1; ++y)
-    for (int x = lr.x0; x < lr.x1; ++pair) {
-      const int empty = static_cast<int>(runs[2 * pair]), n = static_cast<int>(runs[2 * pair + 1]);
-      if (y >= r.y0 && y < r.y1) {
-        const int e0 = std::max(x, r.x0), e1 = std::min(x + empty, r.x1);
-        if (e0 < e1) std::memset(dst.pixel(e0, y), 0, size_t(e1 - e0) * 4 * sizeof(T));
-        x += empty;
-        // (an empty run may end the row, and a layer of empty runs has no pixels at all)
-        const int from = std::max(x, r.x0), to = std::min(x + n, r.x1);
-        if (from < to) {
-          copy_run(dst.pixel(from, y), s + size_t(from - x) * 4, to - from);
-          if (active) active->add(y, from, to);
-        }
-      } else {
-        x += empty;
-      }
-      s += size_t(n) * 4;
-      x += n;
-    }
+  const ScreenRect r = intersect(l.rect(), dst.rect);
+  if (r.empty()) return;
+  for_runs(
+      l, row_starts(l), r, r.y0, r.y1,
+      [&](int y, int x0, int x1) { std::memset(dst.pixel(x0, y), 0, size_t(x1 - x0) * 4 * sizeof(T)); },
+      [&](int y, int from, int to, const T* s) {
+        copy_run(dst.pixel(from, y), s, to - from);
+        if (active) active->add(y, from, to);
+      });
 }
 
 template <typename T>

@@ -127,6 +127,12 @@ struct ColumnSpan {
   int x0 = 0, x1 = 0;
   bool empty() const { return x0 >= x1; }
 };
+// The smallest span holding both (an empty one holds nothing).
+inline ColumnSpan united(const ColumnSpan& a, const ColumnSpan& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {std::min(a.x0, b.x0), std::max(a.x1, b.x1)};
+}
 class ActiveColumns {
  public:
   explicit ActiveColumns(const ScreenRect& canvas)
@@ -136,7 +142,7 @@ class ActiveColumns {
   void add(int y, int x0, int x1) {
     if (x0 >= x1) return;
     ColumnSpan& s = row(y);
-    s = s.empty() ? ColumnSpan{x0, x1} : ColumnSpan{std::min(s.x0, x0), std::max(s.x1, x1)};
+    s = united(s, {x0, x1});
   }
 
  private:

@@ -27,6 +27,14 @@ struct OverKernels {
   void (*rgba32f)(const float* front, const float* back, float* out, size_t pixels);
 };
 
+// The kernel of k for the pixel type, by overload (for code templated on it).
+inline void over_row(const OverKernels& k, const float* front, const float* back, float* out, size_t pixels) {
+  k.rgba32f(front, back, out, pixels);
+}
+inline void over_row(const OverKernels& k, const uint8_t* front, const uint8_t* back, uint8_t* out, size_t pixels) {
+  k.rgba8(front, back, out, pixels);
+}
+
 bool cpu_supports(KernelIsa isa);
 // The kernels of one instruction set (which the CPU must support).
 const OverKernels& over_kernels(KernelIsa isa);

@@ -390,11 +390,14 @@ ImageOf<T> radix_k(Transport& t, const CompositeJob<T>& job, Link& link, const C
   const int n = t.size(), me = t.rank();
   const auto& order = job.front_to_back;
   const int pos = position_of(me, order);
+  const std::vector<RadixRound> plan = radix_plan(pos, n, s.radix);
+  // One round of all N ranks is direct send's schedule: its code gives the
+  // other ranks band-sized buffers and rank 0 band 0 of the final image.
+  if (plan.size() == 1 && plan[0].k == n) return direct_send(t, job, link, s);
   const PixelView<const T> mine = clip(view_of(*job.image), job.valid);
   ImageOf<T> canvas = ImageOf<T>::uninitialized(job.image->width, job.image->height);  // rank 0's: the result
   Accumulator<T> acc(link, view_of(canvas));
   ScreenRect region = whole(*job.image);
-  const std::vector<RadixRound> plan = radix_plan(pos, n, s.radix);
   for (size_t round = 0; round < plan.size(); ++round) {
     const auto [k, digit, stride] = plan[round];
     const int tag = kRadix + static_cast<int>(round);
