@@ -94,11 +94,6 @@ long long active_pixels_of(const ImageOf<T>& img) {
   return crop(img, {0, 0, img.width, img.height}, LayerFormat::sparse).active_pixels();
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 // What every strategy is compared with at this size and N: the direct-send
 // model (2t + c)(N-1)/N, from t (one full image sent between two ranks) and
 // c (one full pair blended), measured here.
@@ -106,9 +101,6 @@ struct Model {
   double t_s = 0, c_s = 0;
   double direct_send_s(int n) const { return (2 * t_s + c_s) * (n - 1) / n; }
 };
-
-void over_all(const OverKernels& k, float* front, const float* back, size_t n) { k.rgba32f(front, back, front, n); }
-void over_all(const OverKernels& k, uint8_t* front, const uint8_t* back, size_t n) { k.rgba8(front, back, front, n); }
 
 // t and c are medians of 5 timings. c is taken on as many ranks at once as
 // the node has cores, the others waiting: the ranks of a run blend at once
@@ -131,7 +123,7 @@ Model measure_model(const ImageOf<T>& mine, int n, int reps) {
     if (rank / cores != turn) continue;
     for (int i = 0; i < kTimings; ++i) {
       const auto start = Clock::now();
-      for (int r = 0; r < reps; ++r) over_all(*blend.kernels, acc.rgba.data(), mine.rgba.data(), pixels);
+      for (int r = 0; r < reps; ++r) over_row(*blend.kernels, acc.rgba.data(), mine.rgba.data(), acc.rgba.data(), pixels);
       c.push_back(ms_since(start) / 1e3 / reps);
     }
   }
@@ -165,19 +157,43 @@ struct Case {
   LayerFormat format;
 };
 
-// One case's timings: the slowest rank's mean over `reps`, once per run,
-// and the stats of its last run.
-struct Timings {
-  std::vector<double> seconds;
+// One run of a case: the slowest rank's mean time in all, the same without
+// each rank's part in the final gather at rank 0 (which the model leaves
+// out), that part alone (the slowest rank's), and rank 0's stats.
+struct Run {
+  double seconds = 0, before_gather_s = 0, gather_s = 0;
   CompositeStats stats;
+};
+
+// A case's runs, and the run whose total time is the median.
+struct Timings {
+  std::vector<Run> runs;
+  const Run& median_run() const {
+    std::vector<size_t> by_time(runs.size());
+    std::iota(by_time.begin(), by_time.end(), 0);
+    std::sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return runs[a].seconds < runs[b].seconds; });
+    return runs[by_time[by_time.size() / 2]];
+  }
+  double median_of(double Run::*field) const {
+    std::vector<double> v;
+    for (const Run& r : runs) v.push_back(r.*field);
+    return median(std::move(v));
+  }
 };
 
 template <typename T>
 void time_case(Transport& t, const RankLayers<T>& layers, const Case& c, int reps, Timings& out) {
   const Blender blend{&fastest_over_kernels(), 1};
   const CompositeJob<T> job{&layers.image, layers.valid, layers.order, c.format};
-  out.stats = {};
-  out.seconds.push_back(slowest_mean_s(reps, [&] { composite(c.strategy, t, job, blend, &out.stats); }));
+  Run run;
+  MPI_Barrier(MPI_COMM_WORLD);
+  const double start = MPI_Wtime();
+  for (int i = 0; i < reps; ++i) composite(c.strategy, t, job, blend, &run.stats);
+  const double mine = (MPI_Wtime() - start) / reps, my_gather = run.stats.collect_ms / 1e3 / reps;
+  std::array<double, 3> mine_split{mine, mine - my_gather, my_gather}, slowest{};
+  MPI_Allreduce(mine_split.data(), slowest.data(), 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  run.seconds = slowest[0], run.before_gather_s = slowest[1], run.gather_s = slowest[2];
+  out.runs.push_back(run);
 }
 
 // The mean over ranks of each value.
@@ -189,28 +205,33 @@ std::array<double, N> mean_over_ranks(std::array<double, N> mine, int ranks) {
   return total;
 }
 
-// One JSON line: the median over the runs, bytes and active pixels sent per
-// rank and the active pixels in each rank's layer (means over ranks), and
-// rank 0's split of its time (transport, blend, and the final gather apart).
+// One JSON line: medians over the runs of the time in all, before the final
+// gather and of the gather; bytes and active pixels sent per rank and the
+// active pixels in each rank's layer (means over ranks); and rank 0's split
+// of its time (transport, blend, and the final gather apart) in the run of
+// the median time.
 template <typename T>
 void print_case(Transport& t, const RankLayers<T>& layers, const Case& c, const Model& model, int reps,
                 const Timings& timings) {
   const int n = t.size();
-  const CompositeStats& stats = timings.stats;
+  const CompositeStats& stats = timings.median_run().stats;
   const auto sent = mean_over_ranks<4>({double(stats.bytes_sent) / reps, double(stats.active_pixels_sent) / reps,
                                         double(stats.messages_sent) / reps, double(active_pixels_of(layers.image))},
                                        n);
   if (t.rank() == 0)
     std::printf("{\"ranks\": %d, \"size\": %d, \"layers\": \"%s\", \"strategy\": \"%s\", \"radix\": %d, "
-                "\"pixels\": \"%s\", \"active\": %.3f, \"sparse\": \"%s\", \"ms\": %.3f, \"bytes_per_rank\": %.0f, "
+                "\"pixels\": \"%s\", \"active\": %.3f, \"sparse\": \"%s\", \"ms\": %.3f, "
+                "\"ms_before_gather\": %.3f, \"gather_ms\": %.3f, \"bytes_per_rank\": %.0f, "
                 "\"active_pixels_sent_per_rank\": %.0f, \"messages_per_rank\": %.1f, "
                 "\"layer_active_pixels\": %.0f, \"bytes_per_pixel\": %d, \"t_ms\": %.3f, \"c_ms\": %.3f, "
                 "\"direct_model_ms\": %.3f, \"rank0_transport_ms\": %.3f, \"rank0_blend_ms\": %.3f, "
                 "\"rank0_collect_ms\": %.3f}\n",
                 n, layers.image.width, layers.scene, composite_strategy_name(c.strategy), c.strategy.radix, c.pixels,
-                layers.active, layer_format_name(c.format), median(timings.seconds) * 1e3, sent[0], sent[1], sent[2],
-                sent[3], int(4 * sizeof(T)), model.t_s * 1e3, model.c_s * 1e3, model.direct_send_s(n) * 1e3,
-                stats.transport_ms / reps, stats.blend_ms / reps, stats.collect_ms / reps);
+                layers.active, layer_format_name(c.format), timings.median_of(&Run::seconds) * 1e3,
+                timings.median_of(&Run::before_gather_s) * 1e3, timings.median_of(&Run::gather_s) * 1e3, sent[0],
+                sent[1], sent[2], sent[3], int(4 * sizeof(T)), model.t_s * 1e3, model.c_s * 1e3,
+                model.direct_send_s(n) * 1e3, stats.transport_ms / reps, stats.blend_ms / reps,
+                stats.collect_ms / reps);
   std::fflush(stdout);
 }
 

@@ -10,8 +10,9 @@ Usage: run_composite.py --mpirun MPIRUN --bench COMPOSITE_BENCH --volren VOLREN 
    (2, 3, 4, 6, 8 at 1024^2), for layers with 10%, 50% and 100% of their
    pixels active and (against N) for the stent's real per-rank layers,
    dense and automatic, beside the direct-send model
-   (2t + c)(N-1)/N, with t and c measured in the same run; rank 0's final
-   gather apart; bytes sent per rank beside the active pixels they carry.
+   (2t + c)(N-1)/N, with t and c measured in the same run; the final gather
+   at rank 0, which the model leaves out, apart: the time before it against
+   the model; bytes sent per rank beside the active pixels they carry.
    With --plots: the seed thesis's figures 3.4 and 3.5 as PNGs (gnuplot).
 3. Radix-k against the better of direct send and binary swap (N = 4, 6, 8,
    1024^2, median of 5 runs), for each k tried.
@@ -77,15 +78,16 @@ def crossover(args):
 
 def strategy_table(title, rows):
     print(f"\n### {title}\n")
-    print("| N | image | active | pixels | strategy | layers | ms | ms / model | rank 0 gather ms | "
-          "MB sent per rank | active pixels × bytes, MB | bytes / payload |")
-    print("|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|")
+    print("| N | image | active | pixels | strategy | layers | ms | gather ms | ms before the gather | "
+          "before the gather / model | ms / model | MB sent per rank | active pixels × bytes, MB | bytes / payload |")
+    print("|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows:
         payload = r["active_pixels_sent_per_rank"] * r["bytes_per_pixel"]
         # N ranks on fewer cores share them: the model's time stretches by N / cores.
         model = r["direct_model_ms"] * max(1.0, r["ranks"] / CORES)
         print(f"| {r['ranks']} | {r['size']}² | {r['active']:.0%} | {r['pixels']} | {label(r)} | {r['sparse']} | "
-              f"{r['ms']:.2f} | {r['ms'] / model:.2f} | {r['rank0_collect_ms']:.2f} | "
+              f"{r['ms']:.2f} | {r['gather_ms']:.2f} | {r['ms_before_gather']:.2f} | "
+              f"{r['ms_before_gather'] / model:.2f} | {r['ms'] / model:.2f} | "
               f"{r['bytes_per_rank'] / 1e6:.2f} | {payload / 1e6:.2f} | "
               f"{r['bytes_per_rank'] / payload if payload else float('nan'):.3f} |")
 
