@@ -56,7 +56,10 @@ size_t pooled_capacity(size_t bytes) {
 
 void* pool_allocate(size_t requested) {
   const size_t bytes = pooled_capacity(requested);
-  if (kPooling) {
+  // A buffer that will never be pooled is the size asked: under
+  // AddressSanitizer its redzone then starts where the buffer ends.
+  if (!kPooling || bytes > kPoolLimitBytes) return system_allocate(requested);
+  {
     Pool& pl = pool();
     std::lock_guard<std::mutex> lock(pl.mutex);
     for (auto it = pl.free.begin(); it != pl.free.end(); ++it)
