@@ -156,10 +156,16 @@ TEST(Strategies, EightBitPixelsFollowTheSerial8BitComposite) {
     for (int r = 0; r < n; ++r)
       EXPECT_EQ(stats32[r].bytes_sent - kHeader * stats32[r].messages_sent,
                 4 * (stats8[r].bytes_sent - kHeader * stats8[r].messages_sent)) << n;
-    const Image8 bswap = run_ranks<uint8_t>(CompositeStrategy{"bswap"}, ranks, order, stats8)[0];
-    int worst = 0;
-    for (size_t i = 0; i < serial.rgba.size(); ++i) worst = std::max(worst, std::abs(bswap.rgba[i] - serial.rgba[i]));
-    EXPECT_LE(worst, n - 1) << n << " ranks: each blend after the first may round the other way";
+    // Radix-k's one round of all N ranks (its default k, 8) is direct send's
+    // serial order; in rounds of 2 it blends as binary swap does.
+    EXPECT_EQ(run_ranks<uint8_t>(CompositeStrategy{"radixk"}, ranks, order, stats8)[0].rgba, serial.rgba) << n;
+    for (const CompositeStrategy& s : {CompositeStrategy{"bswap"}, CompositeStrategy{"radixk", 2}}) {
+      const Image8 tree = run_ranks<uint8_t>(s, ranks, order, stats8)[0];
+      int worst = 0;
+      for (size_t i = 0; i < serial.rgba.size(); ++i) worst = std::max(worst, std::abs(tree.rgba[i] - serial.rgba[i]));
+      EXPECT_LE(worst, n - 1) << n << " ranks, " << composite_strategy_name(s)
+                              << ": each blend after the first may round the other way";
+    }
   }
 }
 

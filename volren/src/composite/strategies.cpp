@@ -261,6 +261,9 @@ struct Holder {
 template <typename T>
 ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T>& canvas, Accumulator<T>& acc,
                           const std::vector<Holder>& holders) {
+  // The strategy's own sends end first, so that waiting for them counts as
+  // transport, not as the gather.
+  link.finish_sends();
   link.start_collecting();
   const int me = t.rank();
   const bool holds = std::any_of(holders.begin(), holders.end(), [&](const Holder& h) { return h.rank == me; });
@@ -269,8 +272,7 @@ ImageOf<T> gather_regions(Transport& t, Link& link, ImageOf<T>& canvas, Accumula
     link.finish_sends();
     return {};
   }
-  link.finish_sends();  // this rank sent from the canvas that the holders' regions now fill
-  for (const Holder& h : holders) {
+  for (const Holder& h : holders) {  // (the sends from the canvas they fill have ended)
     if (h.rank == 0) {
       acc.finish();
       continue;
