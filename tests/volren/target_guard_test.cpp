@@ -72,10 +72,13 @@ TEST_F(RenderTest, PredictedTargetErrorBoundsTheRenderedOneOnSlabs) {
                                     ", measured " + std::to_string(measured);
           ++cases;
           // The error is measured against the rgba32f image, which is
-          // itself rounded: each float blend moves it by at most 2^-23
-          // (two operations, half an ulp of a value below 1 each), so it is
-          // within slices * 2^-23 of the exact colour the prediction uses.
-          const double reference_rounding = slices * 0x1p-23 * 255;
+          // itself rounded: each float blend s + (1 - a) d rounds 1 - a, the
+          // product and the sum, each by half an ulp of a value below 1
+          // (2^-25), so by less than 2^-23 in all; later blends shrink an
+          // earlier error by 1 - a each, so the image is within
+          // min(slices, 1 / a) * 2^-23 of the exact colour the prediction uses.
+          const double slice_alpha = -std::expm1(std::log1p(-a / 255.0) / spv);
+          const double reference_rounding = std::min(double(slices), 1 / slice_alpha) * 0x1p-23 * 255;
           EXPECT_GE(predicted + reference_rounding, measured) << "(a) not an upper bound: " << where;
           worst_shortfall = std::max(worst_shortfall, measured - predicted);
           worst_rounding = std::max(worst_rounding, reference_rounding);
