@@ -62,6 +62,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 include(CTest)
 include(cmake/Glgen.cmake)
+include(cmake/MpiTests.cmake)
 
 add_subdirectory(registry)
 add_subdirectory(glew)

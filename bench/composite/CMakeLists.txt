@@ -15,3 +15,6 @@ if(BUILD_TESTING)
   add_test(NAME bench.composite COMMAND ${composite_runner} --quick)
   set_tests_properties(bench.composite PROPERTIES LABELS "bench-smoke;mpi")
 endif()
+
+# (after the last add_test of this folder)
+mpi_tests_environment()

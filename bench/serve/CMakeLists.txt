@@ -8,3 +8,6 @@ if(BUILD_TESTING)
   add_test(NAME bench.serve COMMAND ${serve_runner} --quick)
   set_tests_properties(bench.serve PROPERTIES LABELS "bench-smoke;mpi")
 endif()
+
+# (after the last add_test of this folder)
+mpi_tests_environment()

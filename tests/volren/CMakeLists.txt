@@ -68,3 +68,6 @@ set_tests_properties(volren.serve PROPERTIES LABELS "unit;mpi" TIMEOUT 300)
 add_test(NAME volren.browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
          ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:volren> ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
 set_tests_properties(volren.browser PROPERTIES LABELS "unit;mpi;browser" TIMEOUT 300)
+
+# (after the last add_test of this folder)
+mpi_tests_environment()
