@@ -66,6 +66,9 @@ def build_parser():
     p.add_argument("--load-all-gl", action="store_true",
                    help="loader: resolve GL 1.0/1.1 commands through the context too, "
                         "so the program needs no libGL (GLEW links them)")
+    p.add_argument("--gles-extensions", action="store_true",
+                   help="with --api gl: also the extensions the registry lists for GL ES only, "
+                        "as GL units (as GLEW 2.2 has them)")
     p.add_argument("--dump-model", metavar="FILE", help="write the parsed model as JSON")
     p.add_argument("--timing", action="store_true", help="print the time of each stage")
     return p
@@ -95,7 +98,7 @@ def run(argv):
         with open(args.dump_model, "w", encoding="utf-8") as f:
             f.write(_model_json(registry))
     sel = select(registry, apis=args.api, version=args.version, profile=args.profile,
-                 extensions=_read_extensions(args.extensions))
+                 extensions=_read_extensions(args.extensions), gles_extensions=args.gles_extensions)
     t2 = time.perf_counter()
     for name in args.emit:
         emitter = _emitter(name)

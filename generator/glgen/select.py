@@ -17,6 +17,11 @@ DEFAULT_APIS = ("gl", "glx", "egl", "osmesa")
 # The command line says compat; the registry's profile attribute says compatibility.
 REGISTRY_PROFILE = {"compat": "compatibility", "core": "core"}
 
+# The GL ES APIs of gl.xml. GLEW 2.2 includes the extensions gl.xml lists for
+# them only among its GL units (a desktop context may report some), and so
+# does a selection asked for with gles_extensions.
+GLES_APIS = ("gles1", "gles2", "glsc2")
+
 
 @dataclass
 class Unit:
@@ -57,7 +62,7 @@ def parse_version(text):
         raise GenError(f"bad version {text!r}, expected MAJOR.MINOR", element="--version")
 
 
-def select(registry, apis=None, version=None, profile="compat", extensions=None):
+def select(registry, apis=None, version=None, profile="compat", extensions=None, gles_extensions=False):
     present = {f.api for f in registry.features}
     apis = [a for a in (apis or DEFAULT_APIS) if a in present or apis]
     for api in apis:
@@ -103,12 +108,15 @@ def select(registry, apis=None, version=None, profile="compat", extensions=None)
     for name in sorted(registry.extensions):
         ext = registry.extensions[name]
         api = _extension_api(ext, apis, profile)
+        requirement_apis = None  # those of the unit's own API
+        if api is None and gles_extensions and "gl" in apis and any(t in ext.supported for t in GLES_APIS):
+            api, requirement_apis = "gl", GLES_APIS
         if api is None or (wanted is not None and name not in wanted):
             if wanted is not None and name in wanted and api is None:
                 raise GenError(f"extension '{name}' is not supported by the selected "
                                f"API/profile", element="--extensions")
             continue
-        sel.extensions.append(_unit(name, api, False, None, ext.requirements, profile))
+        sel.extensions.append(_unit(name, api, False, None, ext.requirements, profile, requirement_apis))
 
     # Extensions bring back what they require, even if a version removed it.
     sel.removed -= {n for u in sel.extensions for n in u.commands + u.enums}
@@ -133,10 +141,14 @@ def _applies(req, api, profile):
     return req.profile in (None, REGISTRY_PROFILE[profile]) and req.api in (None, api)
 
 
-def _unit(name, api, is_feature, number, requirements, profile):
+def _unit(name, api, is_feature, number, requirements, profile, requirement_apis=None):
+    """requirement_apis: for a GL ES extension taken as a GL unit, the ES APIs
+    whose requirements (of any ES profile) it brings in."""
     commands, flag_commands, enums, types = [], [], [], []
     for req in requirements:
-        if req.kind != "require" or not _applies(req, api, profile):
+        applies = (req.api in (None, *requirement_apis) if requirement_apis
+                   else _applies(req, api, profile))
+        if req.kind != "require" or not applies:
             continue
         for c in req.commands:
             if c not in commands:
