@@ -5,7 +5,8 @@
 # Generates a GLEW-compatible loader for one selection of the registry and
 # builds it with the hand-written runtime. The generated headers live in the
 # build tree only: <binary dir>/<name>/include. Without VERSION, PROFILE and
-# EXTENSIONS the loader covers the whole registry. LOAD_ALL_GL resolves GL
+# EXTENSIONS the loader covers the whole registry, with the extensions gl.xml
+# lists for GL ES only among the GL units, as GLEW 2.2 has them. LOAD_ALL_GL resolves GL
 # 1.0/1.1 through the context too, so the program links no libGL.
 set(GLEW_RUNTIME_SOURCES
   ${PROJECT_SOURCE_DIR}/glew/src/platform.c
@@ -56,7 +57,7 @@ function(glgen_add_loader name)
     "${out}/include/GL/glew.h" "${out}/include/GL/glxew.h" "${out}/include/GL/eglew.h"
     "${out}/src/glew_tables.c")
   glgen_generate(${name} EMIT loader OUT_DIR "${out}" OUTPUTS ${generated}
-                 ARGS --api gl --api glx --api egl ${select_args} DEPENDS ${extensions_file})
+                 ARGS --api gl --api glx --api egl --gles-extensions ${select_args} DEPENDS ${extensions_file})
 
   if(arg_STATIC)
     add_library(${name} STATIC ${GLEW_RUNTIME_SOURCES} "${out}/src/glew_tables.c")

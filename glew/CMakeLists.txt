@@ -1,6 +1,13 @@
 # libGLEW (shared and static) for the whole registry, its tools, and its
 # install tree with a CMake package and a pkg-config file.
-glgen_add_loader(GLEW OUTPUT_NAME GLEW SOVERSION 2)
+# SONAME libGLEW.so.2.2, GLEW 2.2's, so that programs linked against Debian's
+# libglew2.2 load this library. libGLEW.so.2, this library's SONAME before it
+# became a binary drop-in, stays as a link for programs built against it.
+glgen_add_loader(GLEW OUTPUT_NAME GLEW SOVERSION 2.2)
+set(GLEW_COMPAT_LINK "${CMAKE_CURRENT_BINARY_DIR}/libGLEW.so.2")
+add_custom_command(TARGET GLEW POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E create_symlink libGLEW.so.2.2 "${GLEW_COMPAT_LINK}"
+  VERBATIM)
 glgen_add_loader(GLEW_static STATIC OUTPUT_NAME GLEW)
 add_library(GLEW::GLEW ALIAS GLEW)
 add_library(GLEW::glew_s ALIAS GLEW_static)
@@ -14,6 +21,7 @@ install(TARGETS GLEW GLEW_static EXPORT GLEWTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES "${GLEW_COMPAT_LINK}" DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES "${GLEW_GENERATED_DIR}/include/GL/glew.h" "${GLEW_GENERATED_DIR}/include/GL/glxew.h"
               "${GLEW_GENERATED_DIR}/include/GL/eglew.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/GL)

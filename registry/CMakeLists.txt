@@ -1,5 +1,6 @@
 # The API registry every generator run reads: Khronos gl.xml and glx.xml from
-# Debian's khronos-api, plus the project's supplement specs for EGL and OSMesa.
+# Debian's khronos-api, plus the project's supplement specs: EGL, OSMesa, and
+# the units of GLEW 2.2 that the Khronos files lack.
 set(KHRONOS_REGISTRY_DIR "/usr/share/khronos-api" CACHE PATH
     "Folder holding the Khronos gl.xml and glx.xml")
 
@@ -16,6 +17,7 @@ set(GLGEN_REGISTRY_FILES
   "${KHRONOS_REGISTRY_DIR}/glx.xml"
   "${CMAKE_CURRENT_SOURCE_DIR}/egl.xml"
   "${CMAKE_CURRENT_SOURCE_DIR}/osmesa.xml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/glew.xml"
   CACHE INTERNAL "Registry files, in the order the generator merges them")
 
 file(GLOB GLGEN_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/generator/glgen/*.py"

@@ -4,7 +4,7 @@
      files define is referred to, not defined again. See registry/README.md. -->
 <registry>
   <types>
-    <type>typedef void (<apientry/> *<name>GLLOGPROCREGAL</name>)(GLenum stream, GLsizei length, const GLchar *message, void *context);</type>
+    <type api="gl">typedef void (<apientry/> *<name>GLLOGPROCREGAL</name>)(GLenum stream, GLsizei length, const GLchar *message, void *context);</type>
   </types>
   <enums namespace="GL" vendor="GLEW" comment="tokens of GLEW 2.2 units the Khronos XML lacks">
     <enum value="0x91CE" name="GL_FLOAT16_SAMPLER_1D_AMD"/>
@@ -907,9 +907,24 @@
       <param><ptype>GLXDrawable</ptype> <name>window</name></param>
       <param>float <name>factor</name></param>
     </command>
+    <command>
+      <proto>void <name>glNamedFramebufferTextureMultiviewOVR</name></proto>
+      <param><ptype>GLuint</ptype> <name>framebuffer</name></param>
+      <param><ptype>GLenum</ptype> <name>attachment</name></param>
+      <param><ptype>GLuint</ptype> <name>texture</name></param>
+      <param><ptype>GLint</ptype> <name>level</name></param>
+      <param><ptype>GLint</ptype> <name>baseViewIndex</name></param>
+      <param><ptype>GLsizei</ptype> <name>numViews</name></param>
+    </command>
   </commands>
+  <!-- GLEW's flag for OpenGL 1.2.1 (the ARB imaging revision): true wherever 1.2 is. -->
+  <feature api="gl" name="GL_VERSION_1_2_1" number="1.2"/>
   <extensions>
-    <extension name="GL_VERSION_1_2_1" supported="gl">
+    <!-- The revision of GL_OVR_multiview that Debian's gl.xml predates. -->
+    <extension name="GL_OVR_multiview" extends="true">
+      <require>
+        <command name="glNamedFramebufferTextureMultiviewOVR"/>
+      </require>
     </extension>
     <extension name="GL_AMD_gpu_shader_half_float_fetch" supported="gl">
       <require>

@@ -17,8 +17,8 @@ target_compile_options(loader_context_test PRIVATE ${PROJECT_WARNINGS})
 set_target_properties(loader_context_test PROPERTIES CROSSCOMPILING_EMULATOR "${WITH_XVFB}")
 gtest_discover_tests(loader_context_test TEST_PREFIX "loader." NO_PRETTY_VALUES PROPERTIES LABELS unit)
 
-# The loader against an oracle it did not produce: gl.xml, glx.xml and egl.xml
-# read with xml.etree, and the context asked directly, in 18 cells (OSMesa, EGL,
+# The loader against an oracle it did not produce: gl.xml, glx.xml, egl.xml and
+# glew.xml read with xml.etree, and the context asked directly, in 18 cells (OSMesa, EGL,
 # GLX x compatibility, core 3.3, core 4.5 x glewExperimental off and on).
 add_executable(loader_oracle_probe loader/oracle/context_probe.c)
 target_link_libraries(loader_oracle_probe PRIVATE glcontext ${CMAKE_DL_LIBS})
@@ -27,7 +27,8 @@ add_test(NAME loader.oracle
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/loader/oracle/loader_oracle_test.py
           --probe $<TARGET_FILE:loader_oracle_probe> --libglew $<TARGET_FILE:GLEW>
           --gl-xml ${KHRONOS_REGISTRY_DIR}/gl.xml --glx-xml ${KHRONOS_REGISTRY_DIR}/glx.xml
-          --egl-xml ${PROJECT_SOURCE_DIR}/registry/egl.xml)
+          --egl-xml ${PROJECT_SOURCE_DIR}/registry/egl.xml
+          --glew-xml ${PROJECT_SOURCE_DIR}/registry/glew.xml)
 set_tests_properties(loader.oracle PROPERTIES LABELS unit)
 
 # The supplement specs against the system headers: names, values, commands, and
@@ -41,6 +42,23 @@ add_test(NAME registry.supplements_match_headers
           --spec ${PROJECT_SOURCE_DIR}/registry/egl.xml --header ${SYSTEM_EGL_H} --header ${SYSTEM_EGLEXT_H}
           --spec ${PROJECT_SOURCE_DIR}/registry/osmesa.xml --header ${SYSTEM_OSMESA_H} --header ${SYSTEM_GL_H})
 set_tests_properties(registry.supplements_match_headers PROPERTIES LABELS unit)
+# glew.xml agrees with gl.xml and glx.xml wherever both define a name, and with
+# GLEW 2.2's own headers, where libglew-dev is installed, on every value and command.
+add_test(NAME registry.glew_xml_agrees_with_khronos
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/registry/glew_xml_test.py
+          ${PROJECT_SOURCE_DIR}/registry/glew.xml ${KHRONOS_REGISTRY_DIR}/gl.xml
+          ${KHRONOS_REGISTRY_DIR}/glx.xml)
+set_tests_properties(registry.glew_xml_agrees_with_khronos PROPERTIES LABELS unit)
+find_file(STOCK_GLEW_H glew.h PATHS /usr/include/GL NO_DEFAULT_PATH)
+find_file(STOCK_GLXEW_H glxew.h PATHS /usr/include/GL NO_DEFAULT_PATH)
+if(STOCK_GLEW_H AND STOCK_GLXEW_H)
+  add_test(NAME registry.glew_xml_matches_glew_headers
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/registry/supplement_headers_test.py
+            --spec ${PROJECT_SOURCE_DIR}/registry/glew.xml --header ${STOCK_GLEW_H} --header ${STOCK_GLXEW_H})
+  set_tests_properties(registry.glew_xml_matches_glew_headers PROPERTIES LABELS unit)
+else()
+  message(STATUS "tests: GLEW 2.2's headers not found (libglew-dev): glew.xml is checked against Khronos only")
+endif()
 
 add_subdirectory(headers)
 add_subdirectory(abi)

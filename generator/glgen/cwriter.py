@@ -63,8 +63,9 @@ def write_if_changed(path, text):
 
 
 def type_origin(t):
-    """The API whose registry file declares a type: gl.xml -> gl, egl.xml -> egl."""
-    return os.path.splitext(os.path.basename(t.loc.file))[0]
+    """The API whose header declares a type: its own api attribute (as a
+    supplement of several APIs gives it), else its file's: gl.xml -> gl."""
+    return t.api or os.path.splitext(os.path.basename(t.loc.file))[0]
 
 
 def type_lines(registry, api):

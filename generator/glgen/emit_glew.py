@@ -27,7 +27,8 @@ class ApiStyle:
     get_fun: str
     get_var: str
     # Versions up to this one are linked by the application, as with GLEW;
-    # their commands are plain prototypes, not pointers.
+    # their commands are plain prototypes, not pointers. (GLX 1.2's
+    # glXGetCurrentDisplay is a pointer in GLEW 2.2's ABI.)
     linked_through: tuple
     prototype: str        # how such a prototype is declared
 
@@ -45,7 +46,7 @@ STYLES = {
     "gl": ApiStyle("gl", "glew.h", "GL_", "GLEW_", "__GLEW_", "gl", "__glew",
                    "GLEW_GET_FUN", "GLEW_GET_VAR", (1, 1), "GLAPI {ret} GLAPIENTRY {name} ({params});"),
     "glx": ApiStyle("glx", "glxew.h", "GLX_", "GLXEW_", "__GLXEW_", "gl", "__glew",
-                    "GLXEW_GET_FUN", "GLXEW_GET_VAR", (1, 2), "extern {ret} {name} ({params});"),
+                    "GLXEW_GET_FUN", "GLXEW_GET_VAR", (1, 1), "extern {ret} {name} ({params});"),
     "egl": ApiStyle("egl", "eglew.h", "EGL_", "EGLEW_", "__EGLEW_", "egl", "__eglew",
                     "EGLEW_GET_FUN", "EGLEW_GET_VAR", (9, 9),
                     "EGLAPI {ret} EGLAPIENTRY {name} ({params});"),

@@ -179,9 +179,21 @@ class _FileParser:
             name = e.get("name")
             if not name:
                 self.fail(e, "<extension>", "extension has no name")
+            if e.get("extends") == "true":
+                self._extend(e, name)
+                continue
             ext = m.Extension(name=name, supported=(e.get("supported") or "").split("|"),
                               requirements=self._requirements(e), loc=self.loc(e))
             self._define(self.reg.extensions, name, ext, e, f"<extension {name}>")
+
+    def _extend(self, node, name):
+        """<extension name="X" extends="true">: a supplement adds requirements
+        to an extension an earlier file defines (where Debian's gl.xml is older
+        than the extension's specification), and changes nothing else."""
+        ext = self.reg.extensions.get(name)
+        if ext is None:
+            self.fail(node, f"<extension {name}>", "extends an extension no earlier file defines")
+        ext.requirements.extend(self._requirements(node))
 
     def _requirements(self, node):
         out = []

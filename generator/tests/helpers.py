@@ -3,7 +3,7 @@
 The registry is found through the environment, as CTest sets it:
   GLGEN_REGISTRY     folder with the Khronos gl.xml and glx.xml
                      (default /usr/share/khronos-api)
-  GLGEN_SUPPLEMENTS  folder with the project's egl.xml and osmesa.xml
+  GLGEN_SUPPLEMENTS  folder with the project's egl.xml, osmesa.xml and glew.xml
                      (default ../../registry relative to this file)
 """
 
@@ -36,8 +36,9 @@ GL_XML = os.path.join(REGISTRY_DIR, "gl.xml")
 GLX_XML = os.path.join(REGISTRY_DIR, "glx.xml")
 EGL_XML = os.path.join(SUPPLEMENTS_DIR, "egl.xml")
 OSMESA_XML = os.path.join(SUPPLEMENTS_DIR, "osmesa.xml")
+GLEW_XML = os.path.join(SUPPLEMENTS_DIR, "glew.xml")
 # In the order the build merges them (registry/CMakeLists.txt).
-REGISTRY_FILES = [GL_XML, GLX_XML, EGL_XML, OSMESA_XML]
+REGISTRY_FILES = [GL_XML, GLX_XML, EGL_XML, OSMESA_XML, GLEW_XML]
 # The APIs the build generates the loader for (cmake/GlgenLoader.cmake).
 BUILD_APIS = ["gl", "glx", "egl"]
 

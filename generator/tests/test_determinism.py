@@ -107,7 +107,7 @@ class DeterminismTest(unittest.TestCase):
                 dumps.append(f.read())
         self.assertEqual(dumps[0], dumps[1])
         model = json.loads(dumps[0])
-        self.assertEqual(model["files"], ["gl.xml", "glx.xml", "egl.xml", "osmesa.xml"])
+        self.assertEqual(model["files"], ["gl.xml", "glx.xml", "egl.xml", "osmesa.xml", "glew.xml"])
         begin = model["commands"]["glBegin"]
         self.assertEqual(begin["params"][0]["group"], "PrimitiveType")
         self.assertEqual(begin["loc"]["file"], "gl.xml")

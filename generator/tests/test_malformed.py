@@ -14,6 +14,7 @@ import unittest
 
 from helpers import (BASIC_TYPES, ERROR_PREFIX, GLX_XML, line_of, registry_text, run_cli,
                      run_glgen, write_file)
+from glgen.parse import parse  # noqa: E402  (helpers puts the generator on sys.path)
 
 UNDEFINED_PARAM_TYPE = registry_text("""
     <commands namespace="GL">
@@ -325,6 +326,32 @@ class MalformedInProcessTest(MalformedBase):
         self.assertErrorLine(["--registry", path],
                              f"exts.xml:{line_of(text, 'GL_FOO_bar', 2)}: <extension GL_FOO_bar>: "
                              f"duplicate definition (first at exts.xml:{line_of(text, 'GL_FOO_bar')})")
+
+    def test_extending_an_extension_no_earlier_file_defines(self):
+        text = registry_text("""
+            <extensions>
+                <extension name="GL_FOO_bar" extends="true"/>
+            </extensions>""")
+        path = self.file("extends.xml", text)
+        self.assertErrorLine(["--registry", path],
+                             f"extends.xml:{line_of(text, 'GL_FOO_bar')}: <extension GL_FOO_bar>: "
+                             "extends an extension no earlier file defines")
+
+    def test_extending_adds_requirements_to_the_earlier_definition(self):
+        base = self.file("base.xml", registry_text(FOO_COMMAND + """
+            <extensions>
+                <extension name="GL_FOO_bar" supported="gl"/>
+            </extensions>"""))
+        more = self.file("more.xml", registry_text("""
+            <extensions>
+                <extension name="GL_FOO_bar" extends="true">
+                    <require><command name="glFoo"/></require>
+                </extension>
+            </extensions>"""))
+        reg = parse([base, more])
+        self.assertEqual([c for r in reg.extensions["GL_FOO_bar"].requirements for c in r.commands],
+                         ["glFoo"])
+        self.assertEqual(reg.extensions["GL_FOO_bar"].supported, ["gl"])
 
     # --- incomplete elements -------------------------------------------------
 

@@ -96,7 +96,7 @@ class ConditionalRequireTest(unittest.TestCase):
             if ext.loc.file != "gl.xml":
                 continue
             for req in ext.requirements:
-                if req.kind != "require":
+                if req.kind != "require" or req.loc.file != "gl.xml":  # not one a supplement added
                     continue
                 comment = comments[(ext.name, req.loc.line)]
                 expected = "supported only if" in comment.lower() or "depends on" in comment.lower()
@@ -184,9 +184,20 @@ class PlaceholderTypeTest(unittest.TestCase):
 
 class SupplementTest(unittest.TestCase):
 
+    def test_glew_units_beside_khronos(self):
+        reg = full_registry()
+        fp64 = reg.extensions["GL_NV_gpu_program_fp64"]
+        self.assertEqual((fp64.loc.file, fp64.supported), ("glew.xml", ["gl"]))
+        # glew.xml extends gl.xml's GL_OVR_multiview with the command Debian's copy predates.
+        multiview = reg.extensions["GL_OVR_multiview"]
+        self.assertEqual(multiview.loc.file, "gl.xml")
+        added = [(r.loc.file, c) for r in multiview.requirements for c in r.commands]
+        self.assertIn(("glew.xml", "glNamedFramebufferTextureMultiviewOVR"), added)
+        self.assertIn(("gl.xml", "glFramebufferTextureMultiviewOVR"), added)
+
     def test_egl_and_osmesa_with_gl(self):
         reg = full_registry()
-        self.assertEqual(reg.files, ["gl.xml", "glx.xml", "egl.xml", "osmesa.xml"])
+        self.assertEqual(reg.files, ["gl.xml", "glx.xml", "egl.xml", "osmesa.xml", "glew.xml"])
         egl = reg.commands["eglGetDisplay"]
         self.assertEqual((egl.loc.file, egl.namespace), ("egl.xml", "EGL"))
         self.assertEqual(egl.return_type, "EGLDisplay")

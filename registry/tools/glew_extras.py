@@ -6,7 +6,8 @@ specification. Their names, token values and prototypes are interface facts;
 this script takes them once from GLEW 2.2's headers (libglew-dev) and writes
 them in the registry schema, defining only what the Khronos files do not and
 referring to the rest. It was run once; the XML it wrote is the spec, edited
-by hand from then on, and nothing reads the headers at build time.
+by hand from then on (the GL_OVR_multiview command that Debian's gl.xml
+predates was added so), and nothing reads the headers at build time.
 
     python3 registry/tools/glew_extras.py /usr/include/GL/glew.h /usr/include/GL/glxew.h \\
         /usr/share/khronos-api/gl.xml /usr/share/khronos-api/glx.xml glew/abi/glew-2.2.symbols \\
@@ -75,7 +76,7 @@ def declaration(text, name_tag, known_types):
 def main(glew_h, glxew_h, gl_xml, glx_xml, symbols):
     known = khronos_names([gl_xml, glx_xml])
     wanted = sorted(glew_units(symbols) - known["extensions"])
-    types, enums, commands, extensions = [], [], [], []
+    types, enums, commands, features, extensions = [], [], [], [], []
     defined_enums, defined_commands = set(), set()
     for header in (glew_h, glxew_h):
         text = open(header, encoding="utf-8").read()
@@ -87,11 +88,11 @@ def main(glew_h, glxew_h, gl_xml, glx_xml, symbols):
             require = []
             for ret, tname, params in CALLBACK.findall(body):
                 if tname not in known["types"]:
-                    types.append(f'    <type>typedef {ret} (<apientry/> *<name>{tname}</name>)({escape(params)});</type>')
+                    types.append(f'    <type api="{api}">typedef {ret} (<apientry/> *<name>{tname}</name>)({escape(params)});</type>')
                     known["types"].add(tname)
             for tname_text, tname in ((m.group(1), m.group(2)) for m in TYPEDEF.finditer(body)):
                 if tname not in known["types"]:
-                    types.append(f'    <type>typedef {escape(tname_text)} <name>{tname}</name>;</type>')
+                    types.append(f'    <type api="{api}">typedef {escape(tname_text)} <name>{tname}</name>;</type>')
                     known["types"].add(tname)
             for name, value in TOKEN.findall(body):
                 if name == unit:
@@ -115,10 +116,13 @@ def main(glew_h, glxew_h, gl_xml, glx_xml, symbols):
                 lines.append("    </command>")
                 commands.append("\n".join(lines))
                 defined_commands.add(fun)
+            if unit.startswith("GL_VERSION_"):  # GL_VERSION_1_2_1: GLEW's flag for 1.2.1, true wherever 1.2 is
+                features.append(f'  <feature api="gl" name="{unit}" number="{".".join(unit.split("_")[2:4])}"/>')
+                continue
             extensions.append(f'    <extension name="{unit}" supported="{api}">\n'
                               + ("      <require>\n" + "\n".join("  " + r for r in require) + "\n      </require>\n"
                                  if require else "") + "    </extension>")
-    found = {e.split('"')[1] for e in extensions}
+    found = {e.split('name="')[1].split('"')[0] for e in features + extensions}
     missing = sorted(set(wanted) - found)
     if missing:
         sys.exit(f"glew_extras: error: no block in the headers for {', '.join(missing)}")
@@ -129,7 +133,7 @@ def main(glew_h, glxew_h, gl_xml, glx_xml, symbols):
            "<registry>", "  <types>", *types, "  </types>",
            '  <enums namespace="GL" vendor="GLEW" comment="tokens of GLEW 2.2 units the Khronos XML lacks">',
            *enums, "  </enums>", '  <commands namespace="GL">', *commands, "  </commands>",
-           "  <extensions>", *extensions, "  </extensions>", "</registry>"]
+           *features, "  <extensions>", *extensions, "  </extensions>", "</registry>"]
     print("\n".join(out))
 
 

@@ -13,6 +13,11 @@ Rules, from the registry's schema (readme.pdf of the Khronos registry):
 - a <require> whose comment says it is "supported only if" another extension
   is present (or "depends on" one) is part of that other extension's support,
   not of this one's, so it does not decide this one.
+And the project's two additions, for the units of GLEW 2.2:
+- an extension gl.xml lists for GL ES only (supported="gles2", ...) is a GL
+  unit too, needing what its ES requirements name, as GLEW 2.2 counts it;
+- a supplement's <extension name="X" extends="true"> adds its requirements to
+  the X an earlier file defines.
 """
 import re
 import xml.etree.ElementTree as ET
@@ -39,13 +44,29 @@ def _commands(block):
     return [c.get("name") for c in block.findall("command")]
 
 
-def read_units(path, api, profile, context_version):
+GLES_APIS = {"gles1", "gles2", "glsc2"}
+
+
+def _extensions(roots):
+    """name -> (supported APIs, [require/remove blocks]), extending blocks included."""
+    out = {}
+    for root in roots:
+        for ext in root.iter("extension"):
+            name, blocks = ext.get("name"), list(ext)
+            if ext.get("extends") == "true":
+                out[name][1].extend(blocks)
+            else:
+                out[name] = (set((ext.get("supported") or "").split("|")), blocks)
+    return out
+
+
+def read_units(paths, api, profile, context_version):
     """Units of `api` ("gl", "glx", "egl") for a context of `profile`
     ("compat"|"core") and `context_version`, each with the commands its flag
-    needs in such a context."""
-    root = ET.parse(path).getroot()
+    needs in such a context. `paths`: one registry file, or several merged."""
+    roots = [ET.parse(p).getroot() for p in ([paths] if isinstance(paths, str) else paths)]
     units = {}
-    features = sorted((f for f in root.iter("feature") if f.get("api") == api),
+    features = sorted((f for root in roots for f in root.iter("feature") if f.get("api") == api),
                       key=lambda f: tuple(int(x) for x in f.get("number").split(".")))
 
     # What a context of this version and profile has: requires add, removes take away.
@@ -69,14 +90,19 @@ def read_units(path, api, profile, context_version):
         units[f.get("name")] = Unit(f.get("name"), api, version, own)
 
     tags = {"gl": {"gl", "glcore"}}.get(api, {api})
-    for ext in root.iter("extension"):
-        if not tags & set((ext.get("supported") or "").split("|")):
+    for name, (supported, blocks) in _extensions(roots).items():
+        if tags & supported:
+            applies = lambda block: _applies(block, api, profile)  # noqa: E731
+        elif api == "gl" and GLES_APIS & supported:
+            applies = lambda block: block.get("api") in (None, *GLES_APIS)  # noqa: E731
+        else:
             continue
         own = []
-        for block in ext.findall("require"):
-            if _applies(block, api, profile) and not _CONDITIONAL.search(block.get("comment") or ""):
+        for block in blocks:
+            if (block.tag == "require" and applies(block)
+                    and not _CONDITIONAL.search(block.get("comment") or "")):
                 own += [c for c in _commands(block) if c not in own]
-        units[ext.get("name")] = Unit(ext.get("name"), api, None, own)
+        units[name] = Unit(name, api, None, own)
     return units
 
 

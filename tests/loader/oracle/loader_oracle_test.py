@@ -12,7 +12,7 @@ command of a unit the context supports (Mesa's getters hand a stub to any
 name, so a pointer alone proves nothing for an unreported extension).
 
 loader_oracle_test.py --probe PATH --libglew PATH --gl-xml PATH --glx-xml PATH
-                      --egl-xml PATH [--cell PLATFORM/CONTEXT/EXPERIMENTAL ...]
+                      --egl-xml PATH --glew-xml PATH [--cell PLATFORM/CONTEXT/EXPERIMENTAL ...]
 CONTEXT: compat (the platform's default context), core33, core45. Without
 --cell, all 18. A GLX cell runs on an Xvfb this test starts on a free display.
 """
@@ -80,13 +80,13 @@ class Cell:
         differences = []
         if self.context != "compat" and profile != want_profile:
             differences.append(f"asked for a {want_profile} context, got {profile}")
-        units = dict(read_units(self.args.gl_xml, "gl", profile, version))
+        files = [self.args.gl_xml, self.args.glx_xml, self.args.egl_xml, self.args.glew_xml]
+        units = dict(read_units(files, "gl", profile, version))
         apis = {"gl": version}
         window_api = WINDOW_API[self.platform]
         if window_api:
-            xml = self.args.glx_xml if window_api == "glx" else self.args.egl_xml
             apis[window_api] = first[f"{window_api}_version"]
-            units.update(read_units(xml, window_api, "compat", apis[window_api]))
+            units.update(read_units(files, window_api, "compat", apis[window_api]))
 
         def on(unit):
             if unit.version is not None:
@@ -132,7 +132,7 @@ class Cell:
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    for option in ("--probe", "--libglew", "--gl-xml", "--glx-xml", "--egl-xml"):
+    for option in ("--probe", "--libglew", "--gl-xml", "--glx-xml", "--egl-xml", "--glew-xml"):
         parser.add_argument(option, required=True)
     parser.add_argument("--cell", action="append", help="PLATFORM/CONTEXT/EXPERIMENTAL (0|1)")
     args = parser.parse_args()
