@@ -31,6 +31,18 @@ add_test(NAME loader.oracle
           --glew-xml ${PROJECT_SOURCE_DIR}/registry/glew.xml)
 set_tests_properties(loader.oracle PROPERTIES LABELS unit)
 
+# The binary drop-in: Debian's glewinfo and visualinfo (glew-utils) on our
+# libGLEW.so.2.2, and our glewinfo in GLEW's format beside Debian's. Skipped
+# when glew-utils is missing; not in a sanitized build, whose libGLEW needs
+# the sanitizers' runtime loaded first, which Debian's binaries do not.
+if(NOT PROJECT_SANITIZE)
+  add_test(NAME dropin.glewinfo
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dropin/glewinfo_dropin_test.py
+            --libglew $<TARGET_FILE:GLEW> --glewinfo $<TARGET_FILE:glewinfo>
+            --probe $<TARGET_FILE:loader_oracle_probe> --abi ${PROJECT_SOURCE_DIR}/glew/abi/glew-2.2.symbols)
+  set_tests_properties(dropin.glewinfo PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 # The supplement specs against the system headers: names, values, commands, and
 # the open groups (platforms, error codes, client APIs) complete.
 find_file(SYSTEM_EGL_H EGL/egl.h REQUIRED)
@@ -71,12 +83,13 @@ if(PROJECT_FUZZ)
 endif()
 
 # A driver that reports an extension but lacks one of its entry points: the
-# flag is false and glewinfo names the missing function.
+# flag is false, and glewinfo prints what GLEW's prints then (the flag, and in
+# brackets the extension string) and names the missing function.
 add_library(hide_entry_points SHARED loader/hide_entry_points.c)
 target_link_libraries(hide_entry_points PRIVATE ${CMAKE_DL_LIBS})
 preloaded_library_sanitizers(hide_entry_points)
 add_test(NAME glewinfo.reported_but_missing_entry_point
-  COMMAND ${RUN_CHECKED} --regex "GL_VERSION_4_3: +MISSING.*glDebugMessageCallback: +MISSING.*GL_KHR_debug: +MISSING \\[reported by the driver, entry points missing\\]"
+  COMMAND ${RUN_CHECKED} --regex "\nGL_VERSION_4_3: +MISSING \n.*\nGL_KHR_debug: +MISSING \\[OK\\]\n-+\n(  \\w+: +\\w+\n)*  glDebugMessageCallback: +MISSING\n"
           -- ${CMAKE_COMMAND} -E env LD_PRELOAD=$<TARGET_FILE:hide_entry_points>
           HIDE_ENTRY_POINTS=glDebugMessageCallback $<TARGET_FILE:glewinfo> -platform osmesa)
 add_test(NAME glewinfo.osmesa

@@ -6,8 +6,8 @@
 
 GLboolean glewExperimental = GL_FALSE;
 
-/* What the driver reported, per unit; kept so glewinfo can tell "reported
-   but an entry point is missing" from "not reported". */
+/* What the driver reported, per unit: glewGetExtension's answer, and how
+   glewinfo tells "reported but an entry point is missing" from "not reported". */
 static unsigned char *reported_units;
 
 const unsigned char *glew_reported_units(void) { return reported_units; }

@@ -24,9 +24,13 @@ static GLboolean all_supported(const char *list, int api) {
   return ok;
 }
 
-static GLboolean one_supported(const char *name, int api) {
+/* As in GLEW, glewGetExtension answers what the driver's extension string
+   says, entry points aside (the flag and glewIsSupported say whether the
+   extension is usable); a version is never in the string. */
+static GLboolean one_reported(const char *name, int api) {
   const struct glew_unit *u = name ? glew_find_unit(name, strlen(name)) : NULL;
-  return u && u->api == api && *u->flag ? GL_TRUE : GL_FALSE;
+  const unsigned char *reported = glew_reported_units();
+  return u && u->api == api && reported && reported[u - glew_units] ? GL_TRUE : GL_FALSE;
 }
 
 /* glewIsSupported takes names of any API, so one call can ask for GL and GLX. */
@@ -34,9 +38,9 @@ GLboolean GLEWAPIENTRY glewIsSupported(const char *name) { return all_supported(
 GLboolean GLEWAPIENTRY glxewIsSupported(const char *name) { return all_supported(name, GLEW_API_GLX); }
 GLboolean GLEWAPIENTRY eglewIsSupported(const char *name) { return all_supported(name, GLEW_API_EGL); }
 
-GLboolean GLEWAPIENTRY glewGetExtension(const char *name) { return one_supported(name, GLEW_API_GL); }
-GLboolean GLEWAPIENTRY glxewGetExtension(const char *name) { return one_supported(name, GLEW_API_GLX); }
-GLboolean GLEWAPIENTRY eglewGetExtension(const char *name) { return one_supported(name, GLEW_API_EGL); }
+GLboolean GLEWAPIENTRY glewGetExtension(const char *name) { return one_reported(name, GLEW_API_GL); }
+GLboolean GLEWAPIENTRY glxewGetExtension(const char *name) { return one_reported(name, GLEW_API_GLX); }
+GLboolean GLEWAPIENTRY eglewGetExtension(const char *name) { return one_reported(name, GLEW_API_EGL); }
 
 const GLubyte *GLEWAPIENTRY glewGetErrorString(GLenum error) {
   static const char *const messages[] = {

@@ -367,6 +367,7 @@ struct glctx {
   Display *x_dpy;
   GLXContext glx_ctx;
   GLXDrawable glx_draw;
+  int glx_visual_id; /* GLX_VISUAL_ID of the chosen config: 0 without an X visual */
   int glx_is_pbuffer;
   Window x_win;
   Colormap x_cmap;
@@ -1068,6 +1069,7 @@ static glctx *glx_create(const glctx_options *o, char *err, size_t n)
   installed = 1;
 
   if (glx_pick_config(c, o->visual, &cfg, err, n)) goto fail;
+  c->glx_visual_id = glx_attr(&c->glx, c->x_dpy, cfg, GLX_VISUAL_ID);
 
   effective_version(o, &major, &minor);
   if (major > 0 || o->profile != GLCTX_PROFILE_ANY || o->debug || o->forward_compatible) {
@@ -1402,6 +1404,11 @@ void glctx_destroy(glctx *c)
 glctx_platform glctx_get_platform(const glctx *c)
 {
   return c ? c->platform : GLCTX_PLATFORM_AUTO;
+}
+
+int glctx_visual_id(const glctx *c)
+{
+  return c && c->platform == GLCTX_PLATFORM_GLX ? c->glx_visual_id : -1;
 }
 
 void *glctx_get_proc_address(const glctx *c, const char *name)

@@ -68,6 +68,10 @@ void glctx_destroy(glctx *c);
 
 glctx_platform glctx_get_platform(const glctx *c);
 
+/* GLX: the X visual ID of the context's config (0 for a config without one).
+ * -1 on other platforms. */
+int glctx_visual_id(const glctx *c);
+
 /* "glx", "egl", "osmesa", "auto" ("unknown" for anything else). */
 const char *glctx_platform_name(glctx_platform p);
 

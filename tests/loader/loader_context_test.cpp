@@ -160,16 +160,25 @@ TEST_P(LoaderContext, ExperimentalNeverAddsUnreportedExtensions) {
   EXPECT_EQ(DriverError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
-TEST_P(LoaderContext, QueriesAgreeWithFlags) {
+// glewIsSupported follows the flags; glewGetExtension, as in GLEW, the
+// driver's extension string alone.
+TEST_P(LoaderContext, QueriesAgreeWithFlagsAndTheString) {
   ASSERT_EQ(glewInit(), GLEW_OK);
+  const auto reported = DriverExtensions();
   for (unsigned i = 0; i < glew_unit_count; ++i) {
     const glew_unit &u = glew_units[i];
     const char *name = glew_unit_name(&u);
     EXPECT_EQ(glewIsSupported(name), *u.flag) << name;
-    GLboolean by_name = u.api == GLEW_API_GL    ? glewGetExtension(name)
-                        : u.api == GLEW_API_GLX ? glxewGetExtension(name)
-                                                : eglewGetExtension(name);
-    EXPECT_EQ(by_name, *u.flag) << name;
+    if (u.api == GLEW_API_GL) {
+      bool in_string = !u.is_feature && reported.count(name) > 0;
+      EXPECT_EQ(glewGetExtension(name) != 0, in_string) << name;
+    }
+    if (u.is_feature) {
+      EXPECT_FALSE(u.api == GLEW_API_GLX   ? glxewGetExtension(name)
+                   : u.api == GLEW_API_EGL ? eglewGetExtension(name)
+                                           : glewGetExtension(name))
+          << name;
+    }
   }
   EXPECT_TRUE(glewIsSupported("GL_VERSION_1_2  GL_VERSION_2_0"));
   EXPECT_FALSE(glewIsSupported("GL_VERSION_2_0 GL_NO_such_extension"));
