@@ -69,8 +69,11 @@ add_subdirectory(glew)
 add_subdirectory(spyglass)
 add_subdirectory(volren)
 
+# The benchmarks drive programs the tests build, so they come with the tests.
 if(BUILD_TESTING)
   add_subdirectory(generator/tests)
   add_subdirectory(tests)
+  add_subdirectory(bench)
 endif()
-add_subdirectory(bench)
+
+include(cmake/Package.cmake)

@@ -17,11 +17,14 @@ set(GLEW_GENERATED_DIR "${GLEW_GENERATED_DIR}" PARENT_SCOPE)
 add_subdirectory(tools)
 
 # --- install ---------------------------------------------------------------
+# The component glew-runtime is what a program linked against libGLEW.so.2.2
+# needs (the shared library and its links): the Debian package that stands in
+# for libglew2.2 holds it alone (cmake/Package.cmake).
 install(TARGETS GLEW GLEW_static EXPORT GLEWTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES "${GLEW_COMPAT_LINK}" DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT glew-runtime NAMELINK_COMPONENT glew-dev
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT glew-dev
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT glew-runtime)
+install(FILES "${GLEW_COMPAT_LINK}" DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT glew-runtime)
 install(FILES "${GLEW_GENERATED_DIR}/include/GL/glew.h" "${GLEW_GENERATED_DIR}/include/GL/glxew.h"
               "${GLEW_GENERATED_DIR}/include/GL/eglew.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/GL)

@@ -41,6 +41,14 @@ if(NOT PROJECT_SANITIZE)
             --libglew $<TARGET_FILE:GLEW> --glewinfo $<TARGET_FILE:glewinfo>
             --probe $<TARGET_FILE:loader_oracle_probe> --abi ${PROJECT_SOURCE_DIR}/glew/abi/glew-2.2.symbols)
   set_tests_properties(dropin.glewinfo PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # Debian's VTK (python3-vtk9) and OpenSCAD render on our libGLEW.so.2.2 with
+  # stock GLEW's pixels.
+  foreach(program vtk openscad)
+    add_test(NAME dropin.${program}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dropin/programs_dropin_test.py
+              --libglew $<TARGET_FILE:GLEW> --program ${program})
+    set_tests_properties(dropin.${program} PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
 endif()
 
 # The supplement specs against the system headers: names, values, commands, and

@@ -8,6 +8,14 @@ here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work"
 prefix="$work/prefix"
 cmake --install "$build" --prefix "$prefix" >/dev/null
+# The binary drop-in's files: the library, GLEW 2.2's SONAME link, and the old
+# SONAME's link for programs built against it.
+lib="$prefix/lib"
+[ "$(readlink "$lib/libGLEW.so.2.2")" = libGLEW.so.2.2.0 ] || { echo "consumer: error: $lib/libGLEW.so.2.2"; exit 1; }
+[ "$(readlink "$lib/libGLEW.so.2")" = libGLEW.so.2.2 ] || { echo "consumer: error: $lib/libGLEW.so.2"; exit 1; }
+objdump -p "$lib/libGLEW.so.2.2.0" | grep -Eq "SONAME +libGLEW\.so\.2\.2$" \
+  || { echo "consumer: error: $lib/libGLEW.so.2.2.0: SONAME is not libGLEW.so.2.2"; exit 1; }
+echo "consumer: installed libGLEW.so.2.2.0, SONAME libGLEW.so.2.2, libGLEW.so.2 -> libGLEW.so.2.2"
 
 cmake -S "$here/project" -B "$work/cmake-build" -DCMAKE_PREFIX_PATH="$prefix" \
       -DCMAKE_BUILD_RPATH="$prefix/lib" >/dev/null
