@@ -58,7 +58,8 @@ def main():
     print(f"{'platform':8} {'loader':7} {'cold us':>9} {'warm us':>9} {'cold/stock':>11} {'warm/stock':>11}")
     status = 0
     for (platform, loader), (cold, warm, flags) in rows.items():
-        stock = rows.get((platform, "stock"))
+        # Stock GLEW runs under GLX only: OSMesa and EGL are set against its GLX figures.
+        stock = rows.get((platform, "stock")) or rows.get(("glx", "stock"))
         ratio = (f"{cold / stock[0]:11.2f} {warm / stock[1]:11.2f}" if stock
                  else f"{'-':>11} {'-':>11}")
         print(f"{platform:8} {loader:7} {cold:9.1f} {warm:9.1f} {ratio}")
@@ -67,6 +68,8 @@ def main():
             print(f"run_glewinit: error: {platform}: stock and full loaders disagree on flags "
                   f"{flags} vs {full[2]}", file=sys.stderr)
             status = 1
+    if ("glx", "stock") in rows:
+        print("(osmesa and egl rows: against stock GLEW under GLX, the only platform its build runs on)")
     if experimental:
         print("\nglewExperimental: GL extensions marked supported that the driver does not report")
         for line in experimental:

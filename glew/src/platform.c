@@ -5,13 +5,16 @@
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>
+#include <link.h>
 #include <string.h>
 
 #include "glew_internal.h"
 
-static const char *const osmesa_libs[] = {"libOSMesa.so.8", "libOSMesa.so", NULL};
-static const char *const egl_libs[] = {"libEGL.so.1", "libEGL.so", NULL};
-static const char *const glx_libs[] = {"libGLX.so.0", "libGL.so.1", "libGL.so", NULL};
+/* The file names a platform's libraries start with: libOSMesa.so.8,
+   libEGL.so.1, libGLX.so.0 or libGL.so.1 (or their development links). */
+static const char *const osmesa_libs[] = {"libOSMesa.so", NULL};
+static const char *const egl_libs[] = {"libEGL.so", NULL};
+static const char *const glx_libs[] = {"libGLX.so", "libGL.so", NULL};
 
 static const char *const *libs_of(int kind) {
   switch (kind) {
@@ -20,6 +23,35 @@ static const char *const *libs_of(int kind) {
   case GLEW_PLATFORM_GLX: return glx_libs;
   default: return NULL;
   }
+}
+
+struct symbol_search {
+  const char *const *libs;
+  const char *name;
+  void *found;
+};
+
+/* For each object the process has mapped whose file name starts with one of
+   the platform's: its symbol. Looking among the mapped objects, rather than
+   dlopen(RTLD_NOLOAD) by soname, spares a file-system search for each library
+   that is not loaded (about 100 us each, paid for every platform that is not
+   the current one). */
+static int search_object(struct dl_phdr_info *info, size_t size, void *data) {
+  (void)size;
+  struct symbol_search *search = data;
+  const char *slash = strrchr(info->dlpi_name, '/');
+  const char *base = slash ? slash + 1 : info->dlpi_name;
+  for (const char *const *lib = search->libs; *lib; ++lib) {
+    if (strncmp(base, *lib, strlen(*lib)) != 0)
+      continue;
+    void *handle = dlopen(info->dlpi_name, RTLD_LAZY | RTLD_NOLOAD);
+    if (handle) {
+      search->found = dlsym(handle, search->name);
+      dlclose(handle); /* only drops the reference NOLOAD took */
+    }
+    return search->found != NULL;
+  }
+  return 0;
 }
 
 /*
@@ -31,18 +63,11 @@ static const char *const *libs_of(int kind) {
  */
 void *glew_platform_symbol(int kind, const char *name) {
   void *sym = dlsym(RTLD_DEFAULT, name);
-  if (sym)
+  if (sym || !libs_of(kind))
     return sym;
-  for (const char *const *lib = libs_of(kind); lib && *lib; ++lib) {
-    void *handle = dlopen(*lib, RTLD_LAZY | RTLD_NOLOAD);
-    if (handle) {
-      sym = dlsym(handle, name);
-      dlclose(handle); /* only drops the reference NOLOAD took */
-      if (sym)
-        return sym;
-    }
-  }
-  return NULL;
+  struct symbol_search search = {libs_of(kind), name, NULL};
+  dl_iterate_phdr(search_object, &search);
+  return search.found;
 }
 
 typedef void *(*current_context_fn)(void);
@@ -53,19 +78,37 @@ static int has_current_context(int kind, const char *getter) {
 }
 
 /*
- * GLX's getter costs about 2 us a name, dlsym about 0.1 us. When the
- * application links libGL (its GLX entry and its GL entry points come from one
- * object), the exported GL functions are the same context-independent
- * dispatch stubs the getter returns, so look them up with dlsym first. Going
- * through the global scope keeps an LD_PRELOAD tracer in the path.
+ * GLX's getter costs about 2 us a name, EGL's about 1 us, dlsym about 0.1 us.
+ * Where a library that exports the GL functions is at hand, its exports are
+ * context-independent dispatch stubs, as good as what the getter returns, so
+ * they are looked up with dlsym first and the getter asked only for the rest.
+ * The global scope comes first, so that an LD_PRELOAD tracer stays in the path.
  */
-static glew_getproc_fn glx_getter;
-static void *glx_scope; /* RTLD_DEFAULT, or libGL's handle when it is loaded privately */
+struct fast_path {
+  glew_getproc_fn getter;
+  void *scope;    /* RTLD_DEFAULT, or a library's handle */
+  int core_only;  /* the scope exports no name with a vendor suffix (libOpenGL) */
+};
+static struct fast_path glx_path, egl_path;
 
-static void *glx_fast_getproc(const char *name) {
-  void *p = dlsym(glx_scope, name);
-  return p ? p : glx_getter(name);
+/* Whether a name ends in a vendor suffix (glBindBufferARB, glFooEXT,
+   glTagSampleBufferSGIX): two capitals at least, which no core name ends in
+   (glTexImage3D ends in one). glvnd's libOpenGL exports core names only
+   (libGL exports extensions too), and a failed dlsym costs more than a found
+   one (about 0.7 us: glibc formats an error), so in libOpenGL's scope such
+   names go to the getter at once. It only picks the order: the getter
+   answers either way. */
+static int has_vendor_suffix(const char *name) {
+  size_t n = strlen(name);
+  return n >= 2 && name[n - 1] >= 'A' && name[n - 1] <= 'Z' && name[n - 2] >= 'A' && name[n - 2] <= 'Z';
 }
+
+static void *fast_lookup(const struct fast_path *path, const char *name) {
+  void *p = path->core_only && has_vendor_suffix(name) ? NULL : dlsym(path->scope, name);
+  return p ? p : path->getter(name);
+}
+static void *glx_fast_getproc(const char *name) { return fast_lookup(&glx_path, name); }
+static void *egl_fast_getproc(const char *name) { return fast_lookup(&egl_path, name); }
 
 static int same_object(void *a, void *b) {
   Dl_info ia, ib;
@@ -76,23 +119,52 @@ static int exports_gl_and_glx(void *scope) {
   return same_object(dlsym(scope, "glXGetProcAddressARB"), dlsym(scope, "glGetString"));
 }
 
+/* GLX: when the application links libGL, its GLX entry and its GL entry points
+   come from one object. */
 static glew_getproc_fn glx_getproc(glew_getproc_fn getter) {
-  glx_getter = getter;
-  glx_scope = RTLD_DEFAULT;
-  if (exports_gl_and_glx(glx_scope))
+  glx_path.getter = getter;
+  glx_path.scope = RTLD_DEFAULT;
+  if (exports_gl_and_glx(glx_path.scope))
     return glx_fast_getproc;
   /* The application dlopen'ed libGL privately. No tracer interposes the
      getter and GL together (it would have passed the test above), so asking
      libGL itself bypasses nobody. */
   void *libgl = dlopen("libGL.so.1", RTLD_LAZY | RTLD_NOLOAD);
   if (libgl && exports_gl_and_glx(libgl)) {
-    glx_scope = libgl; /* stays loaded: the application holds it */
+    glx_path.scope = libgl; /* stays loaded: the application holds it */
     dlclose(libgl);
     return glx_fast_getproc;
   }
   if (libgl)
     dlclose(libgl);
   return getter;
+}
+
+/* EGL: the GL functions in the global scope (the application's libOpenGL or
+   libGL, or a tracer) come first. Else, under glvnd's libEGL (libGLdispatch
+   is loaded), libOpenGL.so.0 is the vendor-neutral GL library made for EGL:
+   its exports dispatch through the same current-context table as the stubs
+   eglGetProcAddress hands out. It is opened once and kept, since the
+   pointers taken from it must stay valid. */
+static glew_getproc_fn egl_getproc(glew_getproc_fn getter) {
+  egl_path.getter = getter;
+  egl_path.scope = RTLD_DEFAULT;
+  egl_path.core_only = 0;
+  if (dlsym(RTLD_DEFAULT, "glGetString"))
+    return egl_fast_getproc;
+  static void *libopengl;
+  if (!libopengl) {
+    void *dispatch = dlopen("libGLdispatch.so.0", RTLD_LAZY | RTLD_NOLOAD);
+    if (!dispatch)
+      return getter;
+    dlclose(dispatch);
+    libopengl = dlopen("libOpenGL.so.0", RTLD_LAZY | RTLD_LOCAL);
+  }
+  if (!libopengl)
+    return getter;
+  egl_path.scope = libopengl;
+  egl_path.core_only = 1;
+  return egl_fast_getproc;
 }
 
 int glew_platform_detect(struct glew_platform *out) {
@@ -111,7 +183,9 @@ int glew_platform_detect(struct glew_platform *out) {
     if (!getproc)
       continue;
     out->kind = order[i].kind;
-    out->getproc = order[i].kind == GLEW_PLATFORM_GLX ? glx_getproc(getproc) : getproc;
+    out->getproc = order[i].kind == GLEW_PLATFORM_GLX   ? glx_getproc(getproc)
+                   : order[i].kind == GLEW_PLATFORM_EGL ? egl_getproc(getproc)
+                                                        : getproc;
     return 1;
   }
   out->kind = GLEW_PLATFORM_NONE;

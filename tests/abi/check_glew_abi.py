@@ -12,6 +12,8 @@ import os
 import subprocess
 import sys
 
+from check_symbols import soname  # beside this file
+
 LINKER_SYMBOLS = {"_edata", "_end", "__bss_start", "_init", "_fini"}
 
 
@@ -41,15 +43,6 @@ def read_oracle(path):
                 name, kind, size = line.split()
                 table[name] = (kind, int(size))
     return table
-
-
-def soname(library):
-    out = subprocess.run(["objdump", "-p", library], check=True, capture_output=True,
-                         text=True).stdout
-    for line in out.splitlines():
-        if line.split()[:1] == ["SONAME"]:
-            return line.split()[1]
-    return None
 
 
 def differences(expected, actual, what):
