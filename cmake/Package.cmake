@@ -17,7 +17,14 @@ set(CPACK_COMPONENTS_ALL glew-runtime)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_GLEW-RUNTIME_PACKAGE_NAME libglew2.2-glgen)
 set(CPACK_DEBIAN_GLEW-RUNTIME_PACKAGE_SECTION libs)
-set(CPACK_DEBIAN_GLEW-RUNTIME_PACKAGE_PROVIDES "libglew2.2 (= 2.2.0-4)")
+# The version provided is the installed libglew2.2's, when there is one: Debian's
+# glew-utils and libglew-dev depend on exactly it (2.2.0-4+b1 on Debian 12).
+execute_process(COMMAND dpkg-query -W -f=\${Version} libglew2.2
+                OUTPUT_VARIABLE LIBGLEW_DEBIAN_VERSION RESULT_VARIABLE dpkg_status ERROR_QUIET)
+if(NOT dpkg_status EQUAL 0 OR LIBGLEW_DEBIAN_VERSION STREQUAL "")
+  set(LIBGLEW_DEBIAN_VERSION 2.2.0-4+b1)
+endif()
+set(CPACK_DEBIAN_GLEW-RUNTIME_PACKAGE_PROVIDES "libglew2.2 (= ${LIBGLEW_DEBIAN_VERSION})")
 set(CPACK_DEBIAN_GLEW-RUNTIME_PACKAGE_REPLACES "libglew2.2")
 set(CPACK_DEBIAN_GLEW-RUNTIME_PACKAGE_CONFLICTS "libglew2.2")
 # Depends from dpkg-shlibdeps (libGLEW's only NEEDED entry is libc: tests/abi).

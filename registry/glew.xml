@@ -922,7 +922,7 @@
   <extensions>
     <!-- The revision of GL_OVR_multiview that Debian's gl.xml predates. -->
     <extension name="GL_OVR_multiview" extends="true">
-      <require>
+      <require comment="Supported only if OpenGL 4.5 or ARB_direct_state_access is supported">
         <command name="glNamedFramebufferTextureMultiviewOVR"/>
       </require>
     </extension>

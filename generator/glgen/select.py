@@ -109,7 +109,9 @@ def select(registry, apis=None, version=None, profile="compat", extensions=None,
         ext = registry.extensions[name]
         api = _extension_api(ext, apis, profile)
         requirement_apis = None  # those of the unit's own API
-        if api is None and gles_extensions and "gl" in apis and any(t in ext.supported for t in GLES_APIS):
+        # Only extensions of no GL profile at all: a gl-only one stays out of a core selection.
+        es_only = not {"gl", "glcore"} & set(ext.supported) and bool(set(GLES_APIS) & set(ext.supported))
+        if api is None and gles_extensions and "gl" in apis and es_only:
             api, requirement_apis = "gl", GLES_APIS
         if api is None or (wanted is not None and name not in wanted):
             if wanted is not None and name in wanted and api is None:

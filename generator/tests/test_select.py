@@ -199,6 +199,20 @@ class ExtensionListTest(unittest.TestCase):
         self.assertNotIn("GL_OES_EGL_image_external", gl)   # a GLES-only extension
         self.assertIn("GLX_ARB_create_context", unit_names(sel.extensions, "glx"))
 
+    def test_gles_extensions_adds_es_only_extensions_and_nothing_of_another_profile(self):
+        for profile in ("core", "compat"):
+            with self.subTest(profile=profile):
+                plain = select(self.reg, apis=list(BUILD_APIS), profile=profile)
+                wide = select(self.reg, apis=list(BUILD_APIS), profile=profile, gles_extensions=True)
+                added = unit_names(wide.extensions) - unit_names(plain.extensions)
+                self.assertIn("GL_OES_EGL_image_external", added)  # supported="gles2"
+                for name in added:  # each of them lists no GL profile
+                    self.assertFalse({"gl", "glcore"} & set(self.reg.extensions[name].supported), name)
+                self.assertEqual(unit_names(plain.extensions) - unit_names(wide.extensions), set())
+        # supported="gl|gles2" without glcore: not in a core selection, ES or not.
+        core = select(self.reg, apis=list(BUILD_APIS), profile="core", gles_extensions=True)
+        self.assertNotIn("GL_EXT_memory_object", unit_names(core.extensions))
+
     def test_empty_list_file_on_the_command_line(self):
         # The build passes an empty EXTENSIONS list through a file.
         with tempfile.TemporaryDirectory(prefix="glgen-select-") as tmp:

@@ -25,33 +25,27 @@ static const char *const *libs_of(int kind) {
   }
 }
 
-struct symbol_search {
+/* The mapped objects whose file name starts with one of a platform's. Only
+   their names are taken in the callback: dlopen inside dl_iterate_phdr would
+   take the loader's locks in the other order from a thread loading a library. */
+enum { MAX_MATCHES = 4, MAX_PATH_LEN = 512 };
+struct library_matches {
   const char *const *libs;
-  const char *name;
-  void *found;
+  int count;
+  char paths[MAX_MATCHES][MAX_PATH_LEN];
 };
 
-/* For each object the process has mapped whose file name starts with one of
-   the platform's: its symbol. Looking among the mapped objects, rather than
-   dlopen(RTLD_NOLOAD) by soname, spares a file-system search for each library
-   that is not loaded (about 100 us each, paid for every platform that is not
-   the current one). */
-static int search_object(struct dl_phdr_info *info, size_t size, void *data) {
+static int match_object(struct dl_phdr_info *info, size_t size, void *data) {
   (void)size;
-  struct symbol_search *search = data;
+  struct library_matches *m = data;
   const char *slash = strrchr(info->dlpi_name, '/');
   const char *base = slash ? slash + 1 : info->dlpi_name;
-  for (const char *const *lib = search->libs; *lib; ++lib) {
-    if (strncmp(base, *lib, strlen(*lib)) != 0)
-      continue;
-    void *handle = dlopen(info->dlpi_name, RTLD_LAZY | RTLD_NOLOAD);
-    if (handle) {
-      search->found = dlsym(handle, search->name);
-      dlclose(handle); /* only drops the reference NOLOAD took */
+  for (const char *const *lib = m->libs; *lib; ++lib)
+    if (strncmp(base, *lib, strlen(*lib)) == 0 && strlen(info->dlpi_name) < MAX_PATH_LEN) {
+      strcpy(m->paths[m->count++], info->dlpi_name);
+      break;
     }
-    return search->found != NULL;
-  }
-  return 0;
+  return m->count == MAX_MATCHES;
 }
 
 /*
@@ -59,15 +53,25 @@ static int search_object(struct dl_phdr_info *info, size_t size, void *data) {
  * scope comes first, so that a preloaded tracer's getters are the ones used;
  * then the libraries themselves, which the application may have dlopen'ed
  * privately. Platform entry names (OSMesa*, egl*, glX*) are unique to their
- * library, so the global scope cannot mix platforms up.
+ * library, so the global scope cannot mix platforms up. The libraries are
+ * looked for among the mapped objects: dlopen(RTLD_NOLOAD) by soname would
+ * search the file system for each one that is not loaded (about 100 us each,
+ * paid for every platform that is not the current one).
  */
 void *glew_platform_symbol(int kind, const char *name) {
   void *sym = dlsym(RTLD_DEFAULT, name);
   if (sym || !libs_of(kind))
     return sym;
-  struct symbol_search search = {libs_of(kind), name, NULL};
-  dl_iterate_phdr(search_object, &search);
-  return search.found;
+  struct library_matches m = {libs_of(kind), 0, {{0}}};
+  dl_iterate_phdr(match_object, &m);
+  for (int i = 0; i < m.count && !sym; ++i) {
+    void *handle = dlopen(m.paths[i], RTLD_LAZY | RTLD_NOLOAD);
+    if (handle) {
+      sym = dlsym(handle, name);
+      dlclose(handle); /* only drops the reference NOLOAD took */
+    }
+  }
+  return sym;
 }
 
 typedef void *(*current_context_fn)(void);
@@ -78,7 +82,8 @@ static int has_current_context(int kind, const char *getter) {
 }
 
 /*
- * GLX's getter costs about 2 us a name, EGL's about 1 us, dlsym about 0.1 us.
+ * With glvnd and Mesa, GLX's getter costs about 0.4 us a name, EGL's 2-3 us
+ * (Mesa searches its static function table), a dlsym that finds the name 0.1 us.
  * Where a library that exports the GL functions is at hand, its exports are
  * context-independent dispatch stubs, as good as what the getter returns, so
  * they are looked up with dlsym first and the getter asked only for the rest.
@@ -140,25 +145,34 @@ static glew_getproc_fn glx_getproc(glew_getproc_fn getter) {
   return getter;
 }
 
-/* EGL: the GL functions in the global scope (the application's libOpenGL or
-   libGL, or a tracer) come first. Else, under glvnd's libEGL (libGLdispatch
-   is loaded), libOpenGL.so.0 is the vendor-neutral GL library made for EGL:
-   its exports dispatch through the same current-context table as the stubs
-   eglGetProcAddress hands out. It is opened once and kept, since the
+/* Whether p lies in a mapped object whose file name starts with `lib`. */
+static int in_library(void *p, const char *lib) {
+  Dl_info info;
+  if (!p || !dladdr(p, &info) || !info.dli_fname)
+    return 0;
+  const char *slash = strrchr(info.dli_fname, '/');
+  return strncmp(slash ? slash + 1 : info.dli_fname, lib, strlen(lib)) == 0;
+}
+
+/* EGL. A tracer that exports both eglGetProcAddress and the GL functions
+   (as apitrace's and spyglass's do) comes first: its GL wrappers. Else, when
+   the getter's GL functions are glvnd's dispatch stubs (libGLdispatch),
+   libOpenGL.so.0, glvnd's vendor-neutral GL library, exports stubs of the
+   same current-context table. Any other EGL (a bundled ANGLE, a non-glvnd
+   Mesa) keeps its getter alone. libOpenGL is opened once and kept, since the
    pointers taken from it must stay valid. */
 static glew_getproc_fn egl_getproc(glew_getproc_fn getter) {
   egl_path.getter = getter;
   egl_path.scope = RTLD_DEFAULT;
   egl_path.core_only = 0;
-  if (dlsym(RTLD_DEFAULT, "glGetString"))
+  if (same_object(dlsym(RTLD_DEFAULT, "eglGetProcAddress"), dlsym(RTLD_DEFAULT, "glGetString")))
     return egl_fast_getproc;
   static void *libopengl;
-  if (!libopengl) {
-    void *dispatch = dlopen("libGLdispatch.so.0", RTLD_LAZY | RTLD_NOLOAD);
-    if (!dispatch)
-      return getter;
-    dlclose(dispatch);
-    libopengl = dlopen("libOpenGL.so.0", RTLD_LAZY | RTLD_LOCAL);
+  static int tried;
+  if (!tried) {
+    tried = 1;
+    if (in_library(getter("glGetString"), "libGLdispatch.so"))
+      libopengl = dlopen("libOpenGL.so.0", RTLD_LAZY | RTLD_LOCAL);
   }
   if (!libopengl)
     return getter;

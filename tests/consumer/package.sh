@@ -17,7 +17,10 @@ deb=$(ls "$work"/build/libglew2.2-glgen_*.deb)
 echo "package: $(basename "$deb")"
 
 fields=$(dpkg-deb -I "$deb")
-for want in "Package: libglew2.2-glgen" "Provides: libglew2.2 (= 2.2.0-4)" "Replaces: libglew2.2" \
+# What the packages depending on libglew2.2 ask for: the installed version
+# exactly (glew-utils, libglew-dev), else Debian 12's.
+version=$(dpkg-query -W -f='${Version}' libglew2.2 2>/dev/null || true)
+for want in "Package: libglew2.2-glgen" "Provides: libglew2.2 (= ${version:-2.2.0-4+b1})" "Replaces: libglew2.2" \
             "Conflicts: libglew2.2" "Depends: libc6"; do
   grep -q "^ $want" <<<"$fields" || fail "$deb: no field '$want' in:"$'\n'"$fields"
 done

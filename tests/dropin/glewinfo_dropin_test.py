@@ -16,7 +16,9 @@ glewinfo beside Debian's, on one GLX context of a private Xvfb.
    is not (its false positives, with their entry points); sections of units
    GLEW 2.2 lacks (from glew/abi/glew-2.2.symbols); entry points listed under
    a unit by one side only (GLEW's lists are hand-written, ours the
-   registry's). Each kind is counted.
+   registry's). Each kind is counted. Entry-point lines both print are equal
+   whole (padding and status), ours are in ASCII order, and ours prints at
+   least 95 % of GLEW's.
 
 glewinfo_dropin_test.py --libglew LIB --glewinfo OURS --probe PROBE --abi SYMBOLS
 Exits 77 (skipped) when glew-utils is not installed.
@@ -54,7 +56,7 @@ class Report:
                 current = {"line": line, "ok": section.group(2) == "OK", "entries": {}}
                 self.sections[section.group(1)] = current
             elif entry and current is not None:
-                current["entries"][entry.group(1)] = entry.group(2)
+                current["entries"][entry.group(1)] = line
             else:
                 raise SystemExit(f"glewinfo_dropin_test: error: {what}:{number}: not glewinfo's format: {line!r}")
 
@@ -98,6 +100,9 @@ class Context:
         false += [name for name in had if not all(resolves[e] for e in report.sections[name]["entries"])]
         return sorted(false)
 
+    def true_oks(self, report):
+        return {name for name, s in report.sections.items() if s["ok"]} - set(self.false_oks(report))
+
 
 def glew_units(abi_path):
     """GLEW 2.2's units, from its exported flags (__GLEW_x, __GLXEW_x)."""
@@ -124,7 +129,8 @@ def compare(ours, stock, context, glew_has):
                 for i, (a, b) in enumerate(zip(ours.header, stock.header)) if a != b]
     common = [n for n in ours.sections if n in glew_has]
     counts = {"sections": len(stock.sections), "stock false positives": 0, "units GLEW lacks": 0,
-              "entry points GLEW alone lists": 0, "entry points the registry alone lists": 0}
+              "entry points both print": 0, "entry points GLEW alone lists": 0,
+              "entry points the registry alone lists": 0}
     counts["units GLEW lacks"] = len(ours.sections) - len(common)
     if common != list(stock.sections):
         missing = [n for n in stock.sections if n not in ours.sections]
@@ -137,13 +143,21 @@ def compare(ours, stock, context, glew_has):
                 continue
             problems.append(f"{name}: ours {mine['line']!r}, GLEW's {theirs['line']!r}")
             continue
+        if list(mine["entries"]) != sorted(mine["entries"]):
+            problems.append(f"{name}: entry points not in ASCII order")
         for entry in set(mine["entries"]) | set(theirs["entries"]):
             if entry not in mine["entries"]:
                 counts["entry points GLEW alone lists"] += 1
             elif entry not in theirs["entries"]:
                 counts["entry points the registry alone lists"] += 1
-            elif mine["entries"][entry] != theirs["entries"][entry]:
-                problems.append(f"{name}: {entry} ours {mine['entries'][entry]}, GLEW's {theirs['entries'][entry]}")
+            elif mine["entries"][entry] != theirs["entries"][entry]:  # the whole line: padding and status
+                problems.append(f"{name}: ours {mine['entries'][entry]!r}, GLEW's {theirs['entries'][entry]!r}")
+            else:
+                counts["entry points both print"] += 1
+    # The lists may differ, but only at the edges: ours prints nearly all of GLEW's.
+    glew_entries = counts["entry points both print"] + counts["entry points GLEW alone lists"]
+    if counts["entry points both print"] < 0.95 * glew_entries:
+        problems.append(f"ours prints {counts['entry points both print']} of GLEW's {glew_entries} entry points")
     return problems, counts
 
 
@@ -180,6 +194,9 @@ def main():
                 false_ours, false_stock = context.false_oks(on_ours), context.false_oks(on_stock)
                 problems += [f"{what} on our library prints {n} OK; the context does not have it"
                              for n in false_ours]
+                # And no false negative: what stock GLEW rightly prints OK, ours prints OK too.
+                problems += [f"{what} on our library prints {n} MISSING; stock GLEW rightly prints it OK"
+                             for n in sorted(context.true_oks(on_stock) - context.true_oks(on_ours))]
                 print(f"glewinfo_dropin_test: {what}: {len(on_ours.sections)} sections; OK and false: "
                       f"{len(false_ours)} on our library, {len(false_stock)} on stock GLEW"
                       + (f" (for example {', '.join(false_stock[:4])})" if false_stock else ""))
