@@ -22,7 +22,8 @@ int probe_header_is_ours(void) { return GLEW_PLATFORM_OSMESA == 3; }
 /* Where the libGLEW that the dynamic linker loaded for us lives. */
 const char *probe_library_path(void) {
   static char path[4096];
-  void *handle = dlopen("libGLEW.so.2", RTLD_LAZY | RTLD_NOLOAD);
+  /* By its SONAME, which names a loaded object without a file-system search. */
+  void *handle = dlopen("libGLEW.so.2.2", RTLD_LAZY | RTLD_NOLOAD);
   struct link_map *map = NULL;
   if (!handle || dlinfo(handle, RTLD_DI_LINKMAP, &map) != 0 || !map)
     return "";
