@@ -7,8 +7,8 @@
 //     composites it R times, K times over. One JSON line per case: the median
 //     of the slowest rank's mean time, bytes and active pixels sent per rank,
 //     and the direct-send model (2t + c)(N-1)/N from t (one full image sent
-//     between two ranks) and c (one full image pair blended), measured in the
-//     same run.
+//     between two ranks) and c (one full image pair blended), timed in every
+//     round of the runs, between the cases.
 //   composite_bench volume [--reps R] [--runs K] [--sparse ...] [--radix ...] -- VOLREN_OPTIONS
 //     the same, on each rank's real layer: volren's renderer draws this
 //     rank's brick of the scene VOLREN_OPTIONS give (--input, --tf, --size,
@@ -43,15 +43,28 @@ namespace {
 
 using namespace volren;
 
-// Seconds for one call of f, the slowest rank's mean over `reps`.
+// Seconds for one call of f, this rank's mean over `reps`, all ranks
+// starting together.
 template <typename F>
-double slowest_mean_s(int reps, F f) {
+double my_mean_s(int reps, F f) {
   MPI_Barrier(MPI_COMM_WORLD);
   const double start = MPI_Wtime();
   for (int i = 0; i < reps; ++i) f();
-  double mine = (MPI_Wtime() - start) / reps, worst = 0;
-  MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return (MPI_Wtime() - start) / reps;
+}
+
+// The largest of each value over the ranks.
+template <size_t N>
+std::array<double, N> max_over_ranks(std::array<double, N> mine) {
+  std::array<double, N> worst{};
+  MPI_Allreduce(mine.data(), worst.data(), int(N), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return worst;
+}
+
+// Seconds for one call of f, the slowest rank's mean over `reps`.
+template <typename F>
+double slowest_mean_s(int reps, F f) {
+  return max_over_ranks<1>({my_mean_s(reps, f)})[0];
 }
 
 // One-way time of `bytes` between rank 0 and 1 (a ping-pong, halved).
@@ -102,33 +115,40 @@ struct Model {
   double direct_send_s(int n) const { return (2 * t_s + c_s) * (n - 1) / n; }
 };
 
-// t and c are medians of 5 timings. c is taken on as many ranks at once as
-// the node has cores, the others waiting: the ranks of a run blend at once
-// and share the memory bus, but more ranks than cores share the cores too,
-// which the table counts by stretching the model by N / cores.
-template <typename T>
-Model measure_model(const ImageOf<T>& mine, int n, int reps) {
-  constexpr int kTimings = 5;
-  const Blender blend{&fastest_over_kernels(), 1};
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+// Timings of t and c, taken in every round of a case's runs so that the
+// model meets the same drift of the machine as the strategies; the model is
+// their medians. c is taken on as many ranks at once as the node has cores,
+// the others waiting: the ranks of a run blend at once and share the memory
+// bus, but more ranks than cores share the cores too, which the table counts
+// by stretching the model by N / cores.
+struct ModelTimings {
   std::vector<double> t, c;
-  for (int i = 0; i < kTimings; ++i) t.push_back(n > 1 ? one_way_s(mine.rgba.size() * sizeof(T), reps) : 0.0);
-  // Every pixel blended, active or not: the model's image is full.
-  ImageOf<T> acc = mine;
-  const size_t pixels = size_t(mine.width) * size_t(mine.height);
-  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  for (int turn = 0; turn * cores < n; ++turn) {
-    MPI_Barrier(MPI_COMM_WORLD);
-    if (rank / cores != turn) continue;
-    for (int i = 0; i < kTimings; ++i) {
-      const auto start = Clock::now();
-      for (int r = 0; r < reps; ++r) over_row(*blend.kernels, acc.rgba.data(), mine.rgba.data(), acc.rgba.data(), pixels);
-      c.push_back(ms_since(start) / 1e3 / reps);
+
+  template <typename T>
+  void measure(const ImageOf<T>& mine, int n, int reps) {
+    constexpr int kTimings = 3;
+    const Blender blend{&fastest_over_kernels(), 1};
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    for (int i = 0; i < kTimings; ++i) t.push_back(n > 1 ? one_way_s(mine.rgba.size() * sizeof(T), reps) : 0.0);
+    // Every pixel blended, active or not: the model's image is full.
+    ImageOf<T> acc = mine;
+    const size_t pixels = size_t(mine.width) * size_t(mine.height);
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    for (int turn = 0; turn * cores < n; ++turn) {
+      MPI_Barrier(MPI_COMM_WORLD);
+      if (rank / cores != turn) continue;
+      for (int i = 0; i < kTimings; ++i) {
+        const auto start = Clock::now();
+        for (int r = 0; r < reps; ++r)
+          over_row(*blend.kernels, acc.rgba.data(), mine.rgba.data(), acc.rgba.data(), pixels);
+        c.push_back(ms_since(start) / 1e3 / reps);
+      }
     }
   }
-  return {median(t), median(c)};
-}
+  // Rank 0's medians (the others blend the same image).
+  Model model() const { return {median(t), median(c)}; }
+};
 
 // What every rank composites: its image, the rectangle it drew in, and the
 // ranks' visibility order.
@@ -174,6 +194,13 @@ struct Timings {
     std::sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return runs[a].seconds < runs[b].seconds; });
     return runs[by_time[by_time.size() / 2]];
   }
+  // Every run's total time in ms, in the order run: the runs of all cases
+  // are interleaved, so run i of two cases ran close together.
+  std::string list_ms() const {
+    std::string list;
+    for (const Run& r : runs) list += (list.empty() ? "" : ", ") + std::to_string(r.seconds * 1e3);
+    return list;
+  }
   double median_of(double Run::*field) const {
     std::vector<double> v;
     for (const Run& r : runs) v.push_back(r.*field);
@@ -186,12 +213,9 @@ void time_case(Transport& t, const RankLayers<T>& layers, const Case& c, int rep
   const Blender blend{&fastest_over_kernels(), 1};
   const CompositeJob<T> job{&layers.image, layers.valid, layers.order, c.format};
   Run run;
-  MPI_Barrier(MPI_COMM_WORLD);
-  const double start = MPI_Wtime();
-  for (int i = 0; i < reps; ++i) composite(c.strategy, t, job, blend, &run.stats);
-  const double mine = (MPI_Wtime() - start) / reps, my_gather = run.stats.collect_ms / 1e3 / reps;
-  std::array<double, 3> mine_split{mine, mine - my_gather, my_gather}, slowest{};
-  MPI_Allreduce(mine_split.data(), slowest.data(), 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  const double mine = my_mean_s(reps, [&] { composite(c.strategy, t, job, blend, &run.stats); });
+  const double my_gather = run.stats.collect_ms / 1e3 / reps;
+  const auto slowest = max_over_ranks<3>({mine, mine - my_gather, my_gather});
   run.seconds = slowest[0], run.before_gather_s = slowest[1], run.gather_s = slowest[2];
   out.runs.push_back(run);
 }
@@ -209,7 +233,7 @@ std::array<double, N> mean_over_ranks(std::array<double, N> mine, int ranks) {
 // gather and of the gather; bytes and active pixels sent per rank and the
 // active pixels in each rank's layer (means over ranks); and rank 0's split
 // of its time (transport, blend, and the final gather apart) in the run of
-// the median time.
+// the median time; then every run's time.
 template <typename T>
 void print_case(Transport& t, const RankLayers<T>& layers, const Case& c, const Model& model, int reps,
                 const Timings& timings) {
@@ -225,13 +249,13 @@ void print_case(Transport& t, const RankLayers<T>& layers, const Case& c, const 
                 "\"active_pixels_sent_per_rank\": %.0f, \"messages_per_rank\": %.1f, "
                 "\"layer_active_pixels\": %.0f, \"bytes_per_pixel\": %d, \"t_ms\": %.3f, \"c_ms\": %.3f, "
                 "\"direct_model_ms\": %.3f, \"rank0_transport_ms\": %.3f, \"rank0_blend_ms\": %.3f, "
-                "\"rank0_collect_ms\": %.3f}\n",
+                "\"rank0_collect_ms\": %.3f, \"runs_ms\": [%s]}\n",
                 n, layers.image.width, layers.scene, composite_strategy_name(c.strategy), c.strategy.radix, c.pixels,
                 layers.active, layer_format_name(c.format), timings.median_of(&Run::seconds) * 1e3,
                 timings.median_of(&Run::before_gather_s) * 1e3, timings.median_of(&Run::gather_s) * 1e3, sent[0],
                 sent[1], sent[2], sent[3], int(4 * sizeof(T)), model.t_s * 1e3, model.c_s * 1e3,
                 model.direct_send_s(n) * 1e3, stats.transport_ms / reps, stats.blend_ms / reps,
-                stats.collect_ms / reps);
+                stats.collect_ms / reps, timings.list_ms().c_str());
   std::fflush(stdout);
 }
 
@@ -244,19 +268,26 @@ struct StrategyOptions {
 };
 
 // Every strategy and layer format, the runs interleaved (run 1 of each case,
-// then run 2, ...) so that the machine's drift falls on all cases alike.
+// then run 2, ...) so that the machine's drift falls on all cases alike, and
+// each round starting one case later, so that no case always follows the
+// same one.
 template <typename T>
 void strategies_for(Transport& t, const RankLayers<T>& layers, const char* pixels, const StrategyOptions& so) {
-  const Model model = measure_model(layers.image, t.size(), so.reps);
+  ModelTimings model;
   std::vector<Case> cases;
   for (const CompositeStrategyInfo& info : composite_strategies())
     for (int radix : std::string(info.name) == "radixk" ? so.radix : std::vector<int>{0})
       for (const std::string& sparse : so.sparse)
         cases.push_back({pixels, parse_composite_strategy(info.name, radix), parse_layer_format(sparse)});
   std::vector<Timings> timings(cases.size());
-  for (int run = 0; run < so.runs; ++run)
-    for (size_t i = 0; i < cases.size(); ++i) time_case(t, layers, cases[i], so.reps, timings[i]);
-  for (size_t i = 0; i < cases.size(); ++i) print_case(t, layers, cases[i], model, so.reps, timings[i]);
+  for (int run = 0; run < so.runs; ++run) {
+    model.measure(layers.image, t.size(), so.reps);
+    for (size_t j = 0; j < cases.size(); ++j) {
+      const size_t i = (j + size_t(run)) % cases.size();
+      time_case(t, layers, cases[i], so.reps, timings[i]);
+    }
+  }
+  for (size_t i = 0; i < cases.size(); ++i) print_case(t, layers, cases[i], model.model(), so.reps, timings[i]);
 }
 
 // Both pixel types: float as given, and rounded to 8 bits.

@@ -164,19 +164,29 @@ def stent_strategies(args):
                    f"active: the mean share of a rank's viewport)", rows)
 
 
+def paired_ratio(runs, against):
+    """The median over runs of run i's time over run i of `against`: the runs of all cases are
+    interleaved, so a pair ran close together and the machine's drift cancels in the ratio."""
+    ratios = sorted(a / b for a, b in zip(runs, against))
+    return ratios[len(ratios) // 2]
+
+
 def radix_k(args):
     print("\n### Radix-k against the better of direct send and binary swap (dense, 100% active, median of 5)\n")
-    print("| N | pixels | direct ms | bswap ms | radix-k k: ms (ratio to the better) |")
+    print("The better of the two is the one of the lower median; a ratio is the median over the 5 runs of "
+          "radix-k's run over the better's run of the same round (the cases' runs interleaved).\n")
+    print("| N | pixels | direct ms | bswap ms | radix-k k: ms (median of paired ratios to the better) |")
     print("|---:|---|---:|---:|---|")
     for n in (4,) if args.quick else (4, 6, 8):
         rows = bench(args, n, sizes=256 if args.quick else 1024, active=1.0, sparse="off", radix=(0, 2, 4),
-                     reps=2 if args.quick else 3, runs=1 if args.quick else 5)
+                     reps=2 if args.quick else 20, runs=1 if args.quick else 5)
         for pixels in ("rgba32f", "rgba8"):
-            ms = {label(r): r["ms"] for r in rows if r["pixels"] == pixels}
-            better = min(ms["direct"], ms["bswap"])
-            cells = ", ".join(f"{k[6:] or '8 (default)'}: {v:.2f} ({v / better:.2f})"
-                              for k, v in ms.items() if k.startswith("radixk"))
-            print(f"| {n} | {pixels} | {ms['direct']:.2f} | {ms['bswap']:.2f} | {cells} |")
+            mine = {label(r): r for r in rows if r["pixels"] == pixels}
+            better = min(("direct", "bswap"), key=lambda k: mine[k]["ms"])
+            cells = ", ".join(f"{k[6:] or '8 (default)'}: {r['ms']:.2f} "
+                              f"({paired_ratio(r['runs_ms'], mine[better]['runs_ms']):.2f})"
+                              for k, r in mine.items() if k.startswith("radixk"))
+            print(f"| {n} | {pixels} | {mine['direct']['ms']:.2f} | {mine['bswap']['ms']:.2f} | {cells} |")
 
 
 def point_to_point(args):
