@@ -30,6 +30,8 @@ packages=(
   # programs linked against Debian's libglew2.2 that the binary drop-in tests
   # run on our libGLEW.so.2.2: glewinfo and visualinfo (glew-utils), OpenSCAD
   glew-utils openscad
+  # unu, which makes bench-scale's large volumes from the stent
+  teem-apps
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -25,6 +25,7 @@ add_library(volren_core STATIC
   src/core/bricks.cpp
   src/core/input_file.cpp
   src/core/image_metrics.cpp
+  src/core/peak_memory.cpp
   src/io/nrrd_reader.cpp
   src/io/decoded_size.cpp
   src/io/raw_reader.cpp

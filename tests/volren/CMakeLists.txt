@@ -19,6 +19,7 @@ volren_test(volren_extremes_test extremes_test.cpp)
 volren_test(volren_placement_test placement_test.cpp)
 volren_test(volren_io_test io_test.cpp)
 volren_test(volren_bricking_test bricking_test.cpp)
+volren_test(volren_texture_format_test texture_format_test.cpp)
 volren_test(volren_geometry_test geometry_test.cpp)
 
 add_test(NAME volren.cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:volren>)

@@ -395,14 +395,14 @@ TEST(PreintegratedTable, TransparentFunctionGivesZero) {
 TEST(ClassifyVoxels, NormalizesThenClassifiesEachVoxel) {
   Volume v;
   v.dims = {2, 1, 1};
-  v.values = {100.0f, 300.0f};
+  v.values = std::vector<float>{100.0f, 300.0f};
   const auto tf = TransferFunction::preset("grey-ramp");
   const auto out = classify_voxels(v, {100, 500}, tf, 2.0);
   ASSERT_EQ(out.size(), 8u);
   EXPECT_EQ(out[3], 0.0f);
   EXPECT_FLOAT_EQ(out[4], 0.5f);
   EXPECT_FLOAT_EQ(out[7], static_cast<float>(correct_opacity(0.1, 2.0)));
-  v.values.pop_back();
+  v.floats().pop_back();
   expect_input_error([&] { classify_voxels(v, {0, 1}, tf, 1.0); }, "volume", "not one per voxel");
 }
 

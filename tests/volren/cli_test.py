@@ -100,6 +100,7 @@ class MalformedInputTest(unittest.TestCase):
                             (["--view", "abc,1"], "--view"),
                             (["--target", "rgba4"], "--target"),
                             (["--classify", "best"], "--classify"),
+                            (["--texture-format", "half"], "--texture-format"),
                             (["--background", "2,0,0"], "--background"),
                             (["--range", "5,1"], "--range"),
                             (["--context", "vulkan"], "--context"),
@@ -147,7 +148,7 @@ class CommandLineTest(unittest.TestCase):
                        "--range", "--tf", "--classify", "--target", "--slices-per-voxel", "--lighting",
                        "--no-skip-empty", "--texture-budget", "--size", "--view", "--zoom", "--fov",
                        "--background", "--context", "--output", "--png-bits", "--nrrd", "--stats",
-                       "--frames", "--reference", "--keep-target"]:
+                       "--frames", "--reference", "--keep-target", "--texture-format"]:
             self.assertIn(option, r.stdout)
 
     def test_demo_writes_a_png_and_stats(self):

@@ -12,7 +12,7 @@ namespace {
 Volume constant_volume(Index3 dims, float value) {
   Volume v;
   v.dims = dims;
-  v.values.assign(static_cast<size_t>(v.voxel_count()), value);
+  v.floats().assign(static_cast<size_t>(v.voxel_count()), value);
   return v;
 }
 
@@ -77,7 +77,7 @@ TEST_F(RenderTest, AFullyOpaqueFrontHidesEverythingBehindItExactly) {
   // View 0,0 looks along +y: the voxels with small y are in front.
   for (int64_t z = 0; z < 16; ++z)
     for (int64_t y = 0; y < 16; ++y)
-      for (int64_t x = 0; x < 16; ++x) v.values[v.index(x, y, z)] = y < 8 ? 1.0f : 0.0f;
+      for (int64_t x = 0; x < 16; ++x) v.floats()[v.index(x, y, z)] = y < 8 ? 1.0f : 0.0f;
   const TransferFunction tf({{0.0, {1, 0, 0, 0.5}}, {0.5, {1, 0, 0, 0.5}}, {0.9, {0, 1, 0, 1}}, {1.0, {0, 1, 0, 1}}});
   for (Target t : {Target::rgba8, Target::rgba16f, Target::rgba32f}) {
     RenderSettings rs;
@@ -113,8 +113,8 @@ TEST_F(RenderTest, TinyVolumesMatchTheReference) {
   const Index3 shapes[] = {{1, 1, 1}, {2, 2, 2}, {1, 16, 16}, {16, 1, 16}};
   for (const Index3& d : shapes) {
     Volume v = constant_volume(d, 0);
-    for (size_t i = 0; i < v.values.size(); ++i) v.values[i] = static_cast<float>((i * 7919) % 13) / 12.0f;
-    if (v.values.size() == 1) v.values[0] = 0.8f;
+    for (size_t i = 0; i < v.floats().size(); ++i) v.floats()[i] = static_cast<float>((i * 7919) % 13) / 12.0f;
+    if (v.floats().size() == 1) v.floats()[0] = 0.8f;
     for (const auto& view : {view_of(30, 20, 48, 48), view_of(0, 0, 48, 48), view_of(90, 0, 48, 48)}) {
       RenderSettings rs;
       rs.target = Target::rgba32f;
@@ -180,7 +180,7 @@ TEST_F(RenderTest, PreintegrationIsExactOnAFieldLinearAlongTheRays) {
   Volume v = constant_volume({32, 32, 32}, 0);
   for (int64_t z = 0; z < 32; ++z)
     for (int64_t y = 0; y < 32; ++y)
-      for (int64_t x = 0; x < 32; ++x) v.values[v.index(x, y, z)] = (y + 0.5f) / 32;
+      for (int64_t x = 0; x < 32; ++x) v.floats()[v.index(x, y, z)] = (y + 0.5f) / 32;
   const TransferFunction tf = TransferFunction::preset("ct-bone");
   const ViewParams view = view_of(0, 0, 48, 48);  // along +y, the ramp's axis
   const Image truth = reference(v, tf, view, 64);

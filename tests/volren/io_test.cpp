@@ -38,6 +38,18 @@ using namespace volren;
 
 namespace {
 
+// Bytes a voxel of `type` takes in memory: 8 and 16 bits at their own width,
+// the rest as 4-byte floats.
+size_t held_bytes(VoxelType type) {
+  switch (type) {
+    case VoxelType::u8:
+    case VoxelType::i8: return 1;
+    case VoxelType::u16:
+    case VoxelType::i16: return 2;
+    default: return 4;
+  }
+}
+
 // A fresh directory per test, removed afterwards.
 class IoTest : public testing::Test {
  protected:
@@ -159,8 +171,10 @@ TEST_P(NrrdRoundTrip, ValuesShapeAndType) {
   EXPECT_EQ(v.dims, (Index3{2, 3, 4}));
   EXPECT_EQ(v.source_type, teem.type);
   EXPECT_EQ(v.spacing, (std::array<double, 3>{1, 1, 1}));
-  ASSERT_EQ(v.values.size(), values.size());
-  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(v.values[i], values[i]) << i;
+  const std::vector<float> got = values_as_float(v);
+  ASSERT_EQ(got.size(), values.size());
+  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(got[i], values[i]) << i;
+  EXPECT_EQ(v.bytes(), got.size() * held_bytes(v.source_type));
   EXPECT_EQ(v.at(1, 2, 3), values.back());
 }
 
@@ -180,8 +194,8 @@ INSTANTIATE_TEST_SUITE_P(AllTypes, NrrdRoundTrip,
 TEST_F(IoTest, NrrdExtremeValuesOfEachIntegerType) {
   save_nrrd(path("u16.nrrd"), nrrdTypeUShort, {2}, {0, 65535});
   save_nrrd(path("i32.nrrd"), nrrdTypeInt, {2}, {-2147483648.0, 2147483647.0});
-  EXPECT_EQ(read_nrrd(path("u16.nrrd")).values, (std::vector<float>{0, 65535}));
-  EXPECT_EQ(read_nrrd(path("i32.nrrd")).values,
+  EXPECT_EQ(values_as_float(read_nrrd(path("u16.nrrd"))), (std::vector<float>{0, 65535}));
+  EXPECT_EQ(values_as_float(read_nrrd(path("i32.nrrd"))),
             (std::vector<float>{-2147483648.0f, 2147483647.0f}));
 }
 
@@ -198,7 +212,7 @@ TEST_F(IoTest, NrrdDetachedHeaderWrittenByTeem) {
     save_nrrd(header, nrrdTypeShort, {3, 2, 2}, ramp(12, -5, 1), encoded(encoding, true));
     const Volume v = read_nrrd(header);
     EXPECT_EQ(v.dims, (Index3{3, 2, 2}));
-    EXPECT_EQ(v.values[11], 6.0f) << encoding->name;
+    EXPECT_EQ(values_as_float(v)[11], 6.0f) << encoding->name;
   }
   EXPECT_TRUE(fs::exists(path("d_raw.raw")));
 }
@@ -210,7 +224,7 @@ TEST_F(IoTest, NrrdDetachedHeaderByHandBigEndian) {
                                         "endian: big\nencoding: raw\ndata file: vol.raw\n");
   const Volume v = read_nrrd(header);
   EXPECT_EQ(v.dims, (Index3{3, 2, 1}));
-  EXPECT_EQ(v.values, (std::vector<float>{1, 256, 65535, 0, 0x1234, 2}));
+  EXPECT_EQ(values_as_float(v), (std::vector<float>{1, 256, 65535, 0, 0x1234, 2}));
 }
 
 TEST_F(IoTest, NrrdSpacingFromSpacings) {
@@ -342,8 +356,9 @@ TEST_F(IoTest, NrrdZerosCompressedToTheExtremeStillRead) {
     save_nrrd(zeros, nrrdTypeUChar, {256, 256, 64}, std::vector<double>(256 * 256 * 64, 0.0), encoded(encoding));
     EXPECT_GT(256.0 * 256 * 64 / static_cast<double>(fs::file_size(zeros)), least_ratio) << encoding->name;
     const Volume v = read_nrrd(zeros);
-    EXPECT_EQ(v.values.size(), 256u * 256 * 64);
-    EXPECT_EQ(*std::max_element(v.values.begin(), v.values.end()), 0.0f);
+    const std::vector<float> got = values_as_float(v);
+    EXPECT_EQ(got.size(), 256u * 256 * 64);
+    EXPECT_EQ(*std::max_element(got.begin(), got.end()), 0.0f);
   }
 }
 
@@ -508,13 +523,13 @@ TEST_F(IoTest, NrrdDimensionFourIsATimeSeries) {
   for (const NrrdEncoding* encoding : {nrrdEncodingRaw, nrrdEncodingGzip}) {
     save_nrrd(path("4d.nrrd"), nrrdTypeFloat, {2, 1, 1, 3}, {1, 2, 3, 4, 5, 6}, encoded(encoding));
     EXPECT_EQ(nrrd_time_steps(path("4d.nrrd")), 3);
-    EXPECT_EQ(read_nrrd(path("4d.nrrd"), 0).values, (std::vector<float>{1, 2}));
-    EXPECT_EQ(read_nrrd(path("4d.nrrd"), 2).values, (std::vector<float>{5, 6})) << encoding->name;
+    EXPECT_EQ(values_as_float(read_nrrd(path("4d.nrrd"), 0)), (std::vector<float>{1, 2}));
+    EXPECT_EQ(values_as_float(read_nrrd(path("4d.nrrd"), 2)), (std::vector<float>{5, 6})) << encoding->name;
     EXPECT_NE(error_of([&] { read_nrrd(path("4d.nrrd"), 3); }).find("time step 3 is outside 0..2"), std::string::npos);
     const auto layout = nrrd_raw_layout(path("4d.nrrd"), 1);
     EXPECT_EQ(layout.has_value(), encoding == nrrdEncodingRaw);
     if (layout) {
-      EXPECT_EQ(read_raw_region(*layout, {0, 0, 0}, {2, 1, 1}, "4d").values, (std::vector<float>{3, 4}));
+      EXPECT_EQ(values_as_float(read_raw_region(*layout, {0, 0, 0}, {2, 1, 1}, "4d")), (std::vector<float>{3, 4}));
     }
   }
   save_nrrd(path("5d.nrrd"), nrrdTypeFloat, {1, 1, 1, 1, 2}, {1, 2});
@@ -607,8 +622,10 @@ TEST_P(RawRoundTrip, ValuesShapeAndEndian) {
   EXPECT_EQ(v.dims, (Index3{4, 3, 2}));
   EXPECT_EQ(v.source_type, type);
   EXPECT_EQ(v.spacing, (std::array<double, 3>{1, 2, 0.5}));
-  ASSERT_EQ(v.values.size(), values.size());
-  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(v.values[i], values[i]) << i;
+  const std::vector<float> got = values_as_float(v);
+  ASSERT_EQ(got.size(), values.size());
+  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(got[i], values[i]) << i;
+  EXPECT_EQ(v.bytes(), got.size() * held_bytes(v.source_type));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTypes, RawRoundTrip,
@@ -679,10 +696,10 @@ TEST(IoRawNames, ParseVoxelTypeAndEndian) {
 TEST(IoChecks, CheckFiniteCountsAndLocates) {
   Volume v;
   v.dims = {3, 2, 2};
-  v.values.assign(12, 1.0f);
+  v.floats().assign(12, 1.0f);
   EXPECT_NO_THROW(check_finite(v, "v"));
-  v.values[v.index(2, 1, 1)] = std::numeric_limits<float>::infinity();
-  v.values[v.index(1, 0, 1)] = std::nanf("");
+  v.floats()[v.index(2, 1, 1)] = std::numeric_limits<float>::infinity();
+  v.floats()[v.index(1, 0, 1)] = std::nanf("");
   EXPECT_EQ(error_of([&] { check_finite(v, "v"); }, "v"),
             "2 voxel(s) are NaN or infinite, the first at x=1 y=0 z=1");
 }
@@ -865,7 +882,7 @@ TEST_F(IoTest, NrrdMagicLineMustNameAVersion) {
   const std::string ok =
       write_file("ok.nrrd", std::string("NRRD0001\ntype: uchar\ndimension: 3\nsizes: 2 1 1\nencoding: raw\n\n") +
                                 std::string("\x01\x02", 2));
-  EXPECT_EQ(read_nrrd(ok).values, (std::vector<float>{1, 2}));
+  EXPECT_EQ(values_as_float(read_nrrd(ok)), (std::vector<float>{1, 2}));
 }
 
 // A detached-data pattern goes to snprintf: anything but one integer

@@ -47,10 +47,10 @@ Volume slab_volume(const Mat3& axes) {
   Volume v;
   v.dims = {kSlabSize, kSlabSize, kSlabSize};
   v.axes = axes;
-  v.values.assign(static_cast<size_t>(v.voxel_count()), 0.0f);
+  v.floats().assign(static_cast<size_t>(v.voxel_count()), 0.0f);
   for (int z = kSlabLo; z < kSlabHi; ++z)
     for (int y = 0; y < kSlabSize; ++y)
-      for (int x = 0; x < kSlabSize; ++x) v.values[v.index(x, y, z)] = 1.0f;
+      for (int x = 0; x < kSlabSize; ++x) v.floats()[v.index(x, y, z)] = 1.0f;
   return v;
 }
 
@@ -181,12 +181,12 @@ Volume asymmetric_volume(const Mat3& axes = {}) {
   v.dims = {20, 24, 16};
   v.spacing = {1.0, 0.8, 1.25};
   v.axes = axes;
-  v.values.resize(static_cast<size_t>(v.voxel_count()));
+  v.floats().resize(static_cast<size_t>(v.voxel_count()));
   for (int z = 0; z < 16; ++z)
     for (int y = 0; y < 24; ++y)
       for (int x = 0; x < 20; ++x) {
         const double r2 = (x - 6.0) * (x - 6.0) + 0.5 * (y - 15.0) * (y - 15.0) + 2.0 * (z - 9.0) * (z - 9.0);
-        v.values[v.index(x, y, z)] = float(std::exp(-r2 / 30.0) + 0.25 * x / 20.0);
+        v.floats()[v.index(x, y, z)] = float(std::exp(-r2 / 30.0) + 0.25 * x / 20.0);
       }
   return v;
 }

@@ -13,13 +13,13 @@ namespace volren {
 namespace {
 
 std::pair<float, float> range_of(const Volume& v) {
-  const auto [lo, hi] = std::minmax_element(v.values.begin(), v.values.end());
+  const auto [lo, hi] = std::minmax_element(v.floats().begin(), v.floats().end());
   return {*lo, *hi};
 }
 
 void expect_cube(const Volume& v, int n) {
   EXPECT_EQ(v.dims, (Index3{n, n, n}));
-  EXPECT_EQ(v.values.size(), static_cast<size_t>(n) * n * n);
+  EXPECT_EQ(v.floats().size(), static_cast<size_t>(n) * n * n);
   EXPECT_EQ(v.spacing, (std::array<double, 3>{1, 1, 1}));
   EXPECT_EQ(v.source_type, VoxelType::f32);
 }
@@ -99,10 +99,10 @@ TEST(MarschnerLobb, KnownValuesAndRange) {
 TEST(Turbulence, SameSeedGivesIdenticalBytes) {
   const Volume a = turbulence(24, 42, 0.25), b = turbulence(24, 42, 0.25);
   expect_cube(a, 24);
-  ASSERT_EQ(a.values.size(), b.values.size());
-  EXPECT_EQ(std::memcmp(a.values.data(), b.values.data(), a.values.size() * sizeof(float)), 0);
-  EXPECT_NE(turbulence(24, 43, 0.25).values, a.values);
-  EXPECT_NE(turbulence(24, 42, 0.75).values, a.values);
+  ASSERT_EQ(a.floats().size(), b.floats().size());
+  EXPECT_EQ(std::memcmp(a.floats().data(), b.floats().data(), a.floats().size() * sizeof(float)), 0);
+  EXPECT_NE(turbulence(24, 43, 0.25).floats(), a.floats());
+  EXPECT_NE(turbulence(24, 42, 0.75).floats(), a.floats());
 }
 
 TEST(Turbulence, RangeAndContrast) {
@@ -121,8 +121,8 @@ float max_abs_diff(const std::vector<float>& a, const std::vector<float>& b) {
 TEST(Turbulence, SmoothInTimeAndSpace) {
   const int n = 32;
   const Volume a = turbulence(n, 5, 1.0), b = turbulence(n, 5, 1.001);
-  EXPECT_GT(max_abs_diff(a.values, b.values), 0.0f);
-  EXPECT_LT(max_abs_diff(a.values, b.values), 0.01f);
+  EXPECT_GT(max_abs_diff(a.floats(), b.floats()), 0.0f);
+  EXPECT_LT(max_abs_diff(a.floats(), b.floats()), 0.01f);
   float step = 0;  // between neighbours along x
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)

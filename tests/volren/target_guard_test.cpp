@@ -15,7 +15,7 @@ namespace {
 Volume uniform_volume(Index3 dims) {
   Volume v;
   v.dims = dims;
-  v.values.assign(static_cast<size_t>(v.voxel_count()), 1.0f);
+  v.floats().assign(static_cast<size_t>(v.voxel_count()), 1.0f);
   return v;
 }
 
@@ -104,10 +104,10 @@ TEST_F(RenderTest, PredictedTargetErrorBoundsTheRenderedOneOnSlabs) {
 TEST_F(RenderTest, TheFaintCubeWarnsAndPromotedMatchesItsClosedForm) {
   Volume v;
   v.dims = {32, 32, 32};
-  v.values.assign(static_cast<size_t>(v.voxel_count()), 0.0f);
+  v.floats().assign(static_cast<size_t>(v.voxel_count()), 0.0f);
   for (int z = 1; z < 31; ++z)
     for (int y = 1; y < 31; ++y)
-      for (int x = 1; x < 31; ++x) v.values[static_cast<size_t>((z * 32 + y) * 32 + x)] = 1.0f;
+      for (int x = 1; x < 31; ++x) v.floats()[static_cast<size_t>((z * 32 + y) * 32 + x)] = 1.0f;
   const TransferFunction tf({{0.0, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 5.0 / 255}}});
   const double c = 5.0 / 255;
   // int_0^1 -ln(1 - c t) dt = ((1 - c) ln(1 - c) + c) / c

@@ -8,6 +8,7 @@
 #include "app/frame_pipeline.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
+#include "core/peak_memory.h"
 #include "core/timing.h"
 #include "app/scene_setup.h"
 #include "io/image_writer.h"
@@ -47,6 +48,15 @@ std::string frame_path(const std::string& path, int frame) {
   char name[4096];
   std::snprintf(name, sizeof name, path.c_str(), frame);
   return name;
+}
+
+// Where setup's time went, and what the scalar texture holds.
+void print_setup(const LoadedScene& scene, const SliceRenderer& renderer) {
+  const int texel = renderer.scalar_texel_bytes();
+  std::printf("setup: %.1f ms since the start: read %.1f ms, value range %.1f ms, empty-space blocks %.1f ms, "
+              "upload %.1f ms; scalar texture %s\n",
+              ms_since(kProgramStart), scene.read_ms, scene.range_ms, renderer.blocks_ms(), renderer.upload_ms(),
+              texel == 4 ? "float" : (texel == 1 ? "8-bit normalized" : "16-bit normalized"));
 }
 
 }  // namespace
@@ -103,6 +113,7 @@ int run_frames(const Options& o) {
                 renderer.sub_brick_count(), renderer.blocks_visible(), renderer.blocks_total(),
                 100.0 * renderer.voxels_visible() / std::max<int64_t>(1, dims[0] * dims[1] * dims[2]),
                 renderer.setup_ms());
+    print_setup(pipeline.volume().scene, renderer);
   }
 
   ProgressBar progress("rendering", o.output.frames);
@@ -128,6 +139,7 @@ int run_frames(const Options& o) {
     const std::vector<double> warm(frame_ms.begin() + 1, frame_ms.end());
     std::printf("median frame after the first: %.2f ms (%.1f frames/s)\n", median(warm), 1000.0 / median(warm));
   }
+  if (o.output.stats) std::printf("peak resident memory: %.0f MB\n", peak_resident_mb());
   return 0;
 }
 

@@ -68,7 +68,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   Options o;
   CLI::App app{"volren: texture-slicing volume renderer (one rank; see mpirun for several)", "volren"};
   app.set_version_flag("--version", "volren 0.1.0");
-  std::string size = "512x512", classify = "post", target = "rgba32f", context = "osmesa";
+  std::string size = "512x512", classify = "post", target = "rgba32f", context = "osmesa", texture_format = "native";
   std::vector<double> view, background, range, spacing;
   std::vector<int64_t> dims;
   std::string type = "uint8", endian = "little";
@@ -99,6 +99,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
 
   app.add_option("--classify", classify, "pre|post|preintegrated")->capture_default_str();
   app.add_option("--target", target, "render target: rgba8|rgba16f|rgba32f")->capture_default_str();
+  app.add_option("--texture-format", texture_format,
+                 "the volume's 3D texture: native (8- and 16-bit data at its own width) or float")
+      ->capture_default_str();
   app.add_flag("!--keep-target", o.render.promote_target,
                "render to --target even when its rounding is predicted to move the image by more than 1/255 "
                "(default: warn and render to the first of rgba16f, rgba32f within it)");
@@ -215,6 +218,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
     throw InputError("arguments", "no volume: give --input FILE, --synthetic NAME or --demo (see --help)");
   o.render.classification = parse_classification(classify);
   o.render.target = parse_target(target);
+  o.render.texture_format = parse_texture_format(texture_format);
   o.context = parse_context_platform(context);
   o.composite = parse_composite_strategy(composite, radix);
   o.composite_format = parse_layer_format(composite_sparse);

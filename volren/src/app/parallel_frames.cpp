@@ -13,6 +13,7 @@
 #include "app/rank_volume.h"
 #include "composite/strategies.h"
 #include "core/error.h"
+#include "core/peak_memory.h"
 #include "core/timing.h"
 #include "io/output_file.h"
 
@@ -72,14 +73,28 @@ void print_breakdown(int frame, const FrameBreakdown& fb) {
   for (int i = 0; i < kColumns; ++i) std::printf(" %s %s%s", kColumnNames[i], spread(fb.columns[i]).c_str(), i + 1 < kColumns ? "," : "\n");
 }
 
+// Per rank: the time from the start of main to the first frame, and the
+// peak resident memory at the end.
+struct RankCosts {
+  std::vector<double> setup_ms, peak_resident_mb;
+};
+
+void write_list(std::FILE* f, const char* name, const std::vector<double>& v) {
+  std::fprintf(f, "\"%s\": [", name);
+  for (size_t r = 0; r < v.size(); ++r) std::fprintf(f, "%s%.1f", r ? ", " : "", v[r]);
+  std::fprintf(f, "], ");
+}
+
 void write_stats_json(const Options& o, int ranks, bool rgba8_pixels, const RankVolume& rv,
-                      const std::vector<FrameBreakdown>& frames) {
+                      const std::vector<FrameBreakdown>& frames, const RankCosts& costs) {
   OutputFile out(o.stats_json);
   std::FILE* f = out.file();
   std::fprintf(f, "{\"ranks\": %d, \"strategy\": \"%s\", \"composite_threads\": %d, \"composite_pixels\": \"%s\", "
                "\"composite_sparse\": \"%s\", ", ranks, composite_strategy_name(o.composite), o.composite_threads,
                rgba8_pixels ? "rgba8" : "rgba32f", layer_format_name(o.composite_format));
   write_partition_json(f, rv.whole.dims, rv.grid, rv.settings.ghost_voxels(), rv.bricks);
+  write_list(f, "setup_ms", costs.setup_ms);
+  write_list(f, "peak_resident_mb", costs.peak_resident_mb);
   std::fprintf(f, "\"frames\": [");
   for (size_t n = 0; n < frames.size(); ++n) {
     std::fprintf(f, "%s\n  {", n ? "," : "");
@@ -111,6 +126,8 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
   // Built, and its warning printed, before the first frame.
   const TargetChoice& target = pipeline.target_choice(pipeline.request(o.view));
   const bool rgba8_pixels = composites_rgba8(o.composite_pixels, target.target);
+  RankCosts costs;
+  costs.setup_ms = mpi.gather(ms_since(kProgramStart));
   if (root && o.output.stats)
     std::printf("volren: %s on %d ranks (%lldx%lldx%lld bricks), %s compositing with %s kernels on %d threads, %s pixels, sparse %s\n",
                 rv.scene.description.c_str(), t.size(), static_cast<long long>(rv.grid[0]),
@@ -146,7 +163,11 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
     if (root && (f == 0 || writes_every_frame(o))) write_outputs(o, std::move(r.image), f);
     finished = f + 1;
   }
-  if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), rgba8_pixels, rv, frames);
+  costs.peak_resident_mb = mpi.gather(peak_resident_mb());
+  if (root && o.output.stats)
+    std::printf("setup since the start (min/mean/max over ranks) %s ms; peak resident memory %s MB\n",
+                spread(costs.setup_ms).c_str(), spread(costs.peak_resident_mb).c_str());
+  if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), rgba8_pixels, rv, frames, costs);
   if (signal_number) return root ? report_interrupt(o, finished, signal_number) : interrupted_exit_status(signal_number);
   return 0;
 }

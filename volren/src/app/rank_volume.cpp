@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/timing.h"
 #include "io/nrrd_reader.h"
 #include "io/raw_reader.h"
 #include "io/volume_checks.h"
@@ -40,33 +41,41 @@ Message bytes_of(const T& value) {
   return m;
 }
 
+// A brick as a message: its voxel type on disk, then its voxels at the width
+// they are held in.
+Message brick_message(const Volume& v) {
+  const int32_t type = static_cast<int32_t>(v.source_type);
+  Message m(sizeof type + v.bytes());
+  std::memcpy(m.data(), &type, sizeof type);
+  std::visit([&](const auto& values) { std::memcpy(m.data() + sizeof type, values.data(), v.bytes()); }, v.values);
+  return m;
+}
+
+Volume brick_of_message(const Message& m, const Brick& b) {
+  Volume v;
+  for (int a = 0; a < 3; ++a) v.dims[a] = b.tex_hi[a] - b.tex_lo[a];
+  int32_t type = 0;
+  if (m.size() < sizeof type) throw std::runtime_error("scatter: brick message of the wrong size");
+  std::memcpy(&type, m.data(), sizeof type);
+  if (type < 0 || type > static_cast<int32_t>(VoxelType::f64)) throw std::runtime_error("scatter: unknown voxel type");
+  v.source_type = static_cast<VoxelType>(type);
+  v.values = values_for(v.source_type, static_cast<size_t>(v.voxel_count()));
+  if (m.size() != sizeof type + v.bytes()) throw std::runtime_error("scatter: brick message of the wrong size");
+  std::visit([&](auto& values) { std::memcpy(values.data(), m.data() + sizeof type, v.bytes()); }, v.values);
+  return v;
+}
+
 // Rank 0 sends every other rank its brick of `whole`; the others receive
 // theirs. Returns this rank's brick.
 Volume scatter_bricks(const Volume* whole, const std::vector<Brick>& bricks, Transport& t) {
   if (t.rank() == 0) {
     for (int r = 1; r < t.size(); ++r) {
       const Brick& b = bricks[static_cast<size_t>(r)];
-      const Volume v = extract_region(*whole, b.tex_lo, b.tex_hi);
-      Message m(sizeof(int32_t) + v.values.size() * sizeof(float));
-      const int32_t type = static_cast<int32_t>(v.source_type);
-      std::memcpy(m.data(), &type, sizeof type);
-      std::memcpy(m.data() + sizeof type, v.values.data(), v.values.size() * sizeof(float));
-      t.send(r, kRegion, std::move(m));
+      t.send(r, kRegion, brick_message(extract_region(*whole, b.tex_lo, b.tex_hi)));
     }
     return extract_region(*whole, bricks[0].tex_lo, bricks[0].tex_hi);
   }
-  const Brick& mine = bricks[static_cast<size_t>(t.rank())];
-  const Message m = t.receive(0, kRegion);
-  Volume v;
-  for (int a = 0; a < 3; ++a) v.dims[a] = mine.tex_hi[a] - mine.tex_lo[a];
-  v.values.resize(static_cast<size_t>(v.voxel_count()));
-  int32_t type = 0;
-  if (m.size() != sizeof type + v.values.size() * sizeof(float))
-    throw std::runtime_error("scatter: brick message of the wrong size");
-  std::memcpy(&type, m.data(), sizeof type);
-  std::memcpy(v.values.data(), m.data() + sizeof type, v.values.size() * sizeof(float));
-  v.source_type = static_cast<VoxelType>(type);
-  return v;
+  return brick_of_message(t.receive(0, kRegion), bricks[static_cast<size_t>(t.rank())]);
 }
 
 // The grid and bricks of `rv.whole` for this camera and rank count.
@@ -84,8 +93,11 @@ void read_own_brick(RankVolume& rv, const Options& o, const RawLayout& layout, c
   rv.scene.description += " " + dims_text(rv.whole.dims) + " " + voxel_type_name(layout.format.type);
   cut_into_bricks(rv, o, mpi.transport().size());
   const Brick& mine = rv.bricks[static_cast<size_t>(mpi.transport().rank())];
+  const auto start = Clock::now();
   rv.region = read_raw_region(layout, mine.tex_lo, mine.tex_hi, input);
+  rv.scene.read_ms = ms_since(start);
   rv.read_brick_only = true;
+  const auto range_start = Clock::now();
   if (o.scene.range) {
     rv.scene.range = {(*o.scene.range)[0], (*o.scene.range)[1]};
   } else {
@@ -93,6 +105,7 @@ void read_own_brick(RankVolume& rv, const Options& o, const RawLayout& layout, c
     const ValueRange local = value_range_of(rv.region);
     rv.scene.range = {mpi.min_over_ranks(local.lo), mpi.max_over_ranks(local.hi)};
   }
+  rv.scene.range_ms = ms_since(range_start);
 }
 
 // Everything else: rank 0 loads the scene and scatters geometry and bricks.

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/timing.h"
 #include "io/nrrd_reader.h"
 #include "io/volume_checks.h"
 #include "io/raw_reader.h"
@@ -93,15 +94,19 @@ Volume load_volume(const SceneOptions& o) {
 }
 
 LoadedScene load_scene(const SceneOptions& o) {
+  const auto start = Clock::now();
   LoadedScene s{load_volume(o), ValueRange{}, TransferFunction::preset("grey-ramp"), ""};
+  s.read_ms = ms_since(start);
   s.description = o.demo ? std::string("demo: ") + kDemoSynthetic
                          : (!o.synthetic.empty() ? "synthetic " + o.synthetic : o.input);
   s.description += " " + dims_text(s.volume.dims) + " " + voxel_type_name(s.volume.source_type);
   // Built-in fields are defined on [0,1] (the sphere's surface is the value
   // 0.5), so their range is fixed rather than taken from the samples.
   const bool built_in = o.demo || !o.synthetic.empty();
+  const auto range_start = Clock::now();
   s.range = o.range ? ValueRange{(*o.range)[0], (*o.range)[1]}
                     : (built_in ? ValueRange{0, 1} : value_range_of(s.volume));
+  s.range_ms = ms_since(range_start);
   s.tf = transfer_function_for(o);
   return s;
 }

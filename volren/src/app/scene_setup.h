@@ -12,6 +12,7 @@ struct LoadedScene {
   ValueRange range;
   TransferFunction tf;
   std::string description;  // for --stats, e.g. "stent.nrrd 128x128x256 int16"
+  double read_ms = 0, range_ms = 0;  // reading the volume, finding its value range
 };
 
 // The demo: a Marschner-Lobb field, coloured, so no file is needed.

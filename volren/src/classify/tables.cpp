@@ -118,10 +118,14 @@ std::vector<float> classify_voxels(const Volume& vol, const ValueRange& range, c
                                    double ratio) {
   check_ratio(ratio);
   if (vol.dims[0] < 0 || vol.dims[1] < 0 || vol.dims[2] < 0 ||
-      vol.values.size() != static_cast<size_t>(vol.voxel_count()))
-    throw InputError("volume", "holds " + std::to_string(vol.values.size()) + " values, not one per voxel");
-  std::vector<float> out(vol.values.size() * 4);
-  for (size_t i = 0; i < vol.values.size(); ++i) put(&out[i * 4], classify(tf, range.normalize(vol.values[i]), ratio));
+      vol.value_count() != static_cast<size_t>(vol.voxel_count()))
+    throw InputError("volume", "holds " + std::to_string(vol.value_count()) + " values, not one per voxel");
+  std::vector<float> out(vol.value_count() * 4);
+  std::visit(
+      [&](const auto& in) {
+        for (size_t i = 0; i < in.size(); ++i) put(&out[i * 4], classify(tf, range.normalize(double(in[i])), ratio));
+      },
+      vol.values);
   return out;
 }
 

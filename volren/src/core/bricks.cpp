@@ -93,14 +93,18 @@ Volume extract_region(const Volume& v, const Index3& lo, const Index3& hi) {
   r.dims = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
   r.spacing = v.spacing;
   r.source_type = v.source_type;
-  r.values.resize(static_cast<size_t>(r.voxel_count()));
-  size_t out = 0;
-  for (int64_t z = lo[2]; z < hi[2]; ++z)
-    for (int64_t y = lo[1]; y < hi[1]; ++y) {
-      const float* row = &v.values[v.index(lo[0], y, z)];
-      std::copy(row, row + r.dims[0], r.values.begin() + out);
-      out += r.dims[0];
-    }
+  r.values = std::visit(
+      [&](const auto& in) -> VoxelValues {
+        std::decay_t<decltype(in)> out(static_cast<size_t>(r.voxel_count()));
+        auto to = out.begin();
+        for (int64_t z = lo[2]; z < hi[2]; ++z)
+          for (int64_t y = lo[1]; y < hi[1]; ++y) {
+            const auto row = in.begin() + static_cast<std::ptrdiff_t>(v.index(lo[0], y, z));
+            to = std::copy(row, row + r.dims[0], to);
+          }
+        return out;
+      },
+      v.values);
   return r;
 }
 

@@ -9,6 +9,10 @@ namespace volren {
 
 using Clock = std::chrono::steady_clock;
 
+// When the program started (its static initialization), for setup times
+// that count from the start of main.
+inline const Clock::time_point kProgramStart = Clock::now();
+
 inline double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }

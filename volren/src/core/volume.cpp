@@ -1,6 +1,8 @@
 #include "core/volume.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace volren {
 
@@ -18,10 +20,39 @@ const char* voxel_type_name(VoxelType t) {
   return "unknown";
 }
 
+VoxelValues values_for(VoxelType type, size_t count) {
+  switch (type) {
+    case VoxelType::u8: return std::vector<uint8_t>(count);
+    case VoxelType::i8: return std::vector<int8_t>(count);
+    case VoxelType::u16: return std::vector<uint16_t>(count);
+    case VoxelType::i16: return std::vector<int16_t>(count);
+    case VoxelType::u32:
+    case VoxelType::i32:
+    case VoxelType::f32:
+    case VoxelType::f64: break;
+  }
+  return std::vector<float>(count);
+}
+
+std::vector<float>& Volume::floats() {
+  if (auto* f = std::get_if<std::vector<float>>(&values)) return *f;
+  throw std::logic_error("Volume::floats: the voxels are held as " + std::string(voxel_type_name(source_type)));
+}
+
+const std::vector<float>& Volume::floats() const { return const_cast<Volume*>(this)->floats(); }
+
+std::vector<float> values_as_float(const Volume& v) {
+  return std::visit([](const auto& in) { return std::vector<float>(in.begin(), in.end()); }, v.values);
+}
+
 ValueRange value_range_of(const Volume& v) {
-  if (v.values.empty()) return {0.0, 0.0};
-  auto [lo, hi] = std::minmax_element(v.values.begin(), v.values.end());
-  return {*lo, *hi};
+  return std::visit(
+      [](const auto& in) -> ValueRange {
+        if (in.empty()) return {0.0, 0.0};
+        auto [lo, hi] = std::minmax_element(in.begin(), in.end());
+        return {double(*lo), double(*hi)};
+      },
+      v.values);
 }
 
 }  // namespace volren

@@ -368,6 +368,9 @@ std::optional<RawLayout> nrrd_raw_layout(const std::string& path, int64_t step) 
 }
 
 Volume read_nrrd(const std::string& path, int64_t step) {
+  // Raw voxels are read straight into the volume, not through Teem's copy.
+  if (const std::optional<RawLayout> layout = nrrd_raw_layout(path, step))
+    return read_raw_region(*layout, {0, 0, 0}, layout->format.dims, path);
   check_input_file(path);
   check_magic(path);
   const NrrdShape shape = read_header(path);
@@ -378,9 +381,10 @@ Volume read_nrrd(const std::string& path, int64_t step) {
   const size_t voxels = static_cast<size_t>(v.voxel_count());
   if (nrrdElementNumber(full.nrrd) != voxels * static_cast<size_t>(shape.steps))
     throw InputError(path, "the file changed while it was read");
-  v.values.resize(voxels);
+  const VoxelType type = voxel_type_of(full.nrrd->type, path);
+  v.values = values_for(type, voxels);
   const char* first = static_cast<const char*>(full.nrrd->data) + voxels * static_cast<size_t>(step) * nrrdElementSize(full.nrrd);
-  convert_to_float(first, voxel_type_of(full.nrrd->type, path), v.values);
+  store_voxels(first, type, voxels, v.values, 0);
   check_finite(v, path);
   return v;
 }

@@ -9,7 +9,8 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <fstream>
+#include <stdexcept>
+#include <type_traits>
 
 #include "core/error.h"
 #include "io/volume_checks.h"
@@ -20,25 +21,41 @@ namespace {
 constexpr VoxelType kAllTypes[] = {VoxelType::u8,  VoxelType::i8,  VoxelType::u16, VoxelType::i16,
                                    VoxelType::u32, VoxelType::i32, VoxelType::f32, VoxelType::f64};
 
+// Bytes a file read gathers before they are stored: contiguous rows are
+// read together, and memory past the volume's own stays this small.
+constexpr size_t kChunkBytes = size_t(8) << 20;
+
 template <class T>
-void convert_as(const void* data, std::vector<float>& out) {
-  const T* in = static_cast<const T*>(data);
-  std::transform(in, in + out.size(), out.begin(), [](T v) { return static_cast<float>(v); });
+constexpr VoxelType type_of() {
+  if constexpr (std::is_same_v<T, uint8_t>) return VoxelType::u8;
+  if constexpr (std::is_same_v<T, int8_t>) return VoxelType::i8;
+  if constexpr (std::is_same_v<T, uint16_t>) return VoxelType::u16;
+  if constexpr (std::is_same_v<T, int16_t>) return VoxelType::i16;
+  return VoxelType::f32;
 }
 
-void swap_bytes(std::vector<char>& bytes, size_t element_size) {
-  for (size_t i = 0; i + element_size <= bytes.size(); i += element_size)
-    std::reverse(bytes.begin() + i, bytes.begin() + i + element_size);
+template <class From, class To>
+void convert_as(const void* data, size_t count, To* out) {
+  const From* in = static_cast<const From*>(data);
+  std::transform(in, in + count, out, [](From v) { return static_cast<To>(v); });
 }
 
-std::vector<char> read_bytes(const std::string& path, size_t count) {
-  std::vector<char> bytes(count);
-  std::ifstream in(path, std::ios::binary);
-  in.read(bytes.data(), static_cast<std::streamsize>(count));
-  if (static_cast<size_t>(in.gcount()) != count)
-    throw InputError(path, "read only " + std::to_string(in.gcount()) + " of " +
-                               std::to_string(count) + " bytes");
-  return bytes;
+template <class To>
+void convert_from(const void* data, VoxelType type, size_t count, To* out) {
+  switch (type) {
+    case VoxelType::u8: return convert_as<uint8_t>(data, count, out);
+    case VoxelType::i8: return convert_as<int8_t>(data, count, out);
+    case VoxelType::u16: return convert_as<uint16_t>(data, count, out);
+    case VoxelType::i16: return convert_as<int16_t>(data, count, out);
+    case VoxelType::u32: return convert_as<uint32_t>(data, count, out);
+    case VoxelType::i32: return convert_as<int32_t>(data, count, out);
+    case VoxelType::f32: return convert_as<float>(data, count, out);
+    case VoxelType::f64: return convert_as<double>(data, count, out);
+  }
+}
+
+void swap_bytes(char* bytes, size_t count, size_t element_size) {
+  for (size_t i = 0; i < count; ++i) std::reverse(bytes + i * element_size, bytes + (i + 1) * element_size);
 }
 
 }  // namespace
@@ -61,25 +78,17 @@ size_t voxel_type_size(VoxelType type) {
   return 1;
 }
 
-void convert_to_float(const void* data, VoxelType type, std::vector<float>& out) {
-  switch (type) {
-    case VoxelType::u8:
-      return convert_as<uint8_t>(data, out);
-    case VoxelType::i8:
-      return convert_as<int8_t>(data, out);
-    case VoxelType::u16:
-      return convert_as<uint16_t>(data, out);
-    case VoxelType::i16:
-      return convert_as<int16_t>(data, out);
-    case VoxelType::u32:
-      return convert_as<uint32_t>(data, out);
-    case VoxelType::i32:
-      return convert_as<int32_t>(data, out);
-    case VoxelType::f32:
-      return convert_as<float>(data, out);
-    case VoxelType::f64:
-      return convert_as<double>(data, out);
-  }
+void store_voxels(const void* data, VoxelType type, size_t count, VoxelValues& out, size_t at) {
+  std::visit(
+      [&](auto& held) {
+        using T = typename std::decay_t<decltype(held)>::value_type;
+        if (at + count > held.size()) throw std::logic_error("store_voxels: past the end of the volume");
+        if (type == type_of<T>())
+          std::memcpy(held.data() + at, data, count * sizeof(T));
+        else
+          convert_from(data, type, count, held.data() + at);
+      },
+      out);
 }
 
 VoxelType parse_voxel_type(const std::string& s, const std::string& where) {
@@ -117,23 +126,31 @@ Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& 
   v.spacing = f.spacing;
   v.axes = f.axes;
   v.source_type = f.type;
+  v.values = values_for(f.type, static_cast<size_t>(v.voxel_count()));
   std::FILE* file = std::fopen(layout.path.c_str(), "rb");
   if (!file) throw InputError(where, std::string("cannot open: ") + std::strerror(errno));
-  std::vector<char> row(static_cast<size_t>(v.dims[0]) * element);
-  std::vector<float> converted;
-  v.values.reserve(static_cast<size_t>(v.voxel_count()));
   const bool swap = f.big_endian != (std::endian::native == std::endian::big);
+  const size_t row_voxels = static_cast<size_t>(v.dims[0]);
+  // Rows that follow each other in the file are read as one chunk.
+  const size_t rows_per_chunk = std::max<size_t>(1, kChunkBytes / std::max<size_t>(1, row_voxels * element));
+  std::vector<char> chunk;
+  size_t stored = 0;
   for (int64_t z = lo[2]; z < hi[2]; ++z)
-    for (int64_t y = lo[1]; y < hi[1]; ++y) {
+    for (int64_t y = lo[1]; y < hi[1];) {
+      const bool whole_rows = lo[0] == 0 && hi[0] == f.dims[0];
+      const int64_t rows = whole_rows ? std::min<int64_t>(hi[1] - y, int64_t(rows_per_chunk)) : 1;
+      const size_t voxels = row_voxels * static_cast<size_t>(rows);
+      chunk.resize(voxels * element);
       const uint64_t at = layout.offset + ((static_cast<uint64_t>(z) * f.dims[1] + y) * f.dims[0] + lo[0]) * element;
-      if (fseeko(file, static_cast<off_t>(at), SEEK_SET) != 0 || std::fread(row.data(), 1, row.size(), file) != row.size()) {
+      if (fseeko(file, static_cast<off_t>(at), SEEK_SET) != 0 ||
+          std::fread(chunk.data(), 1, chunk.size(), file) != chunk.size()) {
         std::fclose(file);
         throw InputError(where, "truncated: cannot read the voxels of row y=" + std::to_string(y) + " z=" + std::to_string(z));
       }
-      if (swap) swap_bytes(row, element);
-      converted.resize(static_cast<size_t>(v.dims[0]));
-      convert_to_float(row.data(), f.type, converted);
-      v.values.insert(v.values.end(), converted.begin(), converted.end());
+      if (swap) swap_bytes(chunk.data(), voxels, element);
+      store_voxels(chunk.data(), f.type, voxels, v.values, stored);
+      stored += voxels;
+      y += rows;
     }
   std::fclose(file);
   check_finite(v, where);
@@ -141,26 +158,7 @@ Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& 
 }
 
 Volume read_raw(const std::string& path, const RawFormat& format) {
-  check_dims(format.dims, path);
-  check_spacing(format.spacing, path);
-  Volume v;
-  v.dims = format.dims;
-  v.spacing = format.spacing;
-  v.axes = format.axes;
-  v.source_type = format.type;
-  const size_t element = voxel_type_size(format.type);
-  const uint64_t needed = static_cast<uint64_t>(v.voxel_count()) * element;
-  const uint64_t held = check_input_file(path);
-  if (held != needed)
-    throw InputError(path, "file holds " + std::to_string(held) + " bytes but " +
-                               dims_text(v.dims) + " " + voxel_type_name(format.type) + " needs " +
-                               std::to_string(needed));
-  std::vector<char> bytes = read_bytes(path, needed);
-  if (format.big_endian != (std::endian::native == std::endian::big)) swap_bytes(bytes, element);
-  v.values.resize(static_cast<size_t>(v.voxel_count()));
-  convert_to_float(bytes.data(), format.type, v.values);
-  check_finite(v, path);
-  return v;
+  return read_raw_region(raw_file_layout(path, format), {0, 0, 0}, format.dims, path);
 }
 
 }  // namespace volren

@@ -45,7 +45,9 @@ bool parse_endian(const std::string& s, const std::string& where);
 // Bytes per voxel of `type` on disk.
 size_t voxel_type_size(VoxelType type);
 
-// Converts `out.size()` host-endian voxels of `type` at `data` to float.
-void convert_to_float(const void* data, VoxelType type, std::vector<float>& out);
+// Stores `count` host-endian voxels of `type` at `data` into `out` from index
+// `at`: as they are where `out` holds their width, converted to float where
+// it holds float (values_for).
+void store_voxels(const void* data, VoxelType type, size_t count, VoxelValues& out, size_t at);
 
 }  // namespace volren

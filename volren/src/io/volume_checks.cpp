@@ -13,9 +13,11 @@
 namespace volren {
 
 void check_finite(const Volume& v, const std::string& where) {
+  const auto* floats = std::get_if<std::vector<float>>(&v.values);
+  if (!floats) return;  // integers are finite
   size_t bad = 0, first = 0;
-  for (size_t i = 0; i < v.values.size(); ++i) {
-    if (std::isfinite(v.values[i])) continue;
+  for (size_t i = 0; i < floats->size(); ++i) {
+    if (std::isfinite((*floats)[i])) continue;
     if (bad++ == 0) first = i;
   }
   if (bad == 0) return;

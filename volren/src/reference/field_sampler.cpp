@@ -6,9 +6,12 @@
 namespace volren {
 
 FieldSampler::FieldSampler(const Volume& v, const ValueRange& range)
-    : geometry_(VolumeGeometry::of(v)), values_(v.values.size()) {
-  for (size_t i = 0; i < values_.size(); ++i)
-    values_[i] = std::clamp(range.normalize(v.values[i]), 0.0, 1.0);
+    : geometry_(VolumeGeometry::of(v)), values_(v.value_count()) {
+  std::visit(
+      [&](const auto& in) {
+        for (size_t i = 0; i < values_.size(); ++i) values_[i] = std::clamp(range.normalize(double(in[i])), 0.0, 1.0);
+      },
+      v.values);
 }
 
 double FieldSampler::at(const Vec3& world) const {

@@ -12,16 +12,20 @@ struct MinMax {
 };
 
 MinMax range_over(const Volume& voxels, const Index3& lo, const Index3& hi) {
-  MinMax r{voxels.values[voxels.index(lo[0], lo[1], lo[2])], 0};
-  r.hi = r.lo;
-  for (int64_t z = lo[2]; z < hi[2]; ++z)
-    for (int64_t y = lo[1]; y < hi[1]; ++y) {
-      const float* row = &voxels.values[voxels.index(0, y, z)];
-      auto [mn, mx] = std::minmax_element(row + lo[0], row + hi[0]);
-      r.lo = std::min(r.lo, *mn);
-      r.hi = std::max(r.hi, *mx);
-    }
-  return r;
+  return std::visit(
+      [&](const auto& values) {
+        const auto* first = &values[voxels.index(lo[0], lo[1], lo[2])];
+        auto r_lo = *first, r_hi = *first;
+        for (int64_t z = lo[2]; z < hi[2]; ++z)
+          for (int64_t y = lo[1]; y < hi[1]; ++y) {
+            const auto* row = &values[voxels.index(0, y, z)];
+            auto [mn, mx] = std::minmax_element(row + lo[0], row + hi[0]);
+            r_lo = std::min(r_lo, *mn);
+            r_hi = std::max(r_hi, *mx);
+          }
+        return MinMax{static_cast<float>(r_lo), static_cast<float>(r_hi)};
+      },
+      voxels.values);
 }
 
 // Merges boxes that touch along `axis` and match in the other two axes,

@@ -9,7 +9,9 @@
 #endif
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 #include "core/error.h"
 #include "glcontext.h"
@@ -32,7 +34,25 @@ const char* context_platform_name(ContextPlatform p) {
   return "unknown";
 }
 
+namespace {
+
+// llvmpipe filters 8-bit textures on a fast path (gallivm's AoS sampling)
+// whose weights and results are 8-bit: on the stent quantized to 8 bits that
+// put an 8-bit texture 10.6 LSB from a float one, and made it 40% slower.
+// Mesa reads GALLIVM_PERF when it makes its first screen, so the path is
+// turned off before the first context; a value the user set is kept.
+void prefer_exact_texture_filtering() {
+  const char* set = std::getenv("GALLIVM_PERF");
+  std::string flags = set ? set : "";
+  if (flags.find("no_aos_sampling") != std::string::npos) return;
+  flags += flags.empty() ? "no_aos_sampling" : ",no_aos_sampling";
+  setenv("GALLIVM_PERF", flags.c_str(), 1);
+}
+
+}  // namespace
+
 GlContext::GlContext(ContextPlatform p) : platform_(p) {
+  prefer_exact_texture_filtering();
   glctx_options o;
   glctx_default_options(&o);
   o.platform = p == ContextPlatform::osmesa ? GLCTX_PLATFORM_OSMESA : GLCTX_PLATFORM_EGL;

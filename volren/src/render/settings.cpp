@@ -20,6 +20,14 @@ Target parse_target(const std::string& s) {
   throw InputError("--target", "unknown target '" + s + "' (expected rgba8, rgba16f, rgba32f)");
 }
 
+TextureFormat parse_texture_format(const std::string& s) {
+  if (s == "native") return TextureFormat::native;
+  if (s == "float") return TextureFormat::float32;
+  throw InputError("--texture-format", "unknown format '" + s + "' (expected native, float)");
+}
+
+const char* texture_format_name(TextureFormat f) { return f == TextureFormat::native ? "native" : "float"; }
+
 const char* classification_name(Classification c) {
   switch (c) {
     case Classification::pre: return "pre";

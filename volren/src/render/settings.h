@@ -11,17 +11,26 @@ namespace volren {
 // preintegrated: classify each slab between two planes with a 2D table.
 enum class Classification { pre, post, preintegrated };
 enum class Target { rgba8, rgba16f, rgba32f };
+// How the scalars are held in their 3D texture. native: 8- and 16-bit data
+// as normalized textures of its own width (a quarter or half the memory of
+// float), mapped to the value range in the shader; float: normalized floats.
+// Native falls back to float where the value range would clamp voxels
+// (interpolating clamped values differs from clamping interpolated ones).
+enum class TextureFormat { native, float32 };
 
 Classification parse_classification(const std::string& s);  // throws InputError
 Target parse_target(const std::string& s);
 const char* classification_name(Classification c);
 const char* target_name(Target t);
+TextureFormat parse_texture_format(const std::string& s);  // throws InputError
+const char* texture_format_name(TextureFormat f);
 
 struct RenderSettings {
   Classification classification = Classification::post;
   Target target = Target::rgba32f;  // the study: no slower than rgba16f on llvmpipe, most accurate
   double slices_per_voxel = 1;   // planes per smallest voxel spacing
   bool lighting = false;
+  TextureFormat texture_format = TextureFormat::native;
   bool skip_empty = true;        // empty-space skipping
   int block_size = 4;            // voxels per empty-space block edge (4: fastest on the stent)
   int64_t texture_budget_mb = 0; // 0 = only GL_MAX_3D_TEXTURE_SIZE limits bricks

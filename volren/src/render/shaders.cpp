@@ -43,13 +43,14 @@ uniform float plane_spacing;
 uniform vec3 tex_origin;   // world position of the texture's lower corner
 uniform vec3 tex_scale;    // 1 / texture extent in world units
 uniform vec3 voxel;        // world spacing of the voxels
-uniform vec2 table_map;    // normalized value -> table coordinate
+uniform vec2 table_map;    // texel -> table coordinate (through the normalized value)
+uniform float value_scale; // normalized values per texel unit (lighting's gradients)
 #if PLACED
 uniform mat3 to_world;         // the volume's frame to the world (its NRRD space directions)
 uniform mat3 normal_to_world;  // its inverse's transpose, for gradients
 #endif
-uniform sampler3D volume;  // normalized values (pre: classified RGBA)
-uniform sampler3D scalars; // pre with lighting: the normalized values
+uniform sampler3D volume;  // scalars (pre: classified RGBA)
+uniform sampler3D scalars; // pre with lighting: the scalars
 uniform sampler1D table;
 uniform sampler2D table2d;
 out vec4 colour;
@@ -82,7 +83,7 @@ float scalar_at(vec3 p) { return texture(volume, tex_coord(p)).r; }
 void shade(vec3 p, out float factor, out float highlight) {
   vec3 g = vec3(scalar_at(p + vec3(voxel.x, 0, 0)) - scalar_at(p - vec3(voxel.x, 0, 0)),
                 scalar_at(p + vec3(0, voxel.y, 0)) - scalar_at(p - vec3(0, voxel.y, 0)),
-                scalar_at(p + vec3(0, 0, voxel.z)) - scalar_at(p - vec3(0, 0, voxel.z))) / (2.0 * voxel);
+                scalar_at(p + vec3(0, 0, voxel.z)) - scalar_at(p - vec3(0, 0, voxel.z))) * value_scale / (2.0 * voxel);
 #if PLACED
   // The world's gradient; dot(g, forward) is already the world's dot
   // product with the view (forward is the rays' direction in this frame).

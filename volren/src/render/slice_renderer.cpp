@@ -6,7 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "classify/tables.h"
 #include "core/timing.h"
@@ -39,15 +42,81 @@ bool table_can_be_visible(const TransferFunction& tf, int nodes, double lo, doub
 }
 
 std::vector<float> normalized(const Volume& v, const ValueRange& range) {
-  std::vector<float> out(v.values.size());
-  for (size_t i = 0; i < out.size(); ++i)
-    out[i] = static_cast<float>(std::clamp(range.normalize(v.values[i]), 0.0, 1.0));
+  std::vector<float> out(v.value_count());
+  std::visit(
+      [&](const auto& in) {
+        for (size_t i = 0; i < out.size(); ++i)
+          out[i] = static_cast<float>(std::clamp(range.normalize(double(in[i])), 0.0, 1.0));
+      },
+      v.values);
   return out;
+}
+
+// How the scalar texture's texels map to normalized values:
+// normalized = texel * scale + offset (1 and 0 for normalized floats).
+struct TexelMap {
+  double scale = 1, offset = 0;
+};
+
+// Signed voxels as the unsigned texels of a normalized texture of the same
+// width, x - (their minimum): texel 0 is a value in the range, so the shader
+// adds no large offset to cancel (a bias of 2^15 made the stent's texels
+// 30x less precise than normalized floats).
+template <typename Signed>
+std::pair<std::vector<std::make_unsigned_t<Signed>>, int32_t> from_minimum(const std::vector<Signed>& in) {
+  const int32_t base = in.empty() ? 0 : *std::min_element(in.begin(), in.end());
+  std::vector<std::make_unsigned_t<Signed>> out(in.size());
+  std::transform(in.begin(), in.end(), out.begin(),
+                 [base](Signed v) { return std::make_unsigned_t<Signed>(int32_t(v) - base); });
+  return {std::move(out), base};
+}
+
+// Bytes per texel of the scalar texture of these voxels: their own width
+// where TextureFormat::native holds them exactly (8 or 16 bits, a range that
+// clamps no voxel: a float texture holds clamped values, and interpolating
+// those differs from clamping interpolated ones), else 4 (normalized floats).
+int texel_bytes_for(const Volume& voxels, const ValueRange& range, TextureFormat format) {
+  if (format != TextureFormat::native || std::holds_alternative<std::vector<float>>(voxels.values)) return 4;
+  const ValueRange held = value_range_of(voxels);
+  if (!(range.hi > range.lo) || held.lo < range.lo || held.hi > range.hi) return 4;
+  return static_cast<int>(voxels.bytes() / voxels.value_count());
+}
+
+// Uploads 8- or 16-bit voxels as a normalized texture of their width and
+// returns how its texels map to normalized values.
+TexelMap upload_native_scalars(const Volume& voxels, const ValueRange& range) {
+  const Index3& d = voxels.dims;
+  auto upload = [&](GLenum internal, GLenum type, const void* texels, double texel_max, double base) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of any width
+    glTexImage3D(GL_TEXTURE_3D, 0, GLint(internal), GLsizei(d[0]), GLsizei(d[1]), GLsizei(d[2]), 0, GL_RED, type,
+                 texels);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    // raw = texel * texel_max + base; normalized = (raw - lo) / (hi - lo).
+    const double width = range.hi - range.lo;
+    return TexelMap{texel_max / width, (base - range.lo) / width};
+  };
+  return std::visit(
+      [&](const auto& in) {
+        using T = typename std::decay_t<decltype(in)>::value_type;
+        if constexpr (std::is_same_v<T, uint8_t>) {
+          return upload(GL_R8, GL_UNSIGNED_BYTE, in.data(), 255, 0);
+        } else if constexpr (std::is_same_v<T, uint16_t>) {
+          return upload(GL_R16, GL_UNSIGNED_SHORT, in.data(), 65535, 0);
+        } else if constexpr (std::is_same_v<T, int8_t> || std::is_same_v<T, int16_t>) {
+          const auto [texels, base] = from_minimum(in);
+          return sizeof(T) == 1 ? upload(GL_R8, GL_UNSIGNED_BYTE, texels.data(), 255, base)
+                                : upload(GL_R16, GL_UNSIGNED_SHORT, texels.data(), 65535, base);
+        } else {
+          throw std::logic_error("upload_native_scalars: float voxels");
+        }
+        return TexelMap{};
+      },
+      voxels.values);
 }
 
 struct SubBrick {
   Brick brick;
-  Volume voxels;  // its texture region
+  Volume voxels;  // its texture region; none kept for the only sub-brick, uploaded at once
   BlockSelection blocks;
 };
 
@@ -86,7 +155,9 @@ struct SliceRenderer::Impl {
   }
 
   void upload_tables();
-  void upload(size_t i);
+  int scalar_bytes = 4;  // per texel of the scalar texture (texel_bytes_for)
+  TexelMap texels;       // of the resident sub-brick's scalar texture
+  void upload(size_t i, const Volume& voxels);
   int64_t append_slices(const Camera& cam, const SubBrick& sb);  // returns polygons
   void set_uniforms(const Camera& cam, const SubBrick& sb);
   ScreenRect screen_rect(const Camera& cam) const;
@@ -108,24 +179,28 @@ void SliceRenderer::Impl::upload_tables() {
   check_gl("uploading the transfer function");
 }
 
-void SliceRenderer::Impl::upload(size_t i) {
+void SliceRenderer::Impl::upload(size_t i, const Volume& voxels) {
   if (resident == static_cast<int>(i)) return;
-  const SubBrick& sb = subs[i];
-  const Index3& d = sb.voxels.dims;
+  const Index3& d = voxels.dims;
   const bool pre = settings.classification == Classification::pre;
   volume_tex.set_linear_clamped();
   if (pre) {
     const std::vector<float> rgba =
-        classify_voxels(sb.voxels, scene.range, *scene.tf, 1.0 / settings.slices_per_voxel);
+        classify_voxels(voxels, scene.range, *scene.tf, 1.0 / settings.slices_per_voxel);
     glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA16F, GLsizei(d[0]), GLsizei(d[1]), GLsizei(d[2]), 0,
                  GL_RGBA, GL_FLOAT, rgba.data());
   }
   if (!pre || settings.lighting) {
     GlTexture& tex = pre ? scalar_tex : volume_tex;
     tex.set_linear_clamped();
-    const std::vector<float> v = normalized(sb.voxels, scene.range);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_R32F, GLsizei(d[0]), GLsizei(d[1]), GLsizei(d[2]), 0, GL_RED,
-                 GL_FLOAT, v.data());
+    if (scalar_bytes < 4) {
+      texels = upload_native_scalars(voxels, scene.range);
+    } else {
+      texels = TexelMap{};
+      const std::vector<float> v = normalized(voxels, scene.range);
+      glTexImage3D(GL_TEXTURE_3D, 0, GL_R32F, GLsizei(d[0]), GLsizei(d[1]), GLsizei(d[2]), 0, GL_RED,
+                   GL_FLOAT, v.data());
+    }
   }
   check_gl("uploading the volume");
   resident = static_cast<int>(i);
@@ -227,8 +302,13 @@ void SliceRenderer::Impl::set_uniforms(const Camera& cam, const SubBrick& sb) {
   const Vec3 extent = tex_box.hi - tex_box.lo;
   vec3("tex_scale", {1 / extent.x, 1 / extent.y, 1 / extent.z});
   vec3("voxel", {scene.whole.spacing[0], scene.whole.spacing[1], scene.whole.spacing[2]});
+  // Texels to table coordinates: normalized = texel * scale + offset, then
+  // nodes' centres; the table's clamp to its edge clamps the normalized value.
   const int n = settings.table_nodes();
-  glUniform2f(program.uniform("table_map"), float(double(n - 1) / n), float(0.5 / n));
+  const double to_nodes = double(n - 1) / n;
+  glUniform2f(program.uniform("table_map"), float(texels.scale * to_nodes),
+              float(texels.offset * to_nodes + 0.5 / n));
+  if (settings.lighting) glUniform1f(program.uniform("value_scale"), float(texels.scale));
   const struct {
     const char* name;
     const GlTexture& tex;
@@ -285,22 +365,23 @@ SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requeste
   impl_ = std::make_unique<Impl>(scene, settings_, width, height);
 
   max_3d_texture_size_ = gl.max_3d_texture_size();
-  cut_sub_bricks(*scene.voxels);
   impl_->upload_tables();
-  if (impl_->subs.size() == 1) impl_->upload(0);
-  glFinish();
+  cut_sub_bricks(*scene.voxels);
   setup_ms_ = ms_since(start);
 }
 
 // Sub-bricks: what fits the 3D texture limit and the texture budget, each
-// with the empty-space blocks of these voxels.
+// with the empty-space blocks of these voxels. The only sub-brick is uploaded
+// here, straight from `voxels`; several keep copies of their regions, to
+// upload in turn. Ends with glFinish, so that the upload is timed and done.
 void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
   const RankScene& scene = impl_->scene;
   impl_->subs.clear();
   impl_->resident = -1;
   const int max_3d = max_3d_texture_size_;
   const bool pre = settings_.classification == Classification::pre;
-  const int64_t bytes_per_voxel = pre ? 8 + (settings_.lighting ? 4 : 0) : 4;
+  impl_->scalar_bytes = texel_bytes_for(voxels, scene.range, settings_.texture_format);
+  const int64_t bytes_per_voxel = pre ? 8 + (settings_.lighting ? impl_->scalar_bytes : 0) : impl_->scalar_bytes;
   const int64_t max_voxels = settings_.texture_budget_mb > 0
                                  ? settings_.texture_budget_mb * (int64_t(1) << 20) / bytes_per_voxel
                                  : INT64_MAX;
@@ -314,6 +395,7 @@ void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
                                              "^3 voxels (one voxel and a ghost layer of " + std::to_string(ghost) +
                                              "; more slices per voxel need less ghost)");
   const Index3 counts = brick_counts_for_budget(owned, max_voxels, max_3d, ghost);
+  blocks_ms_ = upload_ms_ = 0;
   for (const Brick& b : split_brick(scene.whole, scene.brick, counts, ghost)) {
     int64_t texels = 1;
     for (int a = 0; a < 3; ++a) texels *= b.tex_hi[a] - b.tex_lo[a];
@@ -324,14 +406,25 @@ void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
       lo[a] = b.tex_lo[a] - scene.brick.tex_lo[a];
       hi[a] = b.tex_hi[a] - scene.brick.tex_lo[a];
     }
-    SubBrick sb{b, extract_region(voxels, lo, hi), {}};
+    const bool only = counts == Index3{1, 1, 1};
+    if (only && (lo != Index3{0, 0, 0} || hi != voxels.dims))
+      throw std::logic_error("SliceRenderer: the only sub-brick is not the brick's texture region");
+    SubBrick sb{b, only ? Volume{} : extract_region(voxels, lo, hi), {}};
     const int nodes = settings_.table_nodes();
     auto visible = [&](double vlo, double vhi) { return table_can_be_visible(*scene.tf, nodes, vlo, vhi); };
-    sb.blocks = select_blocks(scene.whole, b, sb.voxels, settings_.skip_empty ? settings_.block_size : 0,
-                              ghost, visible, scene.range);
+    const auto start = Clock::now();
+    sb.blocks = select_blocks(scene.whole, b, only ? voxels : sb.voxels,
+                              settings_.skip_empty ? settings_.block_size : 0, ghost, visible, scene.range);
+    blocks_ms_ += ms_since(start);
     impl_->subs.push_back(std::move(sb));
   }
+  const auto start = Clock::now();
+  if (impl_->subs.size() == 1) impl_->upload(0, voxels);
+  glFinish();
+  upload_ms_ = impl_->subs.size() == 1 ? ms_since(start) : 0;
 }
+
+int SliceRenderer::scalar_texel_bytes() const { return impl_->scalar_bytes; }
 
 double SliceRenderer::set_voxels(const Volume& voxels) {
   const auto start = Clock::now();
@@ -339,8 +432,6 @@ double SliceRenderer::set_voxels(const Volume& voxels) {
     if (voxels.dims[a] != impl_->scene.brick.tex_hi[a] - impl_->scene.brick.tex_lo[a])
       throw std::invalid_argument("SliceRenderer::set_voxels: not the brick's texture region");
   cut_sub_bricks(voxels);
-  if (impl_->subs.size() == 1) impl_->upload(0);
-  glFinish();
   return ms_since(start);
 }
 
@@ -399,7 +490,7 @@ ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stat
     if (sb.blocks.visible.empty()) continue;
     auto t = Clock::now();
     if (im.resident != static_cast<int>(*it)) {
-      im.upload(*it);
+      im.upload(*it, im.subs[*it].voxels);
       glFinish();
       stats.upload_ms += ms_since(t);
     }

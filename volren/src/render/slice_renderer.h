@@ -67,6 +67,13 @@ class SliceRenderer {
   size_t blocks_visible() const;
   int64_t voxels_visible() const;
   double setup_ms() const { return setup_ms_; }  // tables, classification, first upload
+  // Parts of the last setup (or set_voxels): finding the empty-space blocks,
+  // and uploading the only sub-brick's voxels (0 where there are several).
+  double blocks_ms() const { return blocks_ms_; }
+  double upload_ms() const { return upload_ms_; }
+  // Bytes per texel of the scalar texture: 1 or 2 where it holds the data's
+  // own width (TextureFormat::native), 4 for normalized floats.
+  int scalar_texel_bytes() const;
 
   void set_count_samples(bool on) { count_samples_ = on; }
 
@@ -76,7 +83,7 @@ class SliceRenderer {
   std::unique_ptr<Impl> impl_;
   int max_3d_texture_size_ = 0;
   RenderSettings settings_;
-  double setup_ms_ = 0;
+  double setup_ms_ = 0, blocks_ms_ = 0, upload_ms_ = 0;
   bool count_samples_ = false;
 };
 

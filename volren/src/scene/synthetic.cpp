@@ -19,7 +19,7 @@ Volume make_cube(int n, const std::string& where) {
   v.dims = {n, n, n};
   v.spacing = {1, 1, 1};
   v.source_type = VoxelType::f32;
-  v.values.resize(static_cast<size_t>(n) * n * n);
+  v.values = std::vector<float>(static_cast<size_t>(n) * n * n);
   return v;
 }
 
@@ -27,9 +27,10 @@ Volume make_cube(int n, const std::string& where) {
 template <class F>
 Volume field(int n, const std::string& where, F f) {
   Volume v = make_cube(n, where);
+  std::vector<float>& values = v.floats();
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) v.values[v.index(x, y, z)] = static_cast<float>(f(x + 0.5, y + 0.5, z + 0.5));
+      for (int x = 0; x < n; ++x) values[v.index(x, y, z)] = static_cast<float>(f(x + 0.5, y + 0.5, z + 0.5));
   return v;
 }
 
@@ -104,10 +105,11 @@ void add_octave(Volume& v, uint32_t seed, int octave, double time, double amplit
   const int l = static_cast<int>(cells) + 2;
   const std::vector<double> lat = octave_lattice(seed, octave, l, time);
   const AxisSamples a = axis_samples(n, cells);
+  std::vector<float>& values = v.floats();
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x)
-        v.values[v.index(x, y, z)] += static_cast<float>(amplitude * trilinear(lat, l, a, x, y, z));
+        values[v.index(x, y, z)] += static_cast<float>(amplitude * trilinear(lat, l, a, x, y, z));
 }
 
 }  // namespace
@@ -152,7 +154,7 @@ Volume turbulence(int n, uint32_t seed, double time, const std::string& where) {
   // Amplitudes halve per octave and sum to 1, keeping the sum in [0,1].
   const double total = 2.0 - std::ldexp(1.0, 1 - kOctaves);
   for (int o = 0; o < kOctaves; ++o) add_octave(v, seed, o, time, std::ldexp(1.0, -o) / total);
-  for (float& x : v.values) x = std::clamp(x, 0.0f, 1.0f);  // float rounding only
+  for (float& x : v.floats()) x = std::clamp(x, 0.0f, 1.0f);  // float rounding only
   return v;
 }
 
