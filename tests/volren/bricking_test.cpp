@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "io/nrrd_reader.h"
+#include "render/empty_space.h"
 #include "render_fixture.h"
 #include "scene/synthetic.h"
 
@@ -119,6 +120,49 @@ TEST_F(RenderTest, EmptySpaceSkippingOnTheStentDrawsLessAndChangesNoPixel) {
     std::printf("stent, ct-bone, %s: skipping shades %.1f%% of the fragments\n", target_name(t), 100 * fraction);
     RecordProperty("drawn_percent", std::to_string(100 * fraction));
   }
+}
+
+// The value range each block is tested with is the min and max over its
+// voxels and `support` more on each side, within the brick's texture region:
+// every call of `visible`, in block order, against a brute-force scan.
+TEST(EmptySpace, EachBlockIsTestedWithTheRangeOfItsSupport) {
+  Volume v;
+  v.dims = {11, 7, 9};
+  std::vector<uint16_t> values(size_t(v.voxel_count()));
+  uint32_t state = 12345;
+  for (uint16_t& x : values) x = uint16_t((state = state * 1103515245u + 12345u) >> 16);
+  v.source_type = VoxelType::u16;
+  v.values = values;
+  const VolumeGeometry g = VolumeGeometry::of(v);
+  Brick brick;
+  brick.lo = {2, 1, 3};
+  brick.hi = {10, 7, 8};
+  brick.tex_lo = {1, 0, 1};
+  brick.tex_hi = {11, 7, 9};
+  Volume region = extract_region(v, brick.tex_lo, brick.tex_hi);
+  for (int block : {1, 3, 4})
+    for (int support : {0, 1, 2}) {
+      std::vector<std::pair<double, double>> seen;
+      select_blocks(g, brick, region, block, support,
+                    [&](double lo, double hi) { return seen.emplace_back(lo, hi), false; }, {0, 1});
+      size_t i = 0;
+      for (int64_t z = brick.lo[2]; z < brick.hi[2]; z += block)
+        for (int64_t y = brick.lo[1]; y < brick.hi[1]; y += block)
+          for (int64_t x = brick.lo[0]; x < brick.hi[0]; x += block, ++i) {
+            double lo = 1e9, hi = -1e9;
+            for (int64_t zz = std::max(z - support, brick.tex_lo[2]); zz < std::min(std::min(z + block, brick.hi[2]) + support, brick.tex_hi[2]); ++zz)
+              for (int64_t yy = std::max(y - support, brick.tex_lo[1]); yy < std::min(std::min(y + block, brick.hi[1]) + support, brick.tex_hi[1]); ++yy)
+                for (int64_t xx = std::max(x - support, brick.tex_lo[0]); xx < std::min(std::min(x + block, brick.hi[0]) + support, brick.tex_hi[0]); ++xx) {
+                  const double value = values[v.index(xx, yy, zz)];
+                  lo = std::min(lo, value);
+                  hi = std::max(hi, value);
+                }
+            ASSERT_LT(i, seen.size());
+            EXPECT_EQ(seen[i].first, lo) << block << " " << support << " " << x << "," << y << "," << z;
+            EXPECT_EQ(seen[i].second, hi) << block << " " << support << " " << x << "," << y << "," << z;
+          }
+      EXPECT_EQ(i, seen.size());
+    }
 }
 
 }  // namespace

@@ -49,8 +49,14 @@ ValueRange value_range_of(const Volume& v) {
   return std::visit(
       [](const auto& in) -> ValueRange {
         if (in.empty()) return {0.0, 0.0};
-        auto [lo, hi] = std::minmax_element(in.begin(), in.end());
-        return {double(*lo), double(*hi)};
+        // A plain loop, which the compiler vectorizes (std::minmax_element,
+        // which tracks positions, ran at 0.4 GB/s on 8-bit voxels).
+        auto lo = in[0], hi = in[0];
+        for (const auto x : in) {
+          lo = std::min(lo, x);
+          hi = std::max(hi, x);
+        }
+        return {double(lo), double(hi)};
       },
       v.values);
 }

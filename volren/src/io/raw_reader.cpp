@@ -133,6 +133,15 @@ Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& 
   const size_t row_voxels = static_cast<size_t>(v.dims[0]);
   // Rows that follow each other in the file are read as one chunk.
   const size_t rows_per_chunk = std::max<size_t>(1, kChunkBytes / std::max<size_t>(1, row_voxels * element));
+  // Voxels held as they are stored, in the host's byte order, are read
+  // straight into the volume; the rest through a chunk, converted.
+  char* direct = nullptr;
+  std::visit(
+      [&](auto& held) {
+        using T = typename std::decay_t<decltype(held)>::value_type;
+        if (type_of<T>() == f.type && !swap) direct = reinterpret_cast<char*>(held.data());
+      },
+      v.values);
   std::vector<char> chunk;
   size_t stored = 0;
   for (int64_t z = lo[2]; z < hi[2]; ++z)
@@ -140,15 +149,18 @@ Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& 
       const bool whole_rows = lo[0] == 0 && hi[0] == f.dims[0];
       const int64_t rows = whole_rows ? std::min<int64_t>(hi[1] - y, int64_t(rows_per_chunk)) : 1;
       const size_t voxels = row_voxels * static_cast<size_t>(rows);
-      chunk.resize(voxels * element);
+      if (!direct) chunk.resize(voxels * element);
+      char* into = direct ? direct + stored * element : chunk.data();
       const uint64_t at = layout.offset + ((static_cast<uint64_t>(z) * f.dims[1] + y) * f.dims[0] + lo[0]) * element;
       if (fseeko(file, static_cast<off_t>(at), SEEK_SET) != 0 ||
-          std::fread(chunk.data(), 1, chunk.size(), file) != chunk.size()) {
+          std::fread(into, 1, voxels * element, file) != voxels * element) {
         std::fclose(file);
         throw InputError(where, "truncated: cannot read the voxels of row y=" + std::to_string(y) + " z=" + std::to_string(z));
       }
-      if (swap) swap_bytes(chunk.data(), voxels, element);
-      store_voxels(chunk.data(), f.type, voxels, v.values, stored);
+      if (!direct) {
+        if (swap) swap_bytes(chunk.data(), voxels, element);
+        store_voxels(chunk.data(), f.type, voxels, v.values, stored);
+      }
       stored += voxels;
       y += rows;
     }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
+#include <variant>
 
 namespace volren {
 
@@ -11,21 +13,66 @@ struct MinMax {
   float lo, hi;
 };
 
-MinMax range_over(const Volume& voxels, const Index3& lo, const Index3& hi) {
-  return std::visit(
-      [&](const auto& values) {
-        const auto* first = &values[voxels.index(lo[0], lo[1], lo[2])];
-        auto r_lo = *first, r_hi = *first;
-        for (int64_t z = lo[2]; z < hi[2]; ++z)
-          for (int64_t y = lo[1]; y < hi[1]; ++y) {
-            const auto* row = &values[voxels.index(0, y, z)];
-            auto [mn, mx] = std::minmax_element(row + lo[0], row + hi[0]);
-            r_lo = std::min(r_lo, *mn);
-            r_hi = std::max(r_hi, *mx);
-          }
-        return MinMax{static_cast<float>(r_lo), static_cast<float>(r_hi)};
-      },
-      voxels.values);
+// Along one axis, each block's window: its voxels and `support` more on each
+// side, clipped to the texture region, in the region's own indices.
+struct Window {
+  int64_t lo, hi;
+};
+
+std::vector<Window> windows(int64_t lo, int64_t hi, int64_t step, int64_t support, int64_t tex_lo, int64_t tex_hi) {
+  std::vector<Window> w;
+  for (int64_t b = lo; b < hi; b += step)
+    w.push_back({std::max(b - support, tex_lo) - tex_lo, std::min(std::min(b + step, hi) + support, tex_hi) - tex_lo});
+  return w;
+}
+
+template <typename T>
+struct Range {
+  T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+  void add(const Range& o) {
+    lo = std::min(lo, o.lo);
+    hi = std::max(hi, o.hi);
+  }
+};
+
+// Folds `from` into every block of `into` whose window holds index i (the
+// windows are sorted and overlap only by their support).
+template <typename T>
+void fold_into(const std::vector<Window>& w, int64_t i, size_t* first, const Range<T>* from, Range<T>* into,
+               size_t stride) {
+  while (*first < w.size() && w[*first].hi <= i) ++*first;
+  for (size_t k = *first; k < w.size() && w[k].lo <= i; ++k)
+    for (size_t j = 0; j < stride; ++j) into[k * stride + j].add(from[j]);
+}
+
+// Every block's value range over its window, in one pass over the voxels:
+// x windows per row, folded into y windows per slice, folded into z windows.
+// Indexed (z * blocks_y + y) * blocks_x + x.
+template <typename T>
+std::vector<MinMax> block_ranges(const std::vector<T>& values, const Index3& dims, const std::vector<Window> (&w)[3]) {
+  const size_t nx = w[0].size(), ny = w[1].size();
+  std::vector<Range<T>> blocks(nx * ny * w[2].size()), slice(nx * ny), row(nx);
+  size_t first_z = 0;
+  for (int64_t z = 0; z < dims[2]; ++z) {
+    std::fill(slice.begin(), slice.end(), Range<T>{});
+    size_t first_y = 0;
+    for (int64_t y = 0; y < dims[1]; ++y) {
+      const T* r = &values[static_cast<size_t>((z * dims[1] + y) * dims[0])];
+      for (size_t k = 0; k < nx; ++k) {
+        Range<T> m;
+        for (int64_t x = w[0][k].lo; x < w[0][k].hi; ++x) {
+          m.lo = std::min(m.lo, r[x]);
+          m.hi = std::max(m.hi, r[x]);
+        }
+        row[k] = m;
+      }
+      fold_into(w[1], y, &first_y, row.data(), slice.data(), nx);
+    }
+    fold_into(w[2], z, &first_z, slice.data(), blocks.data(), nx * ny);
+  }
+  std::vector<MinMax> out(blocks.size());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = {static_cast<float>(blocks[i].lo), static_cast<float>(blocks[i].hi)};
+  return out;
 }
 
 // Merges boxes that touch along `axis` and match in the other two axes,
@@ -62,29 +109,27 @@ BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const 
   Index3 step;
   for (int a = 0; a < 3; ++a)
     step[a] = block_size > 0 ? block_size : brick.hi[a] - brick.lo[a];
+  std::vector<Window> w[3];
+  for (int a = 0; a < 3; ++a) w[a] = windows(brick.lo[a], brick.hi[a], step[a], support, brick.tex_lo[a], brick.tex_hi[a]);
+  const std::vector<MinMax> ranges =
+      std::visit([&](const auto& values) { return block_ranges(values, voxels.dims, w); }, voxels.values);
   BlockSelection sel;
+  size_t i = 0;
   for (int64_t z = brick.lo[2]; z < brick.hi[2]; z += step[2])
-    for (int64_t y = brick.lo[1]; y < brick.hi[1]; y += step[1]) {
-      for (int64_t x = brick.lo[0]; x < brick.hi[0]; x += step[0]) {
+    for (int64_t y = brick.lo[1]; y < brick.hi[1]; y += step[1])
+      for (int64_t x = brick.lo[0]; x < brick.hi[0]; x += step[0], ++i) {
         Block b;
         b.lo = {x, y, z};
-        Index3 s_lo, s_hi;  // support, in the texture region's own indices
-        for (int a = 0; a < 3; ++a) {
-          b.hi[a] = std::min(b.lo[a] + step[a], brick.hi[a]);
-          s_lo[a] = std::max(b.lo[a] - support, brick.tex_lo[a]) - brick.tex_lo[a];
-          s_hi[a] = std::min(b.hi[a] + support, brick.tex_hi[a]) - brick.tex_lo[a];
-        }
+        for (int a = 0; a < 3; ++a) b.hi[a] = std::min(b.lo[a] + step[a], brick.hi[a]);
         const int64_t n = (b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) * (b.hi[2] - b.lo[2]);
         ++sel.total;
         sel.total_voxels += n;
-        const MinMax mm = range_over(voxels, s_lo, s_hi);
-        if (!visible(range.normalize(mm.lo), range.normalize(mm.hi))) continue;
+        if (!visible(range.normalize(ranges[i].lo), range.normalize(ranges[i].hi))) continue;
         sel.visible_voxels += n;
         ++sel.visible_blocks;
         b.box = g.box_of(b.lo, b.hi);
         sel.visible.push_back(b);
       }
-    }
   for (int axis = 0; axis < 3; ++axis) merge_along(sel.visible, axis, g);
   return sel;
 }
