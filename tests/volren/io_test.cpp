@@ -227,6 +227,29 @@ TEST_F(IoTest, NrrdDetachedHeaderByHandBigEndian) {
   EXPECT_EQ(values_as_float(v), (std::vector<float>{1, 256, 65535, 0, 0x1234, 2}));
 }
 
+// Skips before the data (a header over another format's file): line and
+// byte skips, and a byte skip from the end (-1, left to Teem's own read);
+// every reader, one rank's brick too, starts at the first voxel.
+TEST_F(IoTest, NrrdSkipsBeforeTheData) {
+  const std::string voxels("\x01\x02\x03\x04\x05\x06", 6);
+  write_file("bytes.raw", std::string("JUNK!", 5) + voxels);
+  write_file("lines.raw", std::string("a text header\nand more\n") + voxels);
+  const std::string head = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 3 2 1\nencoding: raw\n";
+  const std::string bytes = write_file("bytes.nhdr", head + "byte skip: 5\ndata file: bytes.raw\n");
+  const std::string lines = write_file("lines.nhdr", head + "line skip: 2\ndata file: lines.raw\n");
+  write_file("end.raw", std::string("JUNK!", 5) + voxels);
+  const std::string end = write_file("end.nhdr", head + "byte skip: -1\ndata file: end.raw\n");
+  const std::vector<float> expected{1, 2, 3, 4, 5, 6};
+  for (const std::string& header : {bytes, lines, end}) {
+    EXPECT_EQ(values_as_float(read_nrrd(header)), expected) << header;
+    if (const std::optional<RawLayout> layout = nrrd_raw_layout(header))
+      EXPECT_EQ(values_as_float(read_raw_region(*layout, {1, 1, 0}, {3, 2, 1}, "brick")), (std::vector<float>{5, 6}))
+          << header;
+  }
+  EXPECT_TRUE(nrrd_raw_layout(bytes).has_value());
+  EXPECT_FALSE(nrrd_raw_layout(end).has_value());
+}
+
 TEST_F(IoTest, NrrdSpacingFromSpacings) {
   SaveOptions options;
   options.tweak = [](Nrrd* n) {

@@ -355,6 +355,9 @@ std::optional<RawLayout> nrrd_raw_layout(const std::string& path, int64_t step) 
   const Volume& v = shape.volume;
   std::FILE* data = header.nio->dataFile;
   if (header.nio->encoding != nrrdEncodingRaw || !data || header.nio->dataFNArr->len > 1) return std::nullopt;
+  // Teem leaves the data file past the line and byte skips; a byte skip from
+  // the end (-1) and per-file skips are left to Teem's own read.
+  if (header.nio->byteSkip < 0 || header.nio->dataFSkip) return std::nullopt;
   RawLayout layout;
   layout.path = header.nio->dataFNArr->len == 1 ? std::string(header.nio->dataFN[0]) : path;
   if (header.nio->dataFNArr->len == 1 && layout.path[0] != '/' && header.nio->path)
