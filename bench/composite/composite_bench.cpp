@@ -38,6 +38,7 @@
 #include "core/error.h"
 #include "core/timing.h"
 #include "parallel/mpi_transport.h"
+#include "render/gl_context.h"
 
 namespace {
 
@@ -344,6 +345,7 @@ void point_to_point(long long max_bytes) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  prefer_exact_texture_filtering();
   CLI::App app{"Compositing strategies and point-to-point bandwidth under mpirun (prints JSON lines)"};
   app.require_subcommand(1);
   StrategyOptions so;

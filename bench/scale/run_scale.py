@@ -36,7 +36,9 @@ def make_volume(args, dims, path):
     resample = subprocess.Popen([args.unu, "resample", "-i", args.stent, "-s", *map(str, dims), "-k", "tent"],
                                 stdout=subprocess.PIPE)
     quantize = subprocess.Popen([args.unu, "quantize", "-b", "8"], stdin=resample.stdout, stdout=subprocess.PIPE)
+    resample.stdout.close()  # the pipe is quantize's now: resample sees its end if quantize dies
     save = subprocess.run([args.unu, "save", "-f", "nrrd", "-e", "raw", "-o", path + ".part"], stdin=quantize.stdout)
+    quantize.stdout.close()
     if resample.wait() or quantize.wait() or save.returncode:
         fail(f"unu could not make {path}")
     os.replace(path + ".part", path)

@@ -242,9 +242,10 @@ TEST_F(IoTest, NrrdSkipsBeforeTheData) {
   const std::vector<float> expected{1, 2, 3, 4, 5, 6};
   for (const std::string& header : {bytes, lines, end}) {
     EXPECT_EQ(values_as_float(read_nrrd(header)), expected) << header;
-    if (const std::optional<RawLayout> layout = nrrd_raw_layout(header))
+    if (const std::optional<RawLayout> layout = nrrd_raw_layout(header)) {
       EXPECT_EQ(values_as_float(read_raw_region(*layout, {1, 1, 0}, {3, 2, 1}, "brick")), (std::vector<float>{5, 6}))
           << header;
+    }
   }
   EXPECT_TRUE(nrrd_raw_layout(bytes).has_value());
   EXPECT_FALSE(nrrd_raw_layout(end).has_value());

@@ -82,6 +82,12 @@ TEST_F(TextureFormatTest, ARangeThatClampsVoxelsKeepsFloatTextures) {
   EXPECT_EQ(render_as(v, TextureFormat::native, RenderSettings{}, {20, 200}).second, 4);
   EXPECT_EQ(render_as(v, TextureFormat::native, RenderSettings{}, {0, 255}).second, 1);
   EXPECT_EQ(render_as(marschner_lobb(8), TextureFormat::native, RenderSettings{}, {0, 1}).second, 4);
+  // Unsigned texels far from 0 in a narrow range would need a large offset
+  // in the shader, whose float rounding that range would magnify.
+  const Volume narrow = stored_as<uint16_t>(VoxelType::u16, 65000, 65010);
+  EXPECT_EQ(render_as(narrow, TextureFormat::native, RenderSettings{}, value_range_of(narrow)).second, 4);
+  const Volume wide = stored_as<uint16_t>(VoxelType::u16, 1000, 60000);
+  EXPECT_EQ(render_as(wide, TextureFormat::native, RenderSettings{}, value_range_of(wide)).second, 2);
 }
 
 }  // namespace

@@ -53,10 +53,18 @@ std::string frame_path(const std::string& path, int frame) {
 // Where setup's time went, and what the scalar texture holds.
 void print_setup(const LoadedScene& scene, const SliceRenderer& renderer) {
   const int texel = renderer.scalar_texel_bytes();
-  std::printf("setup: %.1f ms since the start: read %.1f ms, value range %.1f ms, empty-space blocks %.1f ms, "
-              "upload %.1f ms; scalar texture %s\n",
-              ms_since(kProgramStart), scene.read_ms, scene.range_ms, renderer.blocks_ms(), renderer.upload_ms(),
-              texel == 4 ? "float" : (texel == 1 ? "8-bit normalized" : "16-bit normalized"));
+  const char* texture = texel == 0   ? "none (pre-classified RGBA16F)"
+                        : texel == 4 ? "float"
+                        : texel == 1 ? "8-bit normalized"
+                                     : "16-bit normalized";
+  char upload[64];
+  if (renderer.sub_brick_count() == 1)
+    std::snprintf(upload, sizeof upload, "%.1f ms", renderer.upload_ms());
+  else
+    std::snprintf(upload, sizeof upload, "in every frame (%zu sub-bricks)", renderer.sub_brick_count());
+  std::printf("setup: %.1f ms since the program started: read %.1f ms, value range %.1f ms, empty-space blocks "
+              "%.1f ms, upload %s; scalar texture %s\n",
+              ms_since(kProgramStart), scene.read_ms, scene.range_ms, renderer.blocks_ms(), upload, texture);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "app/serve_loop.h"
 #include "core/error.h"
 #include "parallel/mpi_transport.h"
+#include "render/gl_context.h"
 
 namespace {
 
@@ -42,6 +43,7 @@ int run(int argc, char** argv, volren::MpiSession* mpi) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  volren::prefer_exact_texture_filtering();
   // Past a file-size limit a write should fail with EFBIG and be reported,
   // not kill the process with SIGXFSZ.
   std::signal(SIGXFSZ, SIG_IGN);

@@ -44,6 +44,9 @@ Message bytes_of(const T& value) {
 // A brick as a message: its voxel type on disk, then its voxels at the width
 // they are held in.
 Message brick_message(const Volume& v) {
+  // The receiver makes its storage from the type: the two must agree.
+  if (v.values.index() != values_for(v.source_type, 0).index())
+    throw std::logic_error("scatter: a brick not held as its voxel type is");
   const int32_t type = static_cast<int32_t>(v.source_type);
   Message m(sizeof type + v.bytes());
   std::memcpy(m.data(), &type, sizeof type);

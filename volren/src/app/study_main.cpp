@@ -9,8 +9,10 @@
 #include "app/cli_checks.h"
 #include "app/study.h"
 #include "core/error.h"
+#include "render/gl_context.h"
 
 int main(int argc, char** argv) {
+  volren::prefer_exact_texture_filtering();
   volren::StudyOptions o;
   CLI::App app{"volren-study: the speed-for-accuracy study of volren's settings", "volren-study"};
   app.add_option("--scenes", o.scenes, "scenes: sphere, slab, marschner-lobb, turbulence, stent")

@@ -129,7 +129,7 @@ Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& 
   v.values = values_for(f.type, static_cast<size_t>(v.voxel_count()));
   std::FILE* file = std::fopen(layout.path.c_str(), "rb");
   if (!file) throw InputError(where, std::string("cannot open: ") + std::strerror(errno));
-  const bool swap = f.big_endian != (std::endian::native == std::endian::big);
+  const bool swap = element > 1 && f.big_endian != (std::endian::native == std::endian::big);
   const size_t row_voxels = static_cast<size_t>(v.dims[0]);
   // Rows that follow each other in the file are read as one chunk.
   const size_t rows_per_chunk = std::max<size_t>(1, kChunkBytes / std::max<size_t>(1, row_voxels * element));

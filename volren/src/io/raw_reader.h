@@ -31,8 +31,9 @@ struct RawLayout {
 // The layout of a headerless file (checking its size, as read_raw does).
 RawLayout raw_file_layout(const std::string& path, const RawFormat& format);
 
-// Reads only the voxels [lo, hi) of the volume `layout` describes, a row at
-// a time, so that a rank reads its brick and nothing else. Errors name `where`.
+// Reads only the voxels [lo, hi) of the volume `layout` describes (rows that
+// follow each other in the file together), so that a rank reads its brick and
+// nothing else. Errors name `where`.
 Volume read_raw_region(const RawLayout& layout, const Index3& lo, const Index3& hi, const std::string& where);
 
 // "uint8|int8|uint16|int16|uint32|int32|float32|float64"; anything else is an

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <stdexcept>
 #include <variant>
 
 namespace volren {
@@ -109,6 +110,9 @@ BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const 
   Index3 step;
   for (int a = 0; a < 3; ++a)
     step[a] = block_size > 0 ? block_size : brick.hi[a] - brick.lo[a];
+  for (int a = 0; a < 3; ++a)
+    if (voxels.dims[a] != brick.tex_hi[a] - brick.tex_lo[a])
+      throw std::invalid_argument("select_blocks: the voxels are not the brick's texture region");
   std::vector<Window> w[3];
   for (int a = 0; a < 3; ++a) w[a] = windows(brick.lo[a], brick.hi[a], step[a], support, brick.tex_lo[a], brick.tex_hi[a]);
   const std::vector<MinMax> ranges =

@@ -34,13 +34,10 @@ const char* context_platform_name(ContextPlatform p) {
   return "unknown";
 }
 
-namespace {
-
 // llvmpipe filters 8-bit textures on a fast path (gallivm's AoS sampling)
 // whose weights and results are 8-bit: on the stent quantized to 8 bits that
 // put an 8-bit texture 10.6 LSB from a float one, and made it 40% slower.
-// Mesa reads GALLIVM_PERF when it makes its first screen, so the path is
-// turned off before the first context; a value the user set is kept.
+// Mesa reads GALLIVM_PERF when it makes its first screen.
 void prefer_exact_texture_filtering() {
   const char* set = std::getenv("GALLIVM_PERF");
   std::string flags = set ? set : "";
@@ -48,8 +45,6 @@ void prefer_exact_texture_filtering() {
   flags += flags.empty() ? "no_aos_sampling" : ",no_aos_sampling";
   setenv("GALLIVM_PERF", flags.c_str(), 1);
 }
-
-}  // namespace
 
 GlContext::GlContext(ContextPlatform p) : platform_(p) {
   prefer_exact_texture_filtering();

@@ -15,6 +15,13 @@ enum class ContextPlatform { osmesa, egl_surfaceless, egl_device };
 ContextPlatform parse_context_platform(const std::string& s);  // throws InputError
 const char* context_platform_name(ContextPlatform p);
 
+// Turns off llvmpipe's 8-bit texture sampling path (GALLIVM_PERF=
+// no_aos_sampling, added to a value the user set): its 8-bit weights put a
+// GL_R8 texture 10.6 LSB from a float one. Programs call it first thing in
+// main, before MPI's threads or any GL; GlContext calls it too, for the
+// programs that do not.
+void prefer_exact_texture_filtering();
+
 class GlContext {
  public:
   explicit GlContext(ContextPlatform p);  // throws std::runtime_error

@@ -71,14 +71,25 @@ std::pair<std::vector<std::make_unsigned_t<Signed>>, int32_t> from_minimum(const
   return {std::move(out), base};
 }
 
+// The largest |offset| of a TexelMap for unsigned texels stored as they are:
+// the shader's float error is about |offset| * 2^-24 of the range (voxels
+// far from 0 in a narrow range would cancel it away), so beyond this they
+// go up as float.
+constexpr double kMaxTexelOffset = 64;
+
 // Bytes per texel of the scalar texture of these voxels: their own width
 // where TextureFormat::native holds them exactly (8 or 16 bits, a range that
 // clamps no voxel: a float texture holds clamped values, and interpolating
 // those differs from clamping interpolated ones), else 4 (normalized floats).
 int texel_bytes_for(const Volume& voxels, const ValueRange& range, TextureFormat format) {
-  if (format != TextureFormat::native || std::holds_alternative<std::vector<float>>(voxels.values)) return 4;
+  if (format != TextureFormat::native || std::holds_alternative<std::vector<float>>(voxels.values) ||
+      voxels.value_count() == 0)
+    return 4;
   const ValueRange held = value_range_of(voxels);
   if (!(range.hi > range.lo) || held.lo < range.lo || held.hi > range.hi) return 4;
+  const bool is_unsigned = std::holds_alternative<std::vector<uint8_t>>(voxels.values) ||
+                           std::holds_alternative<std::vector<uint16_t>>(voxels.values);
+  if (is_unsigned && range.lo / (range.hi - range.lo) > kMaxTexelOffset) return 4;
   return static_cast<int>(voxels.bytes() / voxels.value_count());
 }
 
@@ -380,7 +391,8 @@ void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
   impl_->resident = -1;
   const int max_3d = max_3d_texture_size_;
   const bool pre = settings_.classification == Classification::pre;
-  impl_->scalar_bytes = texel_bytes_for(voxels, scene.range, settings_.texture_format);
+  // Pre-classification without lighting has no scalar texture.
+  impl_->scalar_bytes = pre && !settings_.lighting ? 0 : texel_bytes_for(voxels, scene.range, settings_.texture_format);
   const int64_t bytes_per_voxel = pre ? 8 + (settings_.lighting ? impl_->scalar_bytes : 0) : impl_->scalar_bytes;
   const int64_t max_voxels = settings_.texture_budget_mb > 0
                                  ? settings_.texture_budget_mb * (int64_t(1) << 20) / bytes_per_voxel
@@ -490,6 +502,8 @@ ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stat
     if (sb.blocks.visible.empty()) continue;
     auto t = Clock::now();
     if (im.resident != static_cast<int>(*it)) {
+      // The only sub-brick keeps no voxels: it is resident unless its upload failed.
+      if (im.subs.size() == 1) throw std::runtime_error("the volume's texture is not resident (its upload failed)");
       im.upload(*it, im.subs[*it].voxels);
       glFinish();
       stats.upload_ms += ms_since(t);

@@ -72,7 +72,8 @@ class SliceRenderer {
   double blocks_ms() const { return blocks_ms_; }
   double upload_ms() const { return upload_ms_; }
   // Bytes per texel of the scalar texture: 1 or 2 where it holds the data's
-  // own width (TextureFormat::native), 4 for normalized floats.
+  // own width (TextureFormat::native), 4 for normalized floats, 0 for none
+  // (pre-classification without lighting).
   int scalar_texel_bytes() const;
 
   void set_count_samples(bool on) { count_samples_ = on; }
