@@ -55,7 +55,10 @@ set_source_files_properties(src/composite/over_kernels.cpp PROPERTIES COMPILE_OP
 # Setup's passes over every voxel (value ranges, empty-space blocks):
 # vectorized, which -O2's cheap cost model leaves undone; integer and
 # min/max work only, so no result changes.
-set_source_files_properties(src/core/volume.cpp src/render/empty_space.cpp PROPERTIES COMPILE_OPTIONS "-ftree-vectorize;-fvect-cost-model=dynamic")
+# (GCC's flags; clang, the fuzz build's compiler, vectorizes these at -O2.)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/core/volume.cpp src/render/empty_space.cpp PROPERTIES COMPILE_OPTIONS "-ftree-vectorize;-fvect-cost-model=dynamic")
+endif()
 target_include_directories(volren_core PUBLIC src ${TEEM_INCLUDE_DIR})
 target_link_libraries(volren_core PUBLIC ${TEEM_LIBRARY} PNG::PNG BZip2::BZip2 libjpeg-turbo::turbojpeg Threads::Threads)
 target_compile_options(volren_core PRIVATE ${PROJECT_WARNINGS})
