@@ -110,6 +110,7 @@ add_library(volren_app STATIC
   src/app/scene_setup.cpp
   src/app/progress.cpp
   src/app/interrupt.cpp
+  src/app/huge_pages.cpp
   src/app/frame_loop.cpp
   src/app/frame_pipeline.cpp
   src/app/study.cpp

@@ -11,6 +11,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracle"))
@@ -233,6 +234,52 @@ class CommandLineTest(unittest.TestCase):
             r, _ = centre("--stats")
             self.assertRegex(r.stdout, r"\ntarget error: rgba8 predicted [0-9.]+/255 .*; rendered to rgba(16|32)f "
                                        r"predicted [0-9.e-]+/255")
+
+
+def thp_mode():
+    """The kernel's transparent huge page mode, read here, not by volren."""
+    try:
+        with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
+            return re.search(r"\[(\w+)\]", f.read()).group(1)
+    except (OSError, AttributeError):
+        return ""
+
+
+class HugePagesTest(unittest.TestCase):
+    """volren executes itself once with glibc.malloc.hugetlb=1 where the kernel gives huge pages
+    only on request; the kernel's own count (AnonHugePages) says whether it took."""
+
+    SETUP = re.compile(r"^setup: ([0-9.]+) ms since the program started: .*; huge pages (on|off) "
+                       r"\(([0-9]+) MB in use\)$", re.M)
+
+    def setup_line(self, env_changes):
+        env = dict(os.environ)
+        env.pop("GLIBC_TUNABLES", None)
+        env.update(env_changes)
+        with tempfile.TemporaryDirectory(prefix="volren-thp-") as d:
+            r = subprocess.run([VOLREN, "--demo", "--size", "1024x1024", "--stats", "-o", os.path.join(d, "f.png")],
+                               capture_output=True, text=True, timeout=120, env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        m = self.SETUP.search(r.stdout)
+        self.assertTrue(m, r.stdout)
+        return float(m.group(1)), m.group(2), int(m.group(3))
+
+    def test_huge_pages_where_the_kernel_gives_them_on_request(self):
+        if thp_mode() != "madvise":
+            self.skipTest(f"transparent huge pages are {thp_mode() or 'absent'} here, not madvise")
+        _, state, mb = self.setup_line({})
+        self.assertEqual(state, "on")
+        self.assertGreater(mb, 0, "the kernel holds none of volren's memory on huge pages")
+        _, state, mb = self.setup_line({"GLIBC_TUNABLES": "glibc.malloc.hugetlb=0"})
+        self.assertEqual(state, "off", "the user's glibc.malloc.hugetlb=0 was not kept")
+        self.assertEqual(mb, 0)
+
+    def test_setup_counts_from_the_first_process_start(self):
+        # A start 3 s ago, passed on as the re-executed process is told it.
+        started = time.monotonic_ns() - 3_000_000_000
+        setup_ms, _, _ = self.setup_line({"VOLREN_PROGRAM_START_NS": str(started)})
+        self.assertGreaterEqual(setup_ms, 3000)
+        self.assertLess(setup_ms, 60000)
 
 if __name__ == "__main__":
     VOLREN = sys.argv.pop(1)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/frame_pipeline.h"
+#include "app/huge_pages.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/peak_memory.h"
@@ -63,8 +64,9 @@ void print_setup(const LoadedScene& scene, const SliceRenderer& renderer) {
   else
     std::snprintf(upload, sizeof upload, "in every frame (%zu sub-bricks)", renderer.sub_brick_count());
   std::printf("setup: %.1f ms since the program started: read %.1f ms, value range %.1f ms, empty-space blocks "
-              "%.1f ms, upload %s; scalar texture %s\n",
-              ms_since(kProgramStart), scene.read_ms, scene.range_ms, renderer.blocks_ms(), upload, texture);
+              "%.1f ms, upload %s; scalar texture %s; huge pages %s (%.0f MB in use)\n",
+              ms_since(kProgramStart), scene.read_ms, scene.range_ms, renderer.blocks_ms(), upload, texture,
+              huge_pages_state(), huge_page_mb());
 }
 
 }  // namespace

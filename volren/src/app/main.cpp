@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app/frame_loop.h"
+#include "app/huge_pages.h"
 #include "app/options.h"
 #include "app/parallel_frames.h"
 #include "app/serve_loop.h"
@@ -43,6 +44,7 @@ int run(int argc, char** argv, volren::MpiSession* mpi) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  volren::reexec_with_huge_pages(argv);
   volren::prefer_exact_texture_filtering();
   // Past a file-size limit a write should fail with EFBIG and be reported,
   // not kill the process with SIGXFSZ.

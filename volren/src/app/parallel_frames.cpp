@@ -9,6 +9,7 @@
 
 #include "app/frame_loop.h"
 #include "app/frame_pipeline.h"
+#include "app/huge_pages.h"
 #include "app/interrupt.h"
 #include "app/rank_volume.h"
 #include "composite/strategies.h"
@@ -108,6 +109,7 @@ void write_stats_json(const Options& o, int ranks, bool rgba8_pixels, const Rank
                "\"composite_sparse\": \"%s\", ", ranks, composite_strategy_name(o.composite), o.composite_threads,
                rgba8_pixels ? "rgba8" : "rgba32f", layer_format_name(o.composite_format));
   write_partition_json(f, rv.partition, rv.whole.dims, rv.grid, rv.settings.ghost_voxels(), rv.bricks);
+  std::fprintf(f, "\"huge_pages\": \"%s\", ", huge_pages_state());
   write_list(f, "setup_ms", costs.setup_ms);
   write_list(f, "partition_ms", costs.partition_ms);
   write_list(f, "visible_voxels", costs.visible_voxels);
@@ -186,8 +188,8 @@ int run_parallel_frames(const Options& o, MpiSession& mpi) {
   }
   costs.peak_resident_mb = mpi.gather(peak_resident_mb());
   if (root && o.output.stats)
-    std::printf("setup since the start (min/mean/max over ranks) %s ms; peak resident memory %s MB\n",
-                spread(costs.setup_ms).c_str(), spread(costs.peak_resident_mb).c_str());
+    std::printf("setup since the start (min/mean/max over ranks) %s ms; peak resident memory %s MB; huge pages %s\n",
+                spread(costs.setup_ms).c_str(), spread(costs.peak_resident_mb).c_str(), huge_pages_state());
   if (root && !o.stats_json.empty()) write_stats_json(o, t.size(), rgba8_pixels, rv, frames, costs);
   if (signal_number) return root ? report_interrupt(o, finished, signal_number) : interrupted_exit_status(signal_number);
   return 0;

@@ -3,15 +3,30 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <vector>
 
 namespace volren {
 
 using Clock = std::chrono::steady_clock;
 
+// Where a process that executes itself again (app/huge_pages.h) passes on
+// when it started, as the steady clock's nanoseconds; read once, then unset
+// so that no program it starts inherits it.
+constexpr const char* kProgramStartVariable = "VOLREN_PROGRAM_START_NS";
+
+inline Clock::time_point program_start() {
+  const Clock::time_point now = Clock::now();
+  const char* passed = std::getenv(kProgramStartVariable);
+  if (!passed) return now;
+  const Clock::time_point then{std::chrono::nanoseconds(std::strtoll(passed, nullptr, 10))};
+  unsetenv(kProgramStartVariable);
+  return then <= now ? then : now;
+}
+
 // When the program started (its static initialization), for setup times
 // that count from the start of main.
-inline const Clock::time_point kProgramStart = Clock::now();
+inline const Clock::time_point kProgramStart = program_start();
 
 inline double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
