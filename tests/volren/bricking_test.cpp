@@ -122,6 +122,31 @@ TEST_F(RenderTest, EmptySpaceSkippingOnTheStentDrawsLessAndChangesNoPixel) {
   }
 }
 
+// Slices are drawn in batches (RenderSettings::vertex_batch_floats): the
+// same pixels and samples in one batch or in batches of one polygon or a few.
+TEST_F(RenderTest, DrawingSlicesInBatchesChangesNoPixel) {
+  const Volume v = turbulence(48, 3);
+  const ValueRange range = value_range_of(v);
+  const TransferFunction tf({{0.0, {0, 0, 0, 0}}, {0.6, {1, 0.5, 0.2, 0}}, {1.0, {1, 1, 0.8, 0.5}}});
+  for (const ViewParams& view : {view_of(30, 20, 96, 96), view_of(120, -40, 96, 96, 35)}) {
+    RenderSettings rs;
+    rs.block_size = 4;
+    rs.vertex_batch_floats = size_t(1) << 30;
+    FrameStats whole_stats;
+    const Image whole = RenderTest::render(v, tf, rs, view, range, &whole_stats);
+    ASSERT_GT(whole_stats.polygons * 4 * 3 * 10, int64_t(3000)) << "too few polygons for several batches";
+    for (size_t batch : {size_t(1), size_t(300), size_t(3001)}) {
+      rs.vertex_batch_floats = batch;
+      FrameStats st;
+      const Image batched = RenderTest::render(v, tf, rs, view, range, &st);
+      EXPECT_EQ(std::memcmp(batched.rgba.data(), whole.rgba.data(), whole.rgba.size() * sizeof(float)), 0)
+          << "batches of " << batch << " floats: max difference " << max_difference(batched, whole);
+      EXPECT_EQ(st.polygons, whole_stats.polygons);
+      EXPECT_EQ(st.samples, whole_stats.samples);
+    }
+  }
+}
+
 // The value range each block is tested with is the min and max over its
 // voxels and `support` more on each side, within the brick's texture region:
 // every call of `visible`, in block order, against a brute-force scan.

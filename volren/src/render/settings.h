@@ -36,6 +36,12 @@ struct RenderSettings {
   int64_t texture_budget_mb = 0; // 0 = only GL_MAX_3D_TEXTURE_SIZE limits bricks
   int table_size = 4096;         // post-classification table entries
   int preintegrated_size = 256;  // pre-integrated table is size x size
+  // Slices are handed to GL in batches of at most this many vertex floats
+  // (8 MB), so that their memory, and the driver's copy, stays small
+  // whatever the view. Drawn whole, an oblique view of 512x512x1734 under
+  // ct-bone (500 thousand polygons) held about 180 MB of vertices here and
+  // as much in the driver. Any size gives the same image.
+  size_t vertex_batch_floats = size_t(1) << 21;
   // A target predicted to move the image by more than 1/255 is replaced by
   // one that is not, with a warning (render/target_guard.h); false keeps it
   // (--keep-target) and still warns. The SliceRenderer renders the target

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
@@ -160,7 +162,12 @@ struct SliceRenderer::Impl {
   int scalar_bytes = 4;  // per texel of the scalar texture (texel_bytes_for)
   TexelMap texels;       // of the resident sub-brick's scalar texture
   void upload(size_t i, const Volume& voxels);
-  int64_t append_slices(const Camera& cam, const SubBrick& sb);  // returns polygons
+  // Cuts the slices and hands them to draw in batches of at most
+  // RenderSettings::vertex_batch_floats; returns the polygons.
+  int64_t append_slices(const Camera& cam, const SubBrick& sb, const std::function<void()>& draw);
+  void draw_vertices();
+  void forget_batches();  // once glFinish has returned
+  std::deque<GLsync> batches_in_flight;
   void set_uniforms(const Camera& cam, const SubBrick& sb);
   ScreenRect screen_rect(const Camera& cam) const;
 };
@@ -210,7 +217,7 @@ void SliceRenderer::Impl::upload(size_t i, const Volume& voxels) {
 
 // Slices of every visible block, farthest plane first. Within one plane the
 // blocks do not overlap, so their order does not matter.
-int64_t SliceRenderer::Impl::append_slices(const Camera& cam, const SubBrick& sb) {
+int64_t SliceRenderer::Impl::append_slices(const Camera& cam, const SubBrick& sb, const std::function<void()>& draw) {
   // Polygons are a little larger than their block: the shader's exact
   // half-open test decides coverage, so rounding at polygon edges never drops
   // or doubles a sample.
@@ -242,8 +249,10 @@ int64_t SliceRenderer::Impl::append_slices(const Camera& cam, const SubBrick& sb
   std::vector<size_t> slices(start.back());  // block index per slice, bucketed
   for (size_t b = 0; b < ranges.size(); ++b)
     for (int64_t k = ranges[b].first; k <= ranges[b].last; ++k) slices[start[k_max - k]++] = b;
+  constexpr size_t kPolygonFloats = 4 * 3 * 10;  // a hexagon's four triangles
+  const size_t batch = std::max(settings.vertex_batch_floats, kPolygonFloats);
   vertices.clear();
-  vertices.reserve(slices.size() * 4 * 3 * 10);
+  vertices.reserve(std::min(slices.size() * kPolygonFloats, batch));
   int64_t polygons = 0;
   Vec3 poly[6];
   // After the bucketing, start[i] is where bucket i + 1 begins.
@@ -256,6 +265,10 @@ int64_t SliceRenderer::Impl::append_slices(const Camera& cam, const SubBrick& sb
       const int n = slice_polygon(cam, grown[block], depth, poly);
       polygons += n > 0;
       const Box& box = sb.blocks.visible[block].box;
+      if (vertices.size() + kPolygonFloats > batch) {
+        draw();
+        vertices.clear();
+      }
       for (int i = 1; i + 1 < n; ++i)
         for (const Vec3& p : {poly[0], poly[i], poly[i + 1]}) {
           const double v[10] = {p.x, p.y, p.z, depth, box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z};
@@ -263,7 +276,29 @@ int64_t SliceRenderer::Impl::append_slices(const Camera& cam, const SubBrick& sb
         }
     }
   }
+  if (!vertices.empty()) draw();
   return polygons;
+}
+
+void SliceRenderer::Impl::draw_vertices() {
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size() / 10));
+  // llvmpipe bins each batch into scenes that wait, in memory, for its
+  // rasterizer threads: with every batch in flight, a view of 500 thousand
+  // polygons held 150-200 MB more at its peak. Waiting for the batch before
+  // last bounds that and keeps the binning and the rasterizing overlapped.
+  batches_in_flight.push_back(glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
+  constexpr size_t kBatchesInFlight = 2;
+  while (batches_in_flight.size() > kBatchesInFlight) {
+    glClientWaitSync(batches_in_flight.front(), GL_SYNC_FLUSH_COMMANDS_BIT, GL_TIMEOUT_IGNORED);
+    glDeleteSync(batches_in_flight.front());
+    batches_in_flight.pop_front();
+  }
+}
+
+void SliceRenderer::Impl::forget_batches() {
+  for (GLsync s : batches_in_flight) glDeleteSync(s);
+  batches_in_flight.clear();
 }
 
 void SliceRenderer::Impl::set_uniforms(const Camera& cam, const SubBrick& sb) {
@@ -505,15 +540,21 @@ ScreenRect SliceRenderer::render(const Camera& cam, Image& out, FrameStats& stat
       stats.upload_ms += ms_since(t);
     }
     t = Clock::now();
-    stats.polygons += im.append_slices(cam, sb);
-    stats.geometry_ms += ms_since(t);
-    t = Clock::now();
     im.set_uniforms(cam, sb);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(im.vertices.size() * sizeof(float)), im.vertices.data(),
-                 GL_STREAM_DRAW);
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(im.vertices.size() / 10));
+    // Geometry is the time cutting slices; draw, handing them to GL and
+    // the rasterization, until glFinish returns.
+    double draw_ms = 0;
+    stats.polygons += im.append_slices(cam, sb, [&] {
+      const auto d = Clock::now();
+      im.draw_vertices();
+      draw_ms += ms_since(d);
+    });
+    const auto d = Clock::now();
     glFinish();
-    stats.draw_ms += ms_since(t);
+    im.forget_batches();
+    draw_ms += ms_since(d);
+    stats.geometry_ms += ms_since(t) - draw_ms;
+    stats.draw_ms += draw_ms;
   }
   if (count_samples_) {
     glEndQuery(GL_SAMPLES_PASSED);
