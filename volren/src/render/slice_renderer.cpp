@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <deque>
 #include <functional>
+#include <future>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
@@ -418,7 +419,8 @@ SliceRenderer::SliceRenderer(const GlContext& gl, const RenderSettings& requeste
 // Sub-bricks: what fits the 3D texture limit and the texture budget, each
 // with the empty-space blocks of these voxels. The only sub-brick is uploaded
 // here, straight from `voxels`; several keep copies of their regions, to
-// upload in turn. Ends with glFinish, so that the upload is timed and done.
+// upload in turn. The only one's upload ends with glFinish, so that it is
+// timed and done.
 void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
   const RankScene& scene = impl_->scene;
   impl_->subs.clear();
@@ -442,6 +444,28 @@ void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
                                              "; more slices per voxel need less ghost)");
   const Index3 counts = brick_counts_for_budget(owned, max_voxels, max_3d, ghost);
   blocks_ms_ = upload_ms_ = 0;
+  if (counts == Index3{1, 1, 1}) {
+    // The only sub-brick is the brick, uploaded straight from `voxels`. Its
+    // empty-space blocks are found on a second thread meanwhile: both only
+    // read the voxels, and the upload mostly waits on the driver's fresh
+    // memory, so the two overlap (0.3-0.5 s of setup at 512x512x1734).
+    const Brick b = split_brick(scene.whole, scene.brick, counts, ghost).front();
+    if (b.tex_lo != scene.brick.tex_lo || b.tex_hi != scene.brick.tex_hi)
+      throw std::logic_error("SliceRenderer: the only sub-brick is not the brick's texture region");
+    auto blocks = std::async(std::launch::async, [&] {
+      const auto start = Clock::now();
+      BlockSelection sel = drawn_blocks(scene.whole, b, voxels, *scene.tf, scene.range, settings_);
+      return std::make_pair(std::move(sel), ms_since(start));
+    });
+    const auto start = Clock::now();
+    impl_->upload(0, voxels);
+    glFinish();
+    upload_ms_ = ms_since(start);
+    auto [sel, ms] = blocks.get();
+    blocks_ms_ = ms;
+    impl_->subs.push_back(SubBrick{b, Volume{}, std::move(sel)});
+    return;
+  }
   for (const Brick& b : split_brick(scene.whole, scene.brick, counts, ghost)) {
     int64_t texels = 1;
     for (int a = 0; a < 3; ++a) texels *= b.tex_hi[a] - b.tex_lo[a];
@@ -452,19 +476,12 @@ void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
       lo[a] = b.tex_lo[a] - scene.brick.tex_lo[a];
       hi[a] = b.tex_hi[a] - scene.brick.tex_lo[a];
     }
-    const bool only = counts == Index3{1, 1, 1};
-    if (only && (lo != Index3{0, 0, 0} || hi != voxels.dims))
-      throw std::logic_error("SliceRenderer: the only sub-brick is not the brick's texture region");
-    SubBrick sb{b, only ? Volume{} : extract_region(voxels, lo, hi), {}};
+    SubBrick sb{b, extract_region(voxels, lo, hi), {}};
     const auto start = Clock::now();
-    sb.blocks = drawn_blocks(scene.whole, b, only ? voxels : sb.voxels, *scene.tf, scene.range, settings_);
+    sb.blocks = drawn_blocks(scene.whole, b, sb.voxels, *scene.tf, scene.range, settings_);
     blocks_ms_ += ms_since(start);
     impl_->subs.push_back(std::move(sb));
   }
-  const auto start = Clock::now();
-  if (impl_->subs.size() == 1) impl_->upload(0, voxels);
-  glFinish();
-  upload_ms_ = impl_->subs.size() == 1 ? ms_since(start) : 0;
 }
 
 int SliceRenderer::scalar_texel_bytes() const { return impl_->scalar_bytes; }
