@@ -114,9 +114,10 @@ TEST_F(RenderTest, EmptySpaceSkippingOnTheStentDrawsLessAndChangesNoPixel) {
     double fraction = 0;
     expect_skipping_changes_no_pixel(v, tf, value_range_of(v), rs, view_of(30, 20, 256, 256), &fraction);
     ASSERT_GT(fraction, 0) << "needs GL_ARB_pipeline_statistics_query";
-    // The share measured on llvmpipe (docs): 30.6%. A change in what skipping
+    // The share measured on llvmpipe (docs): 22.3% since blocks are drawn as
+    // their visible parts (30.6% as whole blocks). A change in what skipping
     // keeps moves it; more than 2 points is a change to look at.
-    EXPECT_NEAR(100 * fraction, 30.6, 2.0);
+    EXPECT_NEAR(100 * fraction, 22.3, 2.0);
     std::printf("stent, ct-bone, %s: skipping shades %.1f%% of the fragments\n", target_name(t), 100 * fraction);
     RecordProperty("drawn_percent", std::to_string(100 * fraction));
   }

@@ -5,6 +5,8 @@
 #include <deque>
 #include <limits>
 #include <stdexcept>
+#include <thread>
+#include <type_traits>
 #include <variant>
 
 namespace volren {
@@ -82,10 +84,136 @@ std::vector<MinMax> block_ranges(const std::vector<T>& values, const Index3& dim
   return out;
 }
 
-// Merges boxes that touch along `axis` and match in the other two axes,
+// The part of a visible block where a sample can blend anything. A sample
+// at u (voxel units: voxel i spans [i, i + 1)) interpolates the cell of the
+// voxels floor(u - 0.5) and the next along each axis, clamped to the texture
+// region as the texture's edge clamps; where that cell's value range fails
+// `visible`, its alpha is exactly 0. The box spans the block's visible
+// cells, a quarter voxel wider on each side (so that rounding in the texture
+// unit never moves a sample into a cell outside it), within the block;
+// false where no cell is visible.
+// Blocks up to this edge get their visible part (its planes' ranges live on
+// the stack); larger ones are drawn whole.
+constexpr int64_t kMaxBlockSize = 16;
+
+template <typename T>
+bool visible_cells(const std::vector<T>& values, const Index3& dims, const Index3& tex_lo, const Block& b,
+                   const std::function<bool(double, double)>& visible, const ValueRange& range,
+                   std::vector<T>& mn, std::vector<T>& mx, std::array<double, 3>& lo, std::array<double, 3>& hi) {
+  // The voxels of the block's cells, clamped to the texture region, then the
+  // cells' ranges by separable passes: pairs along x, then y, then z.
+  Index3 n;
+  for (int a = 0; a < 3; ++a) n[a] = b.hi[a] - b.lo[a] + 1;  // cells per axis; voxels: one more
+  const int64_t vx = n[0] + 1, vy = n[1] + 1, vz = n[2] + 1;
+  mn.resize(size_t(vx * vy * vz));  // the caller's, kept from block to block
+  mx.resize(mn.size());
+  for (int64_t z = 0; z < vz; ++z)
+    for (int64_t y = 0; y < vy; ++y)
+      for (int64_t x = 0; x < vx; ++x) {
+        const int64_t gx = std::clamp<int64_t>(b.lo[0] - 1 + x - tex_lo[0], 0, dims[0] - 1);
+        const int64_t gy = std::clamp<int64_t>(b.lo[1] - 1 + y - tex_lo[1], 0, dims[1] - 1);
+        const int64_t gz = std::clamp<int64_t>(b.lo[2] - 1 + z - tex_lo[2], 0, dims[2] - 1);
+        mn[size_t((z * vy + y) * vx + x)] = values[static_cast<size_t>((gz * dims[1] + gy) * dims[0] + gx)];
+      }
+  std::copy(mn.begin(), mn.end(), mx.begin());
+  const int64_t strides[3] = {1, vx, vx * vy};
+  for (int a = 0; a < 3; ++a)  // in place: element i takes the range of i and i + stride
+    for (size_t i = 0; i + size_t(strides[a]) < mn.size(); ++i) {
+      mn[i] = std::min(mn[i], mn[i + size_t(strides[a])]);
+      mx[i] = std::max(mx[i], mx[i + size_t(strides[a])]);
+    }
+  // Each axis's planes of cells, as one range each: the box spans the first
+  // to the last visible plane on every axis. A plane's range holds each of
+  // its cells', so this keeps at least the visible cells (15 tests a block,
+  // not 125).
+  std::array<std::array<T, 2>, 3 * (kMaxBlockSize + 1)> planes;
+  for (int a = 0; a < 3; ++a)
+    for (int64_t k = 0; k < n[a]; ++k)
+      planes[size_t(a * (kMaxBlockSize + 1) + k)] = {std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest()};
+  for (int64_t z = 0; z < n[2]; ++z)
+    for (int64_t y = 0; y < n[1]; ++y)
+      for (int64_t x = 0; x < n[0]; ++x) {
+        const size_t i = size_t((z * vy + y) * vx + x);
+        const int64_t k[3] = {x, y, z};
+        for (int a = 0; a < 3; ++a) {
+          auto& p = planes[size_t(a * (kMaxBlockSize + 1) + k[a])];
+          p[0] = std::min(p[0], mn[i]);
+          p[1] = std::max(p[1], mx[i]);
+        }
+      }
+  auto plane_visible = [&](int a, int64_t k) {
+    const auto& p = planes[size_t(a * (kMaxBlockSize + 1) + k)];
+    return visible(range.normalize(p[0]), range.normalize(p[1]));
+  };
+  Index3 first, last{-1, -1, -1};
+  for (int a = 0; a < 3; ++a) {
+    for (first[a] = 0; first[a] < n[a] && !plane_visible(a, first[a]); ++first[a]) {
+    }
+    if (first[a] == n[a]) break;
+    for (last[a] = n[a] - 1; last[a] > first[a] && !plane_visible(a, last[a]); --last[a]) {
+    }
+  }
+  if (last[0] < 0 || last[1] < 0 || last[2] < 0) return false;
+  // Cell k of the block starts at voxel b.lo - 1 + k and spans
+  // u in [b.lo - 1 + k + 0.5, b.lo - 1 + k + 1.5).
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::max(double(b.lo[a]), double(b.lo[a] - 1 + first[a]) + 0.25);
+    hi[a] = std::min(double(b.hi[a]), double(b.lo[a] - 1 + last[a]) + 1.75);
+  }
+  return true;
+}
+
+// Shrinks each visible block's box to its visible part (visible_cells) and
+// drops the blocks without one. Shared out over the machine's cores: each
+// block's voxels lie far apart in memory, and their reads take the time.
+void keep_visible_parts(const VolumeGeometry& g, const Brick& brick, const Volume& voxels,
+                        const std::function<bool(double, double)>& visible, const ValueRange& range,
+                        BlockSelection& sel) {
+  std::vector<char> keep(sel.visible.size(), 1);
+  auto shrink = [&](size_t begin, size_t end) {
+    std::visit(
+        [&](const auto& values) {
+          std::vector<typename std::decay_t<decltype(values)>::value_type> mn, mx;
+          for (size_t i = begin; i < end; ++i) {
+            Block& b = sel.visible[i];
+            std::array<double, 3> lo, hi;
+            if (!visible_cells(values, voxels.dims, brick.tex_lo, b, visible, range, mn, mx, lo, hi)) {
+              keep[i] = 0;
+              continue;
+            }
+            for (int a = 0; a < 3; ++a) {
+              b.box.lo[a] = g.world(a, lo[a]);
+              b.box.hi[a] = g.world(a, hi[a]);
+            }
+          }
+        },
+        voxels.values);
+  };
+  const size_t count = sel.visible.size();
+  const size_t parts = count < 4096 ? 1 : std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
+  std::vector<std::thread> helpers;
+  for (size_t p = 1; p < parts; ++p) helpers.emplace_back(shrink, count * p / parts, count * (p + 1) / parts);
+  shrink(0, count / parts);
+  for (std::thread& t : helpers) t.join();
+  size_t kept = 0;
+  for (size_t i = 0; i < count; ++i) {
+    const Block& b = sel.visible[i];
+    if (keep[i]) {
+      sel.visible[kept++] = b;
+      continue;
+    }
+    sel.visible_voxels -= (b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) * (b.hi[2] - b.lo[2]);
+    --sel.visible_blocks;
+  }
+  sel.visible.resize(kept);
+}
+
+// Merges blocks that touch along `axis` and match in the other two axes,
 // so that visible space is drawn as few, large boxes: fewer polygons and
-// fewer partly covered pixel quads, the same samples.
-void merge_along(std::vector<Block>& boxes, int axis, const VolumeGeometry& g) {
+// fewer partly covered pixel quads, the same samples. The merged box spans
+// both boxes (each may be its block's visible part): it stays within the
+// two blocks, so no other block's samples reach it.
+void merge_along(std::vector<Block>& boxes, int axis) {
   const int u = (axis + 1) % 3, w = (axis + 2) % 3;
   auto key = [&](const Block& b) {
     return std::array<int64_t, 5>{b.lo[u], b.hi[u], b.lo[w], b.hi[w], b.lo[axis]};
@@ -98,7 +226,10 @@ void merge_along(std::vector<Block>& boxes, int axis, const VolumeGeometry& g) {
       if (m.lo[u] == b.lo[u] && m.hi[u] == b.hi[u] && m.lo[w] == b.lo[w] && m.hi[w] == b.hi[w] &&
           m.hi[axis] == b.lo[axis]) {
         m.hi[axis] = b.hi[axis];
-        m.box = g.box_of(m.lo, m.hi);
+        for (int a = 0; a < 3; ++a) {
+          m.box.lo[a] = std::min(m.box.lo[a], b.box.lo[a]);
+          m.box.hi[a] = std::max(m.box.hi[a], b.box.hi[a]);
+        }
         continue;
       }
     }
@@ -112,7 +243,7 @@ void merge_along(std::vector<Block>& boxes, int axis, const VolumeGeometry& g) {
 BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const Volume& voxels,
                              int block_size, int support,
                              const std::function<bool(double, double)>& visible,
-                             const ValueRange& range) {
+                             const ValueRange& range, bool visible_parts) {
   Index3 step;
   for (int a = 0; a < 3; ++a)
     step[a] = block_size > 0 ? block_size : brick.hi[a] - brick.lo[a];
@@ -135,12 +266,14 @@ BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const 
         ++sel.total;
         sel.total_voxels += n;
         if (!visible(range.normalize(ranges[i].lo), range.normalize(ranges[i].hi))) continue;
+        b.box = g.box_of(b.lo, b.hi);
         sel.visible_voxels += n;
         ++sel.visible_blocks;
-        b.box = g.box_of(b.lo, b.hi);
         sel.visible.push_back(b);
       }
-  for (int axis = 0; axis < 3; ++axis) merge_along(sel.visible, axis, g);
+  if (visible_parts && block_size > 0 && block_size <= kMaxBlockSize)
+    keep_visible_parts(g, brick, voxels, visible, range, sel);
+  for (int axis = 0; axis < 3; ++axis) merge_along(sel.visible, axis);
   return sel;
 }
 

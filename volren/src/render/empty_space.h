@@ -14,7 +14,7 @@ namespace volren {
 
 struct Block {
   Index3 lo{}, hi{};  // voxels of the whole volume
-  Box box;            // world box
+  Box box;            // world box: the block's, or its visible part
 };
 
 struct BlockSelection {
@@ -29,9 +29,15 @@ struct BlockSelection {
 // trilinear interpolation, more for gradients and pre-integration).
 // `visible(lo, hi)` gets the normalized value range and says whether the
 // transfer function can be non-zero on it. block_size <= 0 means one block.
+// With `visible_parts`, a visible block's box shrinks to the part where a
+// sample's own interpolated value can be visible (the bounding box of its
+// visible interpolation cells; the block is dropped where none is): right
+// where a sample's opacity comes from its value alone (post- and
+// pre-classification, lighting or not), not for pre-integration's slabs.
+// Block indices (lo, hi) and the voxel counts stay whole blocks'.
 BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const Volume& voxels,
                              int block_size, int support,
                              const std::function<bool(double, double)>& visible,
-                             const ValueRange& range);
+                             const ValueRange& range, bool visible_parts = false);
 
 }  // namespace volren

@@ -384,7 +384,7 @@ BlockSelection drawn_blocks(const VolumeGeometry& whole, const Brick& brick, con
   const TableVisibility table(tf, settings.table_nodes());
   auto visible = [&](double lo, double hi) { return table.can_be_visible(lo, hi); };
   return select_blocks(whole, brick, voxels, settings.skip_empty ? settings.block_size : 0, settings.ghost_voxels(),
-                       visible, range);
+                       visible, range, settings.classification != Classification::preintegrated);
 }
 
 RankScene whole_volume_scene(const Volume& v, const ValueRange& range, const TransferFunction& tf) {
