@@ -1,5 +1,8 @@
 // Bricking inside one rank and empty-space skipping (acceptance 3): neither
 // may change the image.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -145,6 +148,103 @@ TEST_F(RenderTest, DrawingSlicesInBatchesChangesNoPixel) {
       EXPECT_EQ(st.polygons, whole_stats.polygons);
       EXPECT_EQ(st.samples, whole_stats.samples);
     }
+  }
+}
+
+// A block drawn as its visible part must still hold every sample that can be
+// visible: brute force over a lattice of sample points, each tested with the
+// range of the cell it interpolates (clamped to the texture region as the
+// texture clamps), against the boxes select_blocks returns. Sparse spikes in
+// 8-bit data, a brick inside a wider texture region (ghost layers), block
+// edges that do not divide the brick, and enough blocks for the threaded path.
+TEST(EmptySpace, VisiblePartsHoldEverySampleThatCanBeVisible) {
+  Volume v;
+  v.dims = {57, 53, 41};
+  std::vector<uint8_t> values(size_t(v.voxel_count()), 0);
+  uint32_t state = 2024;
+  for (uint8_t& x : values)
+    if ((state = state * 1103515245u + 12345u) >> 24 < 8) x = uint8_t(200 + (state >> 16) % 56);
+  v.source_type = VoxelType::u8;
+  v.values = values;
+  const VolumeGeometry g = VolumeGeometry::of(v);
+  Brick brick;
+  brick.lo = {1, 2, 0};
+  brick.hi = {56, 52, 39};
+  brick.tex_lo = {0, 1, 0};
+  brick.tex_hi = {57, 53, 40};
+  const Volume region = extract_region(v, brick.tex_lo, brick.tex_hi);
+  const ValueRange range{0, 255};
+  auto visible = [](double lo, double hi) { return hi >= 0.9 && lo <= 0.95; };  // a band: 229.5..242.25
+  auto at = [&](int64_t x, int64_t y, int64_t z) {
+    x = std::clamp(x, brick.tex_lo[0], brick.tex_hi[0] - 1);
+    y = std::clamp(y, brick.tex_lo[1], brick.tex_hi[1] - 1);
+    z = std::clamp(z, brick.tex_lo[2], brick.tex_hi[2] - 1);
+    return double(values[v.index(x, y, z)]);
+  };
+  const Index3 size{brick.hi[0] - brick.lo[0], brick.hi[1] - brick.lo[1], brick.hi[2] - brick.lo[2]};
+  for (int block : {2, 3, 5, 16, 17}) {
+    const BlockSelection whole = select_blocks(g, brick, region, block, 1, visible, range, false);
+    const BlockSelection parts = select_blocks(g, brick, region, block, 1, visible, range, true);
+    if (block == 2) {
+      ASSERT_GE(whole.visible_blocks, 4096u) << "the threaded path needs more visible blocks";
+    }
+    EXPECT_LE(parts.visible_blocks, whole.visible_blocks);
+    // Which box owns each voxel: their block index ranges do not overlap.
+    std::vector<int> owner(size_t(size[0] * size[1] * size[2]), -1);
+    for (size_t i = 0; i < parts.visible.size(); ++i) {
+      const Block& b = parts.visible[i];
+      for (int64_t z = b.lo[2]; z < b.hi[2]; ++z)
+        for (int64_t y = b.lo[1]; y < b.hi[1]; ++y)
+          for (int64_t x = b.lo[0]; x < b.hi[0]; ++x) {
+            int& o = owner[size_t(((z - brick.lo[2]) * size[1] + y - brick.lo[1]) * size[0] + x - brick.lo[0])];
+            ASSERT_EQ(o, -1) << "two boxes own voxel " << x << "," << y << "," << z;
+            o = int(i);
+          }
+    }
+    int64_t checked = 0, visible_samples = 0;
+    // Samples just either side of the cells' edges (voxel centres, k + 0.5)
+    // and of the voxels' (k), where a box that is too tight shows first.
+    std::vector<double> lattice[3];
+    for (int a = 0; a < 3; ++a)
+      for (int64_t k = brick.lo[a]; k < brick.hi[a]; ++k)
+        for (double phase : {0.02, 0.49, 0.51, 0.98}) lattice[a].push_back(double(k) + phase);
+    for (double uz : lattice[2])
+      for (double uy : lattice[1])
+        for (double ux : lattice[0]) {
+          const int64_t cx = int64_t(std::floor(ux - 0.5)), cy = int64_t(std::floor(uy - 0.5)),
+                        cz = int64_t(std::floor(uz - 0.5));
+          double lo = 1e9, hi = -1e9;
+          for (int c = 0; c < 8; ++c) {
+            const double value = at(cx + (c & 1), cy + (c >> 1 & 1), cz + (c >> 2));
+            lo = std::min(lo, value);
+            hi = std::max(hi, value);
+          }
+          ++checked;
+          if (!visible(range.normalize(lo), range.normalize(hi))) continue;
+          ++visible_samples;
+          const int64_t x = int64_t(ux) - brick.lo[0], y = int64_t(uy) - brick.lo[1], z = int64_t(uz) - brick.lo[2];
+          const int o = owner[size_t((z * size[1] + y) * size[0] + x)];
+          const Vec3 p{g.world(0, ux), g.world(1, uy), g.world(2, uz)};
+          ASSERT_TRUE(o >= 0 && parts.visible[size_t(o)].box.contains(p))
+              << "block " << block << ": the visible sample at " << ux << "," << uy << "," << uz << " is in no box";
+        }
+    EXPECT_GT(visible_samples, checked / 50) << "too few visible samples to test anything";
+    // The parts are smaller where blocks are small against the spikes'
+    // spacing: what the renderer saves. (Blocks over 16 are drawn whole.)
+    auto volume_of = [](const BlockSelection& sel) {
+      double total = 0;
+      for (const Block& b : sel.visible)
+        total += (b.box.hi.x - b.box.lo.x) * (b.box.hi.y - b.box.lo.y) * (b.box.hi.z - b.box.lo.z);
+      return total;
+    };
+    if (block <= 5) {
+      EXPECT_LT(volume_of(parts), volume_of(whole)) << "block " << block;
+    } else {
+      EXPECT_LE(volume_of(parts), volume_of(whole)) << "block " << block;
+    }
+    std::printf("block %d: %zu of %zu blocks, parts %.1f%% of the blocks' volume, %lld of %lld samples visible\n",
+                block, parts.visible_blocks, whole.visible_blocks, 100 * volume_of(parts) / volume_of(whole),
+                static_cast<long long>(visible_samples), static_cast<long long>(checked));
   }
 }
 

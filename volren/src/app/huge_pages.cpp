@@ -1,5 +1,6 @@
 #include "app/huge_pages.h"
 
+#include <sys/auxv.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -31,6 +32,10 @@ std::string tunables() {
   return set ? set : "";
 }
 
+// glibc drops GLIBC_TUNABLES from a setuid or file-capability program's
+// environment: there the exec would never see the tunable, and repeat.
+bool secure_execution() { return getauxval(AT_SECURE) != 0; }
+
 bool under_valgrind() {
   // valgrind preloads its core into the program it runs; an exec would
   // leave valgrind unless it traces children.
@@ -42,7 +47,9 @@ bool under_valgrind() {
 
 void reexec_with_huge_pages(char** argv) {
   const std::string set = tunables();
-  if (set.find(kTunable) != std::string::npos || thp_mode() != "madvise" || under_valgrind()) return;
+  if (set.find(kTunable) != std::string::npos || thp_mode() != "madvise" || under_valgrind() ||
+      secure_execution())
+    return;
   const std::string with = set.empty() ? std::string(kTunable) + "=1" : set + ":" + kTunable + "=1";
   if (setenv("GLIBC_TUNABLES", with.c_str(), 1) != 0) return;
   // Setup times count from this process's start, not the next one's.

@@ -95,7 +95,7 @@ std::vector<VoxelBox> visible_on_every_rank(const RankVolume& rv, const Brick& p
                                             MpiSession& mpi) {
   std::vector<int64_t> mine;
   if (region)
-    for (const Block& b : drawn_blocks(rv.whole, part, *region, rv.scene.tf, rv.scene.range, rv.settings).visible)
+    for (const Block& b : drawn_blocks(rv.whole, part, *region, rv.scene.tf, rv.scene.range, rv.settings, false).visible)
       mine.insert(mine.end(), {b.lo[0], b.lo[1], b.lo[2], b.hi[0], b.hi[1], b.hi[2]});
   const std::vector<int64_t> all = mpi.all_gather(mine);
   std::vector<VoxelBox> boxes(all.size() / 6);

@@ -19,9 +19,13 @@ inline Clock::time_point program_start() {
   const Clock::time_point now = Clock::now();
   const char* passed = std::getenv(kProgramStartVariable);
   if (!passed) return now;
-  const Clock::time_point then{std::chrono::nanoseconds(std::strtoll(passed, nullptr, 10))};
+  char* end = nullptr;
+  const long long ns = std::strtoll(passed, &end, 10);
+  const bool number = end != passed && *end == '\0';
   unsetenv(kProgramStartVariable);
-  return then <= now ? then : now;
+  const Clock::time_point then{std::chrono::nanoseconds(ns)};
+  // Only a start before now and within the last hour is taken.
+  return number && then <= now && now - then < std::chrono::hours(1) ? then : now;
 }
 
 // When the program started (its static initialization), for setup times

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -191,10 +192,20 @@ void keep_visible_parts(const VolumeGeometry& g, const Brick& brick, const Volum
   };
   const size_t count = sel.visible.size();
   const size_t parts = count < 4096 ? 1 : std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
+  std::vector<std::exception_ptr> failed(parts);
+  auto shrink_part = [&](size_t p) {
+    try {
+      shrink(count * p / parts, count * (p + 1) / parts);
+    } catch (...) {
+      failed[p] = std::current_exception();
+    }
+  };
   std::vector<std::thread> helpers;
-  for (size_t p = 1; p < parts; ++p) helpers.emplace_back(shrink, count * p / parts, count * (p + 1) / parts);
-  shrink(0, count / parts);
+  for (size_t p = 1; p < parts; ++p) helpers.emplace_back(shrink_part, p);
+  shrink_part(0);
   for (std::thread& t : helpers) t.join();
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
   size_t kept = 0;
   for (size_t i = 0; i < count; ++i) {
     const Block& b = sel.visible[i];

@@ -34,7 +34,8 @@ struct BlockSelection {
 // visible interpolation cells; the block is dropped where none is): right
 // where a sample's opacity comes from its value alone (post- and
 // pre-classification, lighting or not), not for pre-integration's slabs.
-// Block indices (lo, hi) and the voxel counts stay whole blocks'.
+// Block indices (lo, hi) and the voxel counts stay whole blocks'. Then
+// `visible` is called from several threads at once.
 BlockSelection select_blocks(const VolumeGeometry& g, const Brick& brick, const Volume& voxels,
                              int block_size, int support,
                              const std::function<bool(double, double)>& visible,

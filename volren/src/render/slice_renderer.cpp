@@ -153,6 +153,7 @@ struct SliceRenderer::Impl {
     glGenQueries(1, &fragment_query);
   }
   ~Impl() {
+    forget_batches();  // a frame that threw may have left some
     glDeleteQueries(1, &fragment_query);
     glDeleteQueries(1, &query);
     glDeleteBuffers(1, &vbo);
@@ -380,11 +381,15 @@ ScreenRect SliceRenderer::Impl::screen_rect(const Camera& cam) const {
 }
 
 BlockSelection drawn_blocks(const VolumeGeometry& whole, const Brick& brick, const Volume& voxels,
-                            const TransferFunction& tf, const ValueRange& range, const RenderSettings& settings) {
+                            const TransferFunction& tf, const ValueRange& range, const RenderSettings& settings,
+                            bool visible_parts) {
   const TableVisibility table(tf, settings.table_nodes());
-  auto visible = [&](double lo, double hi) { return table.can_be_visible(lo, hi); };
+  const double nodes = settings.table_nodes() - 1;
+  // A hundredth of a node wider: a range that ends on a node may still get a
+  // little weight of the next one from the rounding of the table's lookup.
+  auto visible = [&](double lo, double hi) { return table.can_be_visible(lo - 0.01 / nodes, hi + 0.01 / nodes); };
   return select_blocks(whole, brick, voxels, settings.skip_empty ? settings.block_size : 0, settings.ghost_voxels(),
-                       visible, range, settings.classification != Classification::preintegrated);
+                       visible, range, visible_parts && settings.classification != Classification::preintegrated);
 }
 
 RankScene whole_volume_scene(const Volume& v, const ValueRange& range, const TransferFunction& tf) {
@@ -461,9 +466,15 @@ void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
     impl_->upload(0, voxels);
     glFinish();
     upload_ms_ = ms_since(start);
-    auto [sel, ms] = blocks.get();
-    blocks_ms_ = ms;
-    impl_->subs.push_back(SubBrick{b, Volume{}, std::move(sel)});
+    std::pair<BlockSelection, double> found;
+    try {
+      found = blocks.get();
+    } catch (...) {
+      impl_->resident = -1;  // no sub-brick holds the texture
+      throw;
+    }
+    blocks_ms_ = found.second;
+    impl_->subs.push_back(SubBrick{b, Volume{}, std::move(found.first)});
     return;
   }
   for (const Brick& b : split_brick(scene.whole, scene.brick, counts, ghost)) {

@@ -33,9 +33,12 @@ struct RankScene {
 
 // The empty-space blocks of `brick` (`voxels`: its texture region) that a
 // renderer with `settings` draws: those the transfer function's lookup table
-// can make visible. The work partition (parallel/partition.h) weighs by them.
+// can make visible, each as its visible part (select_blocks) unless
+// `visible_parts` is false. The work partition (parallel/partition.h)
+// weighs by their voxels, and needs no parts.
 BlockSelection drawn_blocks(const VolumeGeometry& whole, const Brick& brick, const Volume& voxels,
-                            const TransferFunction& tf, const ValueRange& range, const RenderSettings& settings);
+                            const TransferFunction& tf, const ValueRange& range, const RenderSettings& settings,
+                            bool visible_parts = true);
 
 // The whole volume as the one brick of a single rank.
 RankScene whole_volume_scene(const Volume& v, const ValueRange& range, const TransferFunction& tf);
