@@ -158,15 +158,19 @@ std::optional<Options> parse_options(int argc, char** argv) {
       ->check(CLI::IsMember({"rgba8", "rgba32f"}));
   app.add_option("--stats-json", o.stats_json,
                  "under mpirun: write the partition (grid or work, volume, the rank grid where it is one, ghost, "
-                 "each rank's brick and texture region), each rank's setup, partition time, visible voxels and "
-                 "peak memory, and each frame's render, readback, sync wait, transport, blend, collect times, "
+                 "each rank's brick and texture region), huge pages, each rank's setup, partition time, visible voxels "
+                 "and peak memory, and each frame's render, readback, sync wait, transport, blend, collect times, "
                  "bytes sent and read-back rectangle, per rank, as JSON");
 
   app.add_option("-o,--output", o.output.png, "write the image as PNG (a printf pattern such as f_%03d.png: every frame)");
   app.add_option("--png-bits", o.output.png_bits, "PNG bits per channel: 8|16")
       ->check(CLI::IsMember({8, 16}))->capture_default_str();
   app.add_option("--nrrd", o.output.nrrd, "write the float image (premultiplied RGBA) as NRRD (a pattern: every frame)");
-  app.add_flag("--stats", o.output.stats, "print the time breakdown per frame");
+  app.add_flag("--stats", o.output.stats,
+               "print where setup's time went, whether large allocations are on transparent huge pages (volren "
+               "runs itself once more with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 where the kernel gives them on "
+               "request; a GLIBC_TUNABLES naming it is kept, =0 turns it off), the time breakdown per frame and "
+               "the peak memory");
   app.add_option("--frames", o.output.frames,
                  "render N frames: an orbit (benchmarks), or for a time series one step per frame")
       ->check(CLI::Range(1, 1000000))->capture_default_str();
