@@ -126,6 +126,16 @@ TEST_F(RenderTest, EmptySpaceSkippingOnTheStentDrawsLessAndChangesNoPixel) {
   }
 }
 
+// A brick owning [lo, hi) inside the texture region [tex_lo, tex_hi).
+Brick brick_with_ghost(const Index3& lo, const Index3& hi, const Index3& tex_lo, const Index3& tex_hi) {
+  Brick b;
+  b.lo = lo;
+  b.hi = hi;
+  b.tex_lo = tex_lo;
+  b.tex_hi = tex_hi;
+  return b;
+}
+
 // Slices are drawn in batches (RenderSettings::vertex_batch_floats): the
 // same pixels and samples in one batch or in batches of one polygon or a few.
 TEST_F(RenderTest, DrawingSlicesInBatchesChangesNoPixel) {
@@ -167,11 +177,7 @@ TEST(EmptySpace, VisiblePartsHoldEverySampleThatCanBeVisible) {
   v.source_type = VoxelType::u8;
   v.values = values;
   const VolumeGeometry g = VolumeGeometry::of(v);
-  Brick brick;
-  brick.lo = {1, 2, 0};
-  brick.hi = {56, 52, 39};
-  brick.tex_lo = {0, 1, 0};
-  brick.tex_hi = {57, 53, 40};
+  const Brick brick = brick_with_ghost({1, 2, 0}, {56, 52, 39}, {0, 1, 0}, {57, 53, 40});
   const Volume region = extract_region(v, brick.tex_lo, brick.tex_hi);
   const ValueRange range{0, 255};
   auto visible = [](double lo, double hi) { return hi >= 0.9 && lo <= 0.95; };  // a band: 229.5..242.25
@@ -260,11 +266,7 @@ TEST(EmptySpace, EachBlockIsTestedWithTheRangeOfItsSupport) {
   v.source_type = VoxelType::u16;
   v.values = values;
   const VolumeGeometry g = VolumeGeometry::of(v);
-  Brick brick;
-  brick.lo = {2, 1, 3};
-  brick.hi = {10, 7, 8};
-  brick.tex_lo = {1, 0, 1};
-  brick.tex_hi = {11, 7, 9};
+  const Brick brick = brick_with_ghost({2, 1, 3}, {10, 7, 8}, {1, 0, 1}, {11, 7, 9});
   Volume region = extract_region(v, brick.tex_lo, brick.tex_hi);
   for (int block : {1, 3, 4})
     for (int support : {0, 1, 2}) {
