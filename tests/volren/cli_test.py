@@ -249,8 +249,8 @@ class HugePagesTest(unittest.TestCase):
     """volren executes itself once with glibc.malloc.hugetlb=1 where the kernel gives huge pages
     only on request; the kernel's own count (AnonHugePages) says whether it took."""
 
-    SETUP = re.compile(r"^setup: ([0-9.]+) ms since the program started: .*; huge pages (on|off) "
-                       r"\(([0-9]+) MB in use\)$", re.M)
+    SETUP = re.compile(r"^setup: ([0-9.]+) ms since the program started: .*; huge pages "
+                       r"(on|off|not asked for \(AddressSanitizer's allocator\)) \(([0-9]+) MB in use\)$", re.M)
 
     def setup_line(self, env_changes):
         env = dict(os.environ)
@@ -268,6 +268,8 @@ class HugePagesTest(unittest.TestCase):
         if thp_mode() != "madvise":
             self.skipTest(f"transparent huge pages are {thp_mode() or 'absent'} here, not madvise")
         _, state, mb = self.setup_line({})
+        if state.startswith("not asked for"):
+            self.skipTest("an AddressSanitizer build: malloc is the sanitizer's")
         self.assertEqual(state, "on")
         self.assertGreater(mb, 0, "the kernel holds none of volren's memory on huge pages")
         _, state, mb = self.setup_line({"GLIBC_TUNABLES": "glibc.malloc.hugetlb=0"})

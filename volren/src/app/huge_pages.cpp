@@ -16,6 +16,20 @@ namespace {
 
 constexpr const char* kTunable = "glibc.malloc.hugetlb";
 
+// Under AddressSanitizer malloc is the sanitizer's, which glibc's tunable
+// does not reach.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kGlibcMalloc = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kGlibcMalloc = false;
+#else
+constexpr bool kGlibcMalloc = true;
+#endif
+#else
+constexpr bool kGlibcMalloc = true;
+#endif
+
 // The bracketed word of /sys/kernel/mm/transparent_hugepage/enabled:
 // "always", "madvise" or "never"; "" where the kernel has no THP.
 std::string thp_mode() {
@@ -47,7 +61,7 @@ bool under_valgrind() {
 
 void reexec_with_huge_pages(char** argv) {
   const std::string set = tunables();
-  if (set.find(kTunable) != std::string::npos || thp_mode() != "madvise" || under_valgrind() ||
+  if (!kGlibcMalloc || set.find(kTunable) != std::string::npos || thp_mode() != "madvise" || under_valgrind() ||
       secure_execution())
     return;
   const std::string with = set.empty() ? std::string(kTunable) + "=1" : set + ":" + kTunable + "=1";
@@ -72,6 +86,7 @@ void reexec_with_huge_pages(char** argv) {
 }
 
 const char* huge_pages_state() {
+  if (!kGlibcMalloc) return "not asked for (AddressSanitizer's allocator)";
   const std::string mode = thp_mode();
   if (mode.empty() || mode == "never") return "not offered by the kernel";
   if (mode == "always") return "on";

@@ -18,10 +18,11 @@ namespace volren {
 // Returns where nothing is to be done or the exec fails; otherwise the
 // process image is replaced. Skipped where GLIBC_TUNABLES already names
 // glibc.malloc.hugetlb (the user's choice, =0 turns this off), where THP
-// is "always" or "never", and under valgrind.
+// is "always" or "never", under valgrind, and in an AddressSanitizer build.
 void reexec_with_huge_pages(char** argv);
 
-// What the running process has: "on", "off" or "not offered by the kernel".
+// What the running process has: "on", "off", "not offered by the kernel",
+// or, in an AddressSanitizer build, "not asked for (...)".
 const char* huge_pages_state();
 
 }  // namespace volren

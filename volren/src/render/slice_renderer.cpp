@@ -7,10 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <exception>
 #include <functional>
-#include <future>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 #include <variant>
 
@@ -453,28 +454,38 @@ void SliceRenderer::cut_sub_bricks(const Volume& voxels) {
     // The only sub-brick is the brick, uploaded straight from `voxels`. Its
     // empty-space blocks are found on a second thread meanwhile: both only
     // read the voxels, and the upload mostly waits on the driver's fresh
-    // memory, so the two overlap (0.3-0.5 s of setup at 512x512x1734).
+    // memory, so the two overlap (0.1-0.2 s of setup at 512x512x1734).
     const Brick b = split_brick(scene.whole, scene.brick, counts, ghost).front();
     if (b.tex_lo != scene.brick.tex_lo || b.tex_hi != scene.brick.tex_hi)
       throw std::logic_error("SliceRenderer: the only sub-brick is not the brick's texture region");
-    auto blocks = std::async(std::launch::async, [&] {
-      const auto start = Clock::now();
-      BlockSelection sel = drawn_blocks(scene.whole, b, voxels, *scene.tf, scene.range, settings_);
-      return std::make_pair(std::move(sel), ms_since(start));
+    // A plain thread, joined: with std::async's thread, LeakSanitizer's
+    // tracer crashed at the exit of test processes that had run it.
+    BlockSelection found;
+    std::exception_ptr failed;
+    std::thread finder([&] {
+      try {
+        const auto start = Clock::now();
+        found = drawn_blocks(scene.whole, b, voxels, *scene.tf, scene.range, settings_);
+        blocks_ms_ = ms_since(start);
+      } catch (...) {
+        failed = std::current_exception();
+      }
     });
-    const auto start = Clock::now();
-    impl_->upload(0, voxels);
-    glFinish();
-    upload_ms_ = ms_since(start);
-    std::pair<BlockSelection, double> found;
     try {
-      found = blocks.get();
+      const auto start = Clock::now();
+      impl_->upload(0, voxels);
+      glFinish();
+      upload_ms_ = ms_since(start);
     } catch (...) {
-      impl_->resident = -1;  // no sub-brick holds the texture
+      finder.join();
       throw;
     }
-    blocks_ms_ = found.second;
-    impl_->subs.push_back(SubBrick{b, Volume{}, std::move(found.first)});
+    finder.join();
+    if (failed) {
+      impl_->resident = -1;  // no sub-brick holds the texture
+      std::rethrow_exception(failed);
+    }
+    impl_->subs.push_back(SubBrick{b, Volume{}, std::move(found)});
     return;
   }
   for (const Brick& b : split_brick(scene.whole, scene.brick, counts, ghost)) {
