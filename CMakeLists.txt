@@ -66,7 +66,9 @@ include(cmake/MpiTests.cmake)
 
 add_subdirectory(registry)
 add_subdirectory(glew)
+add_subdirectory(common/launcher)
 add_subdirectory(spyglass)
+add_subdirectory(glremote)
 add_subdirectory(volren)
 
 # The benchmarks drive programs the tests build, so they come with the tests.

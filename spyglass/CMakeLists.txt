@@ -29,10 +29,9 @@ set_target_properties(spyglass_shim PROPERTIES
 # cannot hijack them.
 target_link_options(spyglass_shim PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
-find_package(CLI11 REQUIRED CONFIG)
 # The options apart, so the fuzzer can parse command lines without exec'ing.
 add_library(spyglass_options STATIC launcher/options.cpp)
-target_link_libraries(spyglass_options PUBLIC CLI11::CLI11)
+target_link_libraries(spyglass_options PUBLIC preload_launcher)
 target_include_directories(spyglass_options PUBLIC launcher)
 target_compile_options(spyglass_options PRIVATE ${PROJECT_WARNINGS})
 add_executable(spyglass_launcher launcher/spyglass.cpp)

@@ -21,6 +21,9 @@ def _emitter(name):
     if name == "spyglass":
         from .emit_spyglass import SpyglassEmitter
         return SpyglassEmitter
+    if name == "glremote":
+        from .emit_glremote import GlremoteEmitter
+        return GlremoteEmitter
     raise GenError(f"unknown emitter {name!r}", element="--emit")
 
 
@@ -46,8 +49,8 @@ def _read_extensions(arg):
 def build_parser():
     p = argparse.ArgumentParser(
         prog="glgen",
-        description="Generate the GLEW-compatible loader and the spyglass tracer "
-                    "from Khronos registry XML.",
+        description="Generate the GLEW-compatible loader, the spyglass tracer and the glremote "
+                    "GLX interposer from Khronos registry XML.",
         epilog="example: glgen --registry gl.xml glx.xml egl.xml --api gl --version 3.3 "
                "--profile core --extensions GL_KHR_debug --emit loader --out-dir out")
     p.add_argument("--registry", nargs="+", required=True, metavar="FILE",
@@ -61,7 +64,7 @@ def build_parser():
                    help="comma or space separated extension names, or @FILE with one per "
                         "line; default: every extension of the selected APIs")
     p.add_argument("--emit", action="append", default=[], metavar="WHAT",
-                   help="output to write: loader, spyglass; repeatable")
+                   help="output to write: loader, spyglass, glremote; repeatable")
     p.add_argument("--out-dir", metavar="DIR", help="where emitters write")
     p.add_argument("--load-all-gl", action="store_true",
                    help="loader: resolve GL 1.0/1.1 commands through the context too, "

@@ -96,6 +96,23 @@ class DeterminismTest(unittest.TestCase):
                 self.assertEqual(self.read(out, rel), self.read(self.out[0], rel))
                 self.assertEqual(before[rel] != after[rel], rel == damaged)
 
+    def test_tracer_and_interposer_are_byte_identical(self):
+        # The other two emitters, whose output follows the command and enum order too.
+        outputs = []
+        for seed in SEEDS:
+            out = os.path.join(self.root, f"tools-{seed}")
+            rc, _out, err, _wall = run_glgen(
+                ["--registry"] + REGISTRY_FILES + ["--api", "gl", "--api", "glx", "--emit", "spyglass",
+                                                   "--emit", "glremote", "--out-dir", out],
+                env={"PYTHONHASHSEED": seed})
+            self.assertEqual((rc, err), (0, ""))
+            outputs.append({rel: self.read(out, rel) for rel in all_files(out)})
+        self.assertEqual(sorted(outputs[0]), ["glr_entries.c", "glr_enums.h", "glr_types.h", "spy_enums.c",
+                                              "spy_types.h", "spy_wrappers.c"])
+        for rel in outputs[0]:
+            with self.subTest(file=rel):
+                self.assertTrue(outputs[0][rel] == outputs[1][rel], f"{rel} differs between runs")
+
     def test_dump_model_is_stable_json(self):
         dumps = []
         for seed in SEEDS:

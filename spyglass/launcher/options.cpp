@@ -1,18 +1,16 @@
 // The launcher's options: CLI11, with every error one line (LauncherError).
 #include "options.h"
 
-#include <CLI/CLI.hpp>
-
-#include <array>
-#include <memory>
-#include <regex>
 #include <utility>
 
-void fail(std::string_view what, std::string_view why, int status) {
-    throw LauncherError(std::string(what) + ": " + std::string(why), status);
-}
+#include "command_line.h"
 
 namespace {
+
+using launcher::add_flag;
+using launcher::add_value;
+using launcher::as_flag;
+using launcher::kNonEmptyPath;
 
 constexpr unsigned long kMaxFrames = 1000000000;
 
@@ -35,41 +33,6 @@ const CLI::Validator kFrameCount(
     },
     "");
 
-const CLI::Validator kNonEmptyPath(
-    [](std::string &path) -> std::string { return path.empty() ? "empty path" : std::string{}; }, "");
-
-// Most CLI11 errors read `<option>: <what>` already; reword the ones that do not.
-std::string one_line(const CLI::ParseError &error) {
-    static const std::array<std::pair<std::regex, const char *>, 2> rewrites{{
-        {std::regex("^(\\S+) was given a disallowed flag override$"), "--$1: takes no value"},
-        {std::regex("^Could not convert: (\\S+) = (.*)$"), "$1: invalid value '$2'"},
-    }};
-    std::string text = error.what();
-    for (const auto &[pattern, format] : rewrites)
-        if (std::regex_match(text, pattern)) return std::regex_replace(text, pattern, format);
-    return text;
-}
-
-// --- command line ------------------------------------------------------------------------
-
-// The usage line CLI11 would print ("[OPTIONS]") does not show PROGRAM, which is no CLI11
-// positional here (prefix_command hands everything from PROGRAM on back untouched).
-class Formatter : public CLI::Formatter {
-  public:
-    std::string make_usage(const CLI::App *, std::string) const override {
-        return std::string("Usage: ") + kUsage + "\n";
-    }
-};
-
-// Flags take no `=value`; given twice, the last one counts.
-CLI::Option *as_flag(CLI::Option *flag) {
-    return flag->disable_flag_override()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-}
-
-void add_flag(CLI::App &app, const std::string &name, bool &value, const std::string &help) {
-    as_flag(app.add_flag(name, value, help));
-}
-
 // --NAME and --no-NAME on one setting: set while parsing, so the last one given wins.
 void add_switch(CLI::App &app, const std::string &name, bool &value, const std::string &on_help,
                 const std::string &off_help) {
@@ -87,17 +50,8 @@ void add_globs(CLI::App &app, const std::string &name, std::vector<std::string> 
         ->check(kGlob);
 }
 
-// One value per option; given twice, the last one counts.
-template <typename T>
-void add_value(CLI::App &app, const std::string &name, T &value, const std::string &help, const std::string &type,
-               const CLI::Validator &check) {
-    app.add_option(name, value, help)->type_name(type)->check(check)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-}
-
 void define_options(CLI::App &app, Options &opts) {
-    app.formatter(std::make_shared<Formatter>());
-    app.prefix_command();
-    app.set_version_flag("--version", kVersion, "Print the version and exit");
+    launcher::configure(app, kUsage, kVersion);
     app.footer("Example:\n  spyglass --output trace.txt --exclude 'glUniform*' -- ./app");
 
     add_value(app, "-o,--output", opts.output, "Write the trace to FILE (default: stderr); %r in FILE becomes the MPI rank",
@@ -119,27 +73,6 @@ void define_options(CLI::App &app, Options &opts) {
     add_value(app, "--shim", opts.shim, "Preload this libspyglass.so instead of the one found", "PATH", kNonEmptyPath);
 }
 
-// CLI11 reads `--frames= 3` as `--frames 3`; here an empty `=` value is an error.
-void reject_empty_values(const CLI::App &app, const std::vector<std::string> &args) {
-    for (const auto &arg : args) {
-        const std::string name = arg.substr(0, arg.size() - 1);
-        if (name.starts_with("--") && arg.back() == '=' && app.get_option_no_throw(name) != nullptr)
-            fail(name, "empty value");
-    }
-}
-
-// What CLI11 left over: an unknown option (it keeps parsing past those), or `--` and/or
-// PROGRAM followed by its arguments.
-std::vector<std::string> program_and_args(std::vector<std::string> rest) {
-    if (!rest.empty() && rest.front() == "--") {
-        rest.erase(rest.begin());
-    } else if (!rest.empty() && rest.front().size() > 1 && rest.front().front() == '-') {
-        fail(rest.front(), "unknown option (a PROGRAM whose name starts with '-' goes after --)");
-    }
-    if (rest.empty()) fail("PROGRAM", std::string("missing (usage: ") + kUsage + ")");
-    return rest;
-}
-
 }  // namespace
 
 std::optional<Options> parse_options(int argc, char **argv) {
@@ -148,16 +81,8 @@ std::optional<Options> parse_options(int argc, char **argv) {
                  "libspyglass.so and execs PROGRAM. Everything from PROGRAM (or after --) is PROGRAM's.",
                  "spyglass");
     define_options(app, opts);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::Success &e) {  // --help, --version: printed to stdout
-        app.exit(e);
-        return std::nullopt;
-    } catch (const CLI::ParseError &e) {
-        throw LauncherError(one_line(e));
-    }
-    const std::vector<std::string> rest = app.remaining();
-    reject_empty_values(app, {argv + 1, argv + argc - rest.size()});
-    opts.command = program_and_args(rest);
+    std::optional<std::vector<std::string>> command = launcher::parse(app, argc, argv, kUsage);
+    if (!command) return std::nullopt;
+    opts.command = std::move(*command);
     return opts;
 }

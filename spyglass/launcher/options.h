@@ -2,10 +2,10 @@
 #pragma once
 
 #include <optional>
-#include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
+
+#include "launch_error.h"
 
 constexpr const char *kVersion = "spyglass 0.1.0";
 constexpr const char *kUsage = "spyglass [options] [--] PROGRAM [ARGS...]";
@@ -27,20 +27,6 @@ struct Options {
     std::string shim;
     std::vector<std::string> command;  // PROGRAM ARGS...
 };
-
-// A bad input: main prints `spyglass: error: <message>` and exits with `status`.
-class LauncherError : public std::runtime_error {
-  public:
-    explicit LauncherError(const std::string &message, int status = 2)
-        : std::runtime_error(message), status_(status) {}
-    int status() const { return status_; }
-
-  private:
-    int status_;
-};
-
-// Throws LauncherError("<what>: <why>").
-[[noreturn]] void fail(std::string_view what, std::string_view why, int status = 2);
 
 // nullopt after printing --help or --version; throws LauncherError.
 std::optional<Options> parse_options(int argc, char **argv);

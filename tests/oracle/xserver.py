@@ -12,15 +12,16 @@ class XvfbError(RuntimeError):
 
 
 class PrivateXvfb:
-    def __init__(self, folder, screen="640x480x24", timeout=20):
+    def __init__(self, folder, screen="640x480x24", timeout=20, extra_args=()):
         if not shutil.which("Xvfb"):
             raise XvfbError("Xvfb not installed (apt-get install xvfb)")
         read_fd, write_fd = os.pipe()
-        log = open(os.path.join(folder, "xvfb.log"), "wb")
+        log = open(os.path.join(folder, f"xvfb-{len(os.listdir(folder))}.log"), "wb")
         self.process = subprocess.Popen(
             # -noreset: by default the server resets when its last client leaves, and a
             # client connecting meanwhile is refused ("cannot open display").
-            ["Xvfb", "-displayfd", str(write_fd), "-screen", "0", screen, "-nolisten", "tcp", "-noreset"],
+            ["Xvfb", "-displayfd", str(write_fd), "-screen", "0", screen, "-nolisten", "tcp", "-noreset",
+             *extra_args],
             pass_fds=(write_fd,), stdout=log, stderr=log)
         os.close(write_fd)
         number = b""

@@ -1,0 +1,34 @@
+// command_line.h - what the launchers' CLI11 command lines share: `tool [options] [--]
+// PROGRAM [ARGS...]`, flags without values, the last of a repeated option winning, and
+// every parse error one line.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace launcher {
+
+// Sets up `app` for `usage` (the usage line CLI11 cannot show: PROGRAM is no positional).
+void configure(CLI::App &app, const char *usage, const char *version);
+
+// Flags take no `=value`; given twice, the last one counts.
+CLI::Option *as_flag(CLI::Option *flag);
+void add_flag(CLI::App &app, const std::string &name, bool &value, const std::string &help);
+
+// One value per option; given twice, the last one counts.
+template <typename T>
+void add_value(CLI::App &app, const std::string &name, T &value, const std::string &help, const std::string &type,
+               const CLI::Validator &check) {
+    app.add_option(name, value, help)->type_name(type)->check(check)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+extern const CLI::Validator kNonEmptyPath;
+
+// Parses; PROGRAM and its arguments, or nullopt after --help or --version. Throws
+// LauncherError.
+std::optional<std::vector<std::string>> parse(CLI::App &app, int argc, char **argv, const char *usage);
+
+}  // namespace launcher

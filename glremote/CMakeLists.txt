@@ -1,0 +1,34 @@
+# glremote: libglremote.so, the LD_PRELOAD GLX interposer whose entries are generated from
+# the same model as spyglass's wrappers, and the glremote launcher beside it.
+set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated")
+glgen_generate(glremote EMIT glremote OUT_DIR "${gen}"
+  OUTPUTS "${gen}/glr_types.h" "${gen}/glr_enums.h" "${gen}/glr_entries.c"
+  ARGS --api gl --api glx)
+
+find_package(X11 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+add_library(glremote_lib SHARED
+  src/backend_egl.cpp src/displays.cpp src/fbconfigs.cpp src/framebuffers.cpp src/gl_default_framebuffer.cpp
+  src/gl_real.cpp src/glx_configs.cpp src/glx_contexts.cpp src/glx_drawables.cpp src/glx_queries.cpp
+  src/init.cpp src/log.cpp src/presenter.cpp src/stats.cpp src/x_errors.cpp
+  "${gen}/glr_entries.c")
+add_dependencies(glremote_lib glremote_generate)
+preloaded_library_sanitizers(glremote_lib)
+target_include_directories(glremote_lib PRIVATE src "${gen}")
+target_link_libraries(glremote_lib PRIVATE OpenGL::EGL X11::X11 Threads::Threads)
+target_compile_options(glremote_lib PRIVATE ${PROJECT_WARNINGS})
+set_source_files_properties("${gen}/glr_entries.c" PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
+set_target_properties(glremote_lib PROPERTIES
+  OUTPUT_NAME glremote
+  C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# glremote's calls of its own GLX and GL entries bind to them, never to the program's.
+target_link_options(glremote_lib PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
+
+add_executable(glremote_launcher launcher/glremote.cpp)
+target_link_libraries(glremote_launcher PRIVATE preload_launcher)
+set_target_properties(glremote_launcher PROPERTIES OUTPUT_NAME glremote)
+target_compile_options(glremote_launcher PRIVATE ${PROJECT_WARNINGS})
+add_dependencies(glremote_launcher glremote_lib)
+
+install(TARGETS glremote_lib LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glremote_launcher RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,88 @@
+// glremote: runs a GLX program with its GL on this machine's back end (EGL by default) and
+// its frames drawn into its windows on $DISPLAY, an X server that needs no GLX.
+//
+//   glremote [options] [--] PROGRAM [ARGS...]
+//
+// Turns the options into GLREMOTE_* environment variables (read by libglremote.so, see
+// ../README.md), puts libglremote.so first in LD_PRELOAD and execs PROGRAM, so PROGRAM's
+// exit status and signals are its own. Every bad input is one line
+// `glremote: error: <what>: <why>` on stderr and exit 2.
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command_line.h"
+#include "launch_error.h"
+#include "preload.h"
+
+namespace {
+
+constexpr const char *kVersion = "glremote 0.1.0";
+constexpr const char *kUsage = "glremote [options] [--] PROGRAM [ARGS...]";
+
+struct Options {
+    std::string backend = "egl";
+    std::string render_display;
+    bool stats = false;
+    std::string lib;
+    std::vector<std::string> command;
+};
+
+const CLI::Validator kBackend(
+    [](std::string &name) -> std::string {
+        if (name == "egl") return {};
+        if (name == "osmesa" || name == "glx") return "'" + name + "' is not built yet (this build has: egl)";
+        return "unknown back end '" + name + "' (egl, osmesa or glx)";
+    },
+    "");
+
+std::optional<Options> parse_options(int argc, char **argv) {
+    Options opts;
+    CLI::App app("Run a GLX program with its rendering on this machine's GL and its frames shown in its\n"
+                 "windows on $DISPLAY, which needs no GLX (Xvfb, a VNC server, an X server across the network).",
+                 "glremote");
+    launcher::configure(app, kUsage, kVersion);
+    app.footer("Example:\n  glremote --stats -- glxgears");
+    launcher::add_value(app, "--backend", opts.backend,
+                        "Where GL runs: egl (a GPU through EGL_EXT_platform_device, else the surfaceless "
+                        "platform; the default)",
+                        "NAME", kBackend);
+    launcher::add_value(app, "--render-display", opts.render_display,
+                        "The GLX display the glx back end renders on", "DISPLAY", launcher::kNonEmptyPath);
+    launcher::add_flag(app, "--stats", opts.stats,
+                       "Print frames delivered and per-stage times at exit (and on SIGTERM, SIGINT, SIGHUP)");
+    launcher::add_value(app, "--lib", opts.lib, "Preload this libglremote.so instead of the one found", "PATH",
+                        launcher::kNonEmptyPath);
+    std::optional<std::vector<std::string>> command = launcher::parse(app, argc, argv, kUsage);
+    if (!command) return std::nullopt;
+    opts.command = std::move(*command);
+    if (!opts.render_display.empty() && opts.backend != "glx")
+        fail("--render-display", "only the glx back end renders on a display");
+    return opts;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    try {
+        const std::optional<Options> opts = parse_options(argc, argv);
+        if (!opts) return 0;
+        const char *display = std::getenv("DISPLAY");
+        if (display == nullptr || *display == '\0')
+            fail("DISPLAY", "not set (glremote shows the program's windows on $DISPLAY)");
+        launcher::EnvVars environment = {
+            {"GLREMOTE_BACKEND", opts->backend},
+            {"GLREMOTE_STATS", opts->stats ? "1" : "0"},
+        };
+        const std::string lib = launcher::find_library(
+            "--lib", opts->lib, "GLREMOTE_LIB", argv[0],
+            {"libglremote.so", "../lib/libglremote.so", "../lib/x86_64-linux-gnu/libglremote.so"});
+        environment.emplace_back("LD_PRELOAD", launcher::preload_list(lib, std::getenv("LD_PRELOAD")));
+        launcher::exec_program(opts->command, environment);
+    } catch (const LauncherError &e) {
+        std::cerr << "glremote: error: " << e.what() << '\n';
+        return e.status();
+    }
+}

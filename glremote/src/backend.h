@@ -1,0 +1,48 @@
+// backend.h - where glremote's GL runs: one small interface, one file per back end.
+//
+// A back end makes GL contexts and makes them current with no window of its own; every
+// drawable the application sees is a framebuffer object inside that context
+// (framebuffers.h), so the back ends never deal with windows, pixel formats or readback.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace glr {
+
+struct ContextRequest {
+    enum class Profile { kAny, kCore, kCompatibility };
+    int major = 0, minor = 0;  // 0.0: the back end's default (legacy) context
+    Profile profile = Profile::kAny;
+    bool debug = false;
+    bool forward_compatible = false;
+};
+
+// One GL context of a back end; destroyed with its owner.
+class BackendContext {
+  public:
+    virtual ~BackendContext() = default;
+};
+
+class Backend {
+  public:
+    virtual ~Backend() = default;
+    // What the back end runs on, for --stats and errors: "EGL device 0", "EGL surfaceless".
+    virtual std::string description() const = 0;
+    // nullptr and `error` set when the back end cannot make such a context.
+    virtual std::unique_ptr<BackendContext> create_context(const ContextRequest &request, BackendContext *share,
+                                                           std::string &error) = 0;
+    // Makes `context` current on the calling thread; nullptr releases the current one.
+    virtual bool make_current(BackendContext *context) = 0;
+    // A GL function of the back end's library, or nullptr.
+    virtual void *proc_address(const char *name) = 0;
+};
+
+// The process's back end, chosen by GLREMOTE_BACKEND and made on first use. A back end
+// that cannot start is fatal: one `glremote: error:` line and exit 1.
+Backend &backend();
+
+// Each back end's constructor; nullptr and `error` set where it cannot start.
+std::unique_ptr<Backend> make_egl_backend(std::string &error);
+
+}  // namespace glr

@@ -1,0 +1,52 @@
+// contexts.h - GLX contexts and drawables as glremote keeps them, and what is current on
+// each thread.
+#pragma once
+
+#include <map>
+#include <memory>
+
+#include "backend.h"
+#include "fbconfigs.h"
+#include "framebuffers.h"
+#include "glr_types.h"
+#include "presenter.h"
+
+namespace glr {
+
+// A GLX drawable: for now an X window of the application's, shown by a presenter.
+struct DrawableRecord {
+    Display *display = nullptr;
+    XID id = 0;
+    const FBConfig *config = nullptr;
+    std::unique_ptr<WindowPresenter> presenter;
+};
+
+struct Context {
+    std::unique_ptr<BackendContext> backend;
+    Display *display = nullptr;
+    const FBConfig *config = nullptr;  // nullptr: a context without a config
+    // The drawables this context has been current on, as its framebuffer objects.
+    std::map<XID, std::unique_ptr<Framebuffer>> framebuffers;
+    // The application's framebuffer bindings; 0 is the drawable's (glremote's object).
+    GLuint app_draw_binding = 0, app_read_binding = 0;
+    bool ever_current = false;
+    bool destroyed = false;  // glXDestroyContext while current: freed when released
+    int current_on = 0;      // threads it is current on (0 or 1)
+};
+
+// What is current on the calling thread.
+struct Current {
+    Context *context = nullptr;
+    Display *display = nullptr;
+    XID draw = 0, read = 0;
+    Framebuffer *draw_framebuffer = nullptr, *read_framebuffer = nullptr;
+};
+Current &current();
+
+// The context behind a GLXContext handle, or nullptr if it is none of glremote's.
+Context *find_context(GLXContext handle);
+
+// The drawable record of `id` (made for a window on first use). Callers hold registry_lock().
+DrawableRecord *find_drawable(Display *display, XID id, const FBConfig *config);
+
+}  // namespace glr

@@ -1,0 +1,93 @@
+#include "displays.h"
+
+#include "xlib_internal.h"
+
+#include <algorithm>
+#include <atomic>
+
+namespace glr {
+namespace {
+
+std::map<Display *, DisplayRecord> &records() {
+    static auto *map = new std::map<Display *, DisplayRecord>;  // outlives static destructors
+    return *map;
+}
+
+int forget_display(Display *display, XExtCodes *) {
+    std::lock_guard lock(registry_lock());
+    records().erase(display);
+    return 0;
+}
+
+// Error and event codes above every extension the server has, so that glremote's GLX
+// codes never collide with a real extension's (the server has no GLX to give us any).
+void pick_codes(Display *display, DisplayRecord &record) {
+    int first_error = 0, first_event = 0;
+    int count = 0;
+    char **names = XListExtensions(display, &count);
+    for (int i = 0; i < count; ++i) {
+        int opcode = 0, event = 0, error = 0;
+        if (XQueryExtension(display, names[i], &opcode, &event, &error)) {
+            first_error = std::max(first_error, error);
+            first_event = std::max(first_event, event);
+        }
+    }
+    XFreeExtensionList(names);
+    // Each extension claims at most a few dozen codes; Xlib's numbers stop at 255 / 127.
+    record.error_base = std::clamp(first_error + 32, FirstExtensionError, 255 - 16);
+    record.event_base = std::clamp(first_event + 16, LASTEvent, 127 - 4);
+}
+
+}  // namespace
+
+std::recursive_mutex &registry_lock() {
+    static auto *lock = new std::recursive_mutex;
+    return *lock;
+}
+
+DisplayRecord &display_record(Display *display) {
+    auto [it, fresh] = records().try_emplace(display);
+    if (fresh) {
+        it->second.codes = XAddExtension(display);
+        XESetCloseDisplay(display, it->second.codes->extension, forget_display);
+        pick_codes(display, it->second);
+    }
+    return it->second;
+}
+
+const std::vector<FBConfig> &screen_configs(Display *display, int screen) {
+    static std::atomic<int> next_id{1};
+    DisplayRecord &record = display_record(display);
+    auto it = record.screens.find(screen);
+    if (it == record.screens.end()) {
+        int id = next_id.load();
+        it = record.screens.emplace(screen, make_fbconfigs(display, screen, id)).first;
+        next_id = id;
+        for (const FBConfig &c : it->second) record.visual_config.try_emplace(c.visual_id, &c);
+    }
+    return it->second;
+}
+
+const FBConfig *find_config(Display *display, GLXFBConfig handle) {
+    const auto *config = reinterpret_cast<const FBConfig *>(handle);
+    for (const auto &[screen, configs] : display_record(display).screens)
+        if (!configs.empty() && config >= configs.data() && config < configs.data() + configs.size()) return config;
+    return nullptr;
+}
+
+const FBConfig *visual_config(Display *display, VisualID visual) {
+    for (int screen = 0; screen < ScreenCount(display); ++screen) screen_configs(display, screen);
+    const auto &map = display_record(display).visual_config;
+    auto it = map.find(visual);
+    return it == map.end() ? nullptr : it->second;
+}
+
+XVisualInfo *visual_info(Display *display, const FBConfig &config) {
+    XVisualInfo pattern{};
+    pattern.visualid = config.visual_id;
+    pattern.screen = config.screen;
+    int count = 0;
+    return XGetVisualInfo(display, VisualIDMask | VisualScreenMask, &pattern, &count);
+}
+
+}  // namespace glr

@@ -1,0 +1,44 @@
+// displays.h - what glremote keeps per X display the application opens: its config table
+// per screen, which config each visual stands for, and the GLX extension's codes.
+//
+// The record lives until the application closes the display (an Xlib close hook), so a
+// new Display at the same address never sees an old one's configs.
+#pragma once
+
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include "fbconfigs.h"
+#include "glr_types.h"
+
+namespace glr {
+
+struct DisplayRecord {
+    XExtCodes *codes = nullptr;  // glremote's extension entry in Xlib (close hook, errors)
+    int error_base = 0, event_base = 0;
+    std::map<int, std::vector<FBConfig>> screens;
+    // The config a visual stands for: the one glXChooseVisual or glXGetVisualFromFBConfig
+    // picked last, else the visual's first (double-buffered, depth and stencil).
+    std::map<VisualID, const FBConfig *> visual_config;
+};
+
+// The process-wide lock of every record here, of contexts and of drawables.
+std::recursive_mutex &registry_lock();
+
+// The record of `display` (made on first use). Callers hold registry_lock().
+DisplayRecord &display_record(Display *display);
+
+// The configs of one screen (made on first use). Callers hold registry_lock().
+const std::vector<FBConfig> &screen_configs(Display *display, int screen);
+
+// A config handed out as a GLXFBConfig, if it is one of `display`'s; else nullptr.
+const FBConfig *find_config(Display *display, GLXFBConfig handle);
+
+// The config `visual` stands for, or nullptr if glremote offers none on that visual.
+const FBConfig *visual_config(Display *display, VisualID visual);
+
+// An XVisualInfo of the config's visual, for the application to XFree; nullptr if gone.
+XVisualInfo *visual_info(Display *display, const FBConfig &config);
+
+}  // namespace glr

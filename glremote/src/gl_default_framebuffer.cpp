@@ -1,0 +1,173 @@
+// gl_default_framebuffer.cpp - framebuffer 0 as the application knows it.
+//
+// The drawable is a framebuffer object of glremote's, so the few GL calls that name the
+// default framebuffer or its buffers are answered here: binding 0 binds glremote's object,
+// GL_BACK and GL_FRONT name its attachments, and queries give back what the application
+// set. Everything else goes straight to the back end's GL.
+#include <cstring>
+
+#include "contexts.h"
+#include "displays.h"
+#include "gl_overrides.h"
+#include "gl_real.h"
+#include "glr_enums.h"
+
+namespace glr {
+namespace {
+
+// The framebuffer glremote draws for `target` while the application has 0 bound; else nullptr.
+Framebuffer *default_framebuffer(GLenum target) {
+    Current &now = current();
+    if (!now.context) return nullptr;
+    if (target == GL_READ_FRAMEBUFFER)
+        return now.context->app_read_binding == 0 ? now.read_framebuffer : nullptr;
+    return now.context->app_draw_binding == 0 ? now.draw_framebuffer : nullptr;
+}
+
+GLenum default_attachment(Framebuffer &framebuffer, GLenum attachment) {
+    switch (attachment) {
+    case GL_DEPTH: return GL_DEPTH_ATTACHMENT;
+    case GL_STENCIL: return GL_STENCIL_ATTACHMENT;
+    default: return framebuffer.attachment(attachment);
+    }
+}
+
+// The value glremote answers for `pname`, where it differs from the object's own.
+bool default_framebuffer_value(GLenum pname, GLint64 &value) {
+    Current &now = current();
+    if (!now.context) return false;
+    switch (pname) {
+    case GL_DRAW_FRAMEBUFFER_BINDING: value = now.context->app_draw_binding; return true;
+    case GL_READ_FRAMEBUFFER_BINDING: value = now.context->app_read_binding; return true;
+    }
+    if (Framebuffer *draw = default_framebuffer(GL_DRAW_FRAMEBUFFER)) {
+        switch (pname) {
+        case GL_DRAW_BUFFER:
+        case GL_DRAW_BUFFER0: value = draw->draw_buffer; return true;
+        case GL_DOUBLEBUFFER: value = draw->double_buffered(); return true;
+        }
+    }
+    if (Framebuffer *read = default_framebuffer(GL_READ_FRAMEBUFFER); read && pname == GL_READ_BUFFER) {
+        value = read->read_buffer;
+        return true;
+    }
+    return false;
+}
+
+template <typename T, typename Real>
+void get(GLenum pname, T *data, Real real) {
+    real(pname, data);
+    GLint64 value = 0;
+    if (data && default_framebuffer_value(pname, value)) *data = static_cast<T>(value);
+}
+
+void bind_framebuffer(GLenum target, GLuint framebuffer) {
+    Current &now = current();
+    if (now.context) {
+        if (target == GL_FRAMEBUFFER || target == GL_DRAW_FRAMEBUFFER) now.context->app_draw_binding = framebuffer;
+        if (target == GL_FRAMEBUFFER || target == GL_READ_FRAMEBUFFER) now.context->app_read_binding = framebuffer;
+    }
+    if (framebuffer != 0 || !now.context) {
+        gl().BindFramebuffer(target, framebuffer);
+        return;
+    }
+    if (target == GL_FRAMEBUFFER || target == GL_DRAW_FRAMEBUFFER)
+        gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, now.draw_framebuffer ? now.draw_framebuffer->name() : 0);
+    if (target == GL_FRAMEBUFFER || target == GL_READ_FRAMEBUFFER)
+        gl().BindFramebuffer(GL_READ_FRAMEBUFFER, now.read_framebuffer ? now.read_framebuffer->name() : 0);
+    if (target != GL_FRAMEBUFFER && target != GL_DRAW_FRAMEBUFFER && target != GL_READ_FRAMEBUFFER)
+        gl().BindFramebuffer(target, 0);  // GL's own error
+}
+
+}  // namespace
+}  // namespace glr
+
+using namespace glr;
+
+#define GLR_GL_EXPORT extern "C" __attribute__((visibility("default")))
+
+GLR_GL_EXPORT void glBindFramebuffer(GLenum target, GLuint framebuffer) { bind_framebuffer(target, framebuffer); }
+GLR_GL_EXPORT void glBindFramebufferEXT(GLenum target, GLuint framebuffer) { bind_framebuffer(target, framebuffer); }
+
+GLR_GL_EXPORT void glDrawBuffer(GLenum buf) {
+    Framebuffer *framebuffer = default_framebuffer(GL_DRAW_FRAMEBUFFER);
+    const GLenum attachment = framebuffer ? framebuffer->attachment(buf) : 0;
+    if (!framebuffer || attachment == 0) {
+        gl().DrawBuffer(buf);  // an application object's, or a name the drawable lacks: GL's error
+        return;
+    }
+    gl().DrawBuffer(attachment);
+    framebuffer->draw_buffer = buf;
+}
+
+GLR_GL_EXPORT void glDrawBuffers(GLsizei n, const GLenum *bufs) {
+    Framebuffer *framebuffer = default_framebuffer(GL_DRAW_FRAMEBUFFER);
+    // The default framebuffer takes one buffer name, of its own (GL 4.6, 17.4.1).
+    const GLenum attachment = framebuffer && n == 1 ? framebuffer->attachment(bufs[0]) : 0;
+    if (attachment == 0) {
+        gl().DrawBuffers(n, bufs);
+        return;
+    }
+    gl().DrawBuffers(1, &attachment);
+    framebuffer->draw_buffer = bufs[0];
+}
+
+GLR_GL_EXPORT void glReadBuffer(GLenum src) {
+    Framebuffer *framebuffer = default_framebuffer(GL_READ_FRAMEBUFFER);
+    const GLenum attachment = framebuffer ? framebuffer->attachment(src) : 0;
+    if (!framebuffer || attachment == 0 || src == GL_FRONT_AND_BACK) {
+        gl().ReadBuffer(src);
+        return;
+    }
+    gl().ReadBuffer(attachment);
+    framebuffer->read_buffer = src;
+}
+
+GLR_GL_EXPORT void glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname,
+                                                         GLint *params) {
+    Framebuffer *framebuffer = default_framebuffer(target == GL_FRAMEBUFFER ? GL_DRAW_FRAMEBUFFER : target);
+    const GLenum mapped = framebuffer ? default_attachment(*framebuffer, attachment) : 0;
+    if (mapped == 0) {
+        gl().GetFramebufferAttachmentParameteriv(target, attachment, pname, params);
+        return;
+    }
+    gl().GetFramebufferAttachmentParameteriv(target, mapped, pname, params);
+    if (pname == GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE && *params == GL_RENDERBUFFER) *params = GL_FRAMEBUFFER_DEFAULT;
+}
+
+GLR_GL_EXPORT void glGetIntegerv(GLenum pname, GLint *data) { get(pname, data, gl().GetIntegerv); }
+GLR_GL_EXPORT void glGetInteger64v(GLenum pname, GLint64 *data) { get(pname, data, gl().GetInteger64v); }
+GLR_GL_EXPORT void glGetFloatv(GLenum pname, GLfloat *data) { get(pname, data, gl().GetFloatv); }
+GLR_GL_EXPORT void glGetDoublev(GLenum pname, GLdouble *data) { get(pname, data, gl().GetDoublev); }
+GLR_GL_EXPORT void glGetBooleanv(GLenum pname, GLboolean *data) {
+    gl().GetBooleanv(pname, data);
+    GLint64 value = 0;
+    if (data && default_framebuffer_value(pname, value)) *data = value != 0 ? GL_TRUE : GL_FALSE;
+}
+
+namespace glr {
+
+glr_proc gl_override(const char *name) {
+    static const struct {
+        const char *name;
+        glr_proc function;
+    } kOverrides[] = {
+        {"glBindFramebuffer", reinterpret_cast<glr_proc>(glBindFramebuffer)},
+        {"glBindFramebufferEXT", reinterpret_cast<glr_proc>(glBindFramebufferEXT)},
+        {"glDrawBuffer", reinterpret_cast<glr_proc>(glDrawBuffer)},
+        {"glDrawBuffers", reinterpret_cast<glr_proc>(glDrawBuffers)},
+        {"glDrawBuffersARB", reinterpret_cast<glr_proc>(glDrawBuffers)},
+        {"glReadBuffer", reinterpret_cast<glr_proc>(glReadBuffer)},
+        {"glGetFramebufferAttachmentParameteriv", reinterpret_cast<glr_proc>(glGetFramebufferAttachmentParameteriv)},
+        {"glGetIntegerv", reinterpret_cast<glr_proc>(glGetIntegerv)},
+        {"glGetInteger64v", reinterpret_cast<glr_proc>(glGetInteger64v)},
+        {"glGetFloatv", reinterpret_cast<glr_proc>(glGetFloatv)},
+        {"glGetDoublev", reinterpret_cast<glr_proc>(glGetDoublev)},
+        {"glGetBooleanv", reinterpret_cast<glr_proc>(glGetBooleanv)},
+    };
+    for (const auto &entry : kOverrides)
+        if (std::strcmp(entry.name, name) == 0) return entry.function;
+    return nullptr;
+}
+
+}  // namespace glr

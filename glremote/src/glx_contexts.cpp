@@ -1,0 +1,224 @@
+// glx_contexts.cpp - GLX contexts on the back end, and making them current on drawables.
+#include <memory>
+#include <vector>
+
+#include "contexts.h"
+#include "displays.h"
+#include "gl_real.h"
+#include "glr_enums.h"
+#include "glr_runtime.h"
+#include "log.h"
+
+namespace glr {
+namespace {
+
+std::vector<std::unique_ptr<Context>> &contexts() {
+    static auto *list = new std::vector<std::unique_ptr<Context>>;
+    return *list;
+}
+
+std::map<std::pair<Display *, XID>, std::unique_ptr<DrawableRecord>> &drawables() {
+    static auto *map = new std::map<std::pair<Display *, XID>, std::unique_ptr<DrawableRecord>>;
+    return *map;
+}
+
+// Frees a context that is current nowhere. Its framebuffer objects die with it in the back
+// end; deleting them through GL would need it current, and another context may be.
+void free_context(Context *context) {
+    for (auto &[id, framebuffer] : context->framebuffers) framebuffer->abandon();
+    auto &list = contexts();
+    for (auto it = list.begin(); it != list.end(); ++it) {
+        if (it->get() == context) {
+            list.erase(it);
+            return;
+        }
+    }
+}
+
+GLXContext create_context(Display *display, const FBConfig *config, GLXContext share_handle,
+                          const ContextRequest &request) {
+    std::lock_guard lock(registry_lock());
+    Context *share = share_handle ? find_context(share_handle) : nullptr;
+    if (share_handle && !share) return nullptr;
+    std::string error;
+    auto context = std::make_unique<Context>();
+    context->backend = backend().create_context(request, share ? share->backend.get() : nullptr, error);
+    if (!context->backend) return nullptr;  // as GLX fails a version it lacks (programs try several)
+    context->display = display;
+    context->config = config;
+    contexts().push_back(std::move(context));
+    return reinterpret_cast<GLXContext>(contexts().back().get());
+}
+
+// The framebuffer of `id` in `context`, made or resized to the window's size now.
+Framebuffer *framebuffer_for(Context &context, Display *display, XID id) {
+    DrawableRecord *drawable = find_drawable(display, id, context.config);
+    int width = 0, height = 0;
+    if (!drawable || !drawable->presenter->window_size(width, height)) return nullptr;
+    auto &slot = context.framebuffers[id];
+    if (!slot) slot = std::make_unique<Framebuffer>(*drawable->config, width, height);
+    slot->resize(width, height);
+    return slot.get();
+}
+
+void release_current() {
+    Current &now = current();
+    if (!now.context) return;
+    backend().make_current(nullptr);
+    now.context->current_on = 0;
+    if (now.context->destroyed) free_context(now.context);
+    now = Current{};
+}
+
+Bool make_current(Display *display, GLXDrawable draw, GLXDrawable read, GLXContext handle) {
+    std::lock_guard lock(registry_lock());
+    Current &now = current();
+    if (handle == nullptr) {
+        release_current();
+        return True;
+    }
+    Context *context = find_context(handle);
+    if (!context || (draw == None) != (read == None)) return False;
+    if (context->current_on && now.context != context) return False;  // current in another thread
+    if (now.context != context) {
+        release_current();
+        if (!backend().make_current(context->backend.get())) return False;
+        context->current_on = 1;
+    }
+    now.context = context;
+    now.display = display;
+    now.draw = draw;
+    now.read = read;
+    now.draw_framebuffer = draw ? framebuffer_for(*context, display, draw) : nullptr;
+    now.read_framebuffer = read ? framebuffer_for(*context, display, read) : nullptr;
+    if (draw && (!now.draw_framebuffer || !now.read_framebuffer)) {
+        release_current();
+        return False;
+    }
+    if (context->app_draw_binding == 0)
+        gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, now.draw_framebuffer ? now.draw_framebuffer->name() : 0);
+    if (context->app_read_binding == 0)
+        gl().BindFramebuffer(GL_READ_FRAMEBUFFER, now.read_framebuffer ? now.read_framebuffer->name() : 0);
+    if (!context->ever_current && now.draw_framebuffer) {
+        // GLX: a context's viewport and scissor start as its first drawable's size.
+        context->ever_current = true;
+        gl().Viewport(0, 0, now.draw_framebuffer->width(), now.draw_framebuffer->height());
+        gl().Scissor(0, 0, now.draw_framebuffer->width(), now.draw_framebuffer->height());
+    }
+    return True;
+}
+
+}  // namespace
+
+Current &current() {
+    thread_local Current state;
+    return state;
+}
+
+Context *find_context(GLXContext handle) {
+    for (const auto &context : contexts())
+        if (reinterpret_cast<GLXContext>(context.get()) == handle && !context->destroyed) return context.get();
+    return nullptr;
+}
+
+DrawableRecord *find_drawable(Display *display, XID id, const FBConfig *config) {
+    auto &slot = drawables()[{display, id}];
+    if (!slot) {
+        if (!config) return nullptr;
+        slot = std::make_unique<DrawableRecord>();
+        slot->display = display;
+        slot->id = id;
+        slot->config = config;
+        slot->presenter = std::make_unique<WindowPresenter>(display, id);
+    }
+    return slot.get();
+}
+
+}  // namespace glr
+
+using namespace glr;
+
+GLR_IMPL GLXContext glr_glXCreateContext(Display *dpy, XVisualInfo *vis, GLXContext shareList, Bool) {
+    std::lock_guard lock(registry_lock());
+    const FBConfig *config = vis ? visual_config(dpy, vis->visualid) : nullptr;
+    return config ? create_context(dpy, config, shareList, ContextRequest{}) : nullptr;
+}
+
+GLR_IMPL GLXContext glr_glXCreateNewContext(Display *dpy, GLXFBConfig config, int render_type, GLXContext share_list,
+                                            Bool) {
+    std::lock_guard lock(registry_lock());
+    const FBConfig *found = find_config(dpy, config);
+    if (!found || render_type != GLX_RGBA_TYPE) return nullptr;
+    return create_context(dpy, found, share_list, ContextRequest{});
+}
+
+GLR_IMPL GLXContext glr_glXCreateContextAttribsARB(Display *dpy, GLXFBConfig config, GLXContext share_context, Bool,
+                                                   const int *attrib_list) {
+    std::lock_guard lock(registry_lock());
+    const FBConfig *found = find_config(dpy, config);
+    if (!found) return nullptr;
+    ContextRequest request;
+    for (const int *p = attrib_list; p != nullptr && *p != None; p += 2) {
+        switch (p[0]) {
+        case GLX_CONTEXT_MAJOR_VERSION_ARB: request.major = p[1]; break;
+        case GLX_CONTEXT_MINOR_VERSION_ARB: request.minor = p[1]; break;
+        case GLX_CONTEXT_FLAGS_ARB:
+            request.debug = p[1] & GLX_CONTEXT_DEBUG_BIT_ARB;
+            request.forward_compatible = p[1] & GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB;
+            break;
+        case GLX_CONTEXT_PROFILE_MASK_ARB:
+            if (p[1] == GLX_CONTEXT_CORE_PROFILE_BIT_ARB) request.profile = ContextRequest::Profile::kCore;
+            else if (p[1] == GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB)
+                request.profile = ContextRequest::Profile::kCompatibility;
+            else return nullptr;
+            break;
+        case GLX_RENDER_TYPE:
+            if (p[1] != GLX_RGBA_TYPE) return nullptr;
+            break;
+        default: return nullptr;
+        }
+    }
+    // GLX_ARB_create_context: a version below 3.2 has no profile; the default is 1.0.
+    if (request.major > 0 && request.major * 10 + request.minor < 32 &&
+        request.profile != ContextRequest::Profile::kAny)
+        request.profile = ContextRequest::Profile::kAny;
+    return create_context(dpy, found, share_context, request);
+}
+
+GLR_IMPL void glr_glXDestroyContext(Display *, GLXContext ctx) {
+    std::lock_guard lock(registry_lock());
+    Context *context = find_context(ctx);
+    if (!context) return;
+    if (context->current_on) context->destroyed = true;  // freed once released
+    else free_context(context);
+}
+
+GLR_IMPL Bool glr_glXMakeCurrent(Display *dpy, GLXDrawable drawable, GLXContext ctx) {
+    return make_current(dpy, drawable, drawable, ctx);
+}
+
+GLR_IMPL Bool glr_glXMakeContextCurrent(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx) {
+    return make_current(dpy, draw, read, ctx);
+}
+
+GLR_IMPL GLXContext glr_glXGetCurrentContext(void) { return reinterpret_cast<GLXContext>(current().context); }
+GLR_IMPL GLXDrawable glr_glXGetCurrentDrawable(void) { return current().draw; }
+GLR_IMPL GLXDrawable glr_glXGetCurrentReadDrawable(void) { return current().read; }
+GLR_IMPL Display *glr_glXGetCurrentDisplay(void) { return current().display; }
+
+GLR_IMPL Bool glr_glXIsDirect(Display *, GLXContext ctx) {
+    std::lock_guard lock(registry_lock());
+    return find_context(ctx) != nullptr;
+}
+
+GLR_IMPL int glr_glXQueryContext(Display *, GLXContext ctx, int attribute, int *value) {
+    std::lock_guard lock(registry_lock());
+    Context *context = find_context(ctx);
+    if (!context) return GLX_BAD_CONTEXT;
+    switch (attribute) {
+    case GLX_FBCONFIG_ID: *value = context->config->id; return Success;
+    case GLX_RENDER_TYPE: *value = GLX_RGBA_TYPE; return Success;
+    case GLX_SCREEN: *value = context->config->screen; return Success;
+    default: return GLX_BAD_ATTRIBUTE;
+    }
+}

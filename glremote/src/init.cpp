@@ -1,0 +1,31 @@
+// init.cpp - the back end, chosen once per process, and the library's start.
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+
+#include "backend.h"
+#include "log.h"
+#include "stats.h"
+
+namespace glr {
+
+Backend &backend() {
+    static Backend *chosen = nullptr;
+    static std::once_flag once;
+    std::call_once(once, [] {
+        const char *name = std::getenv("GLREMOTE_BACKEND");
+        if (name == nullptr || *name == '\0') name = "egl";
+        std::string error;
+        std::unique_ptr<Backend> made;
+        if (std::strcmp(name, "egl") == 0) made = make_egl_backend(error);
+        else fatal("GLREMOTE_BACKEND: unknown back end '%s' (this build has: egl)", name);
+        if (!made) fatal("back end %s: %s", name, error.c_str());
+        stats().set_backend(made->description().c_str());
+        chosen = made.release();  // never destroyed: exit handlers may still draw
+    });
+    return *chosen;
+}
+
+}  // namespace glr
+
+__attribute__((constructor)) static void glremote_start() { glr::install_stats_report(); }

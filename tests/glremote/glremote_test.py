@@ -1,0 +1,258 @@
+"""glremote end to end, headless: programs run under the launcher on an Xvfb without GLX
+(`-extension GLX`), checked against what the same programs do directly on an Xvfb with
+GLX, against glx.xml read here with xml.etree, and against the X server's own pixels.
+
+    glremote_test.py --launcher PATH --lib PATH --scene PATH --glewinfo PATH --glx-xml PATH CASE
+
+Cases: glxinfo, glxgears, pixels, entries, launcher_errors. Exit 0 on success, 1 with the
+reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
+"""
+import argparse
+import ctypes
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracle"))
+from xserver import PrivateXvfb  # noqa: E402
+
+SCREEN = "1920x1200x24"
+SKIP = 77
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    if not condition:
+        raise Failure(message)
+
+
+class Servers:
+    """The two displays of a test: one without GLX (glremote's), one with (the direct run's)."""
+
+    def __init__(self, folder):
+        self.without_glx = PrivateXvfb(folder, screen=SCREEN, extra_args=("-extension", "GLX"))
+        self.with_glx = PrivateXvfb(folder, screen=SCREEN)
+
+    def stop(self):
+        self.without_glx.stop()
+        self.with_glx.stop()
+
+
+def environment(display):
+    env = dict(os.environ)
+    env["DISPLAY"] = display
+    for name in ("LD_PRELOAD", "GLREMOTE_BACKEND", "GLREMOTE_STATS", "GLREMOTE_LIB"):
+        env.pop(name, None)
+    return env
+
+
+def run(command, display, timeout=60):
+    return subprocess.run(command, env=environment(display), capture_output=True, text=True, timeout=timeout)
+
+
+def needs(program):
+    if shutil.which(program) is None:
+        print(f"SKIP: {program} is not installed (mesa-utils)")
+        sys.exit(SKIP)
+
+
+def stats_line(stderr):
+    lines = [line for line in stderr.splitlines() if line.startswith("glremote: stats:")]
+    check(len(lines) == 1, f"expected one stats line, got {len(lines)}:\n{stderr}")
+    return lines[0]
+
+
+# --- cases ---------------------------------------------------------------------------------
+
+def case_glxinfo(args, servers, _work):
+    """glxinfo -B exits 0 on the server without GLX and names the back end's renderer: the
+    one our glewinfo reports on the same EGL platform, a context glremote did not make."""
+    needs("glxinfo")
+    direct = run(["glxinfo", "-B"], servers.without_glx.display)
+    check("OpenGL renderer string" not in direct.stdout,
+          "glxinfo -B worked on the server without GLX: the test's premise is wrong")
+    result = run([args.launcher, "--stats", "--", "glxinfo", "-B"], servers.without_glx.display)
+    check(result.returncode == 0, f"glremote -- glxinfo -B: exit {result.returncode}\n{result.stderr}")
+    check("direct rendering: Yes" in result.stdout, f"no direct rendering:\n{result.stdout}")
+    platform = "device" if "back end EGL device" in result.stderr else "surfaceless"
+    oracle = subprocess.run([args.glewinfo, "-platform", "egl", "-display", platform],
+                            capture_output=True, text=True, timeout=60)
+    match = re.search(r"^Running on a (.*) from (.*)$", oracle.stdout, re.MULTILINE)
+    check(match, f"glewinfo -platform egl named no renderer:\n{oracle.stdout[:400]}{oracle.stderr}")
+    renderer = re.search(r"^OpenGL renderer string: (.*)$", result.stdout, re.MULTILINE)
+    check(renderer and renderer.group(1) == match.group(1),
+          f"glxinfo's renderer {renderer and renderer.group(1)!r} is not EGL's {match.group(1)!r}")
+    for profile in ("core profile version string", "version string"):
+        check(re.search(rf"^OpenGL {profile}: \d\.\d", result.stdout, re.MULTILINE),
+              f"no 'OpenGL {profile}' line:\n{result.stdout}")
+    print(f"glxinfo -B under glremote: renderer {renderer.group(1)}")
+
+
+def case_glxgears(args, servers, _work):
+    """glxgears runs 3 s, delivers at least 10 frames by --stats, and ends on SIGTERM with
+    the signal's own status, the stats printed on the way out."""
+    needs("glxgears")
+    process = subprocess.Popen([args.launcher, "--stats", "--", "glxgears"],
+                               env=environment(servers.without_glx.display),
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(3)
+    if process.poll() is not None:
+        raise Failure(f"glxgears ended early:\n{process.communicate()[1]}")
+    process.send_signal(signal.SIGTERM)
+    try:
+        _out, err = process.communicate(timeout=5)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        raise Failure("glxgears did not end within 5 s of SIGTERM")
+    check(process.returncode == -signal.SIGTERM, f"glxgears ended with {process.returncode}, not SIGTERM")
+    line = stats_line(err)
+    frames = int(re.search(r"(\d+) frames delivered", line).group(1))
+    check(frames >= 10, f"only {frames} frames delivered in 3 s: {line}")
+    print(f"glxgears, 3 s under glremote: {line}")
+
+
+def read_ppm(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    match = re.match(rb"P6\n(\d+) (\d+)\n255\n", data)
+    check(match, f"{path} is not a binary PPM")
+    width, height = int(match.group(1)), int(match.group(2))
+    pixels = data[match.end():]
+    check(len(pixels) == width * height * 3, f"{path}: {len(pixels)} bytes for {width}x{height}")
+    return width, height, pixels
+
+
+def compare(a, b):
+    """(pixels that differ, the largest difference of one channel)."""
+    different = [i for i in range(0, len(a), 3) if a[i:i + 3] != b[i:i + 3]]
+    worst = max((abs(a[i + c] - b[i + c]) for i in different for c in range(3)), default=0)
+    return len(different), worst
+
+
+def case_pixels(args, servers, work):
+    """The double-buffered scene: the window's pixels under glremote on the server without
+    GLX against the window's pixels of the direct run on GLX. Never more than 1 LSB apart:
+    glremote renders into an RGBA8 framebuffer object, the direct run into the window's
+    BGRA8 buffer, and llvmpipe's blending rounds a rare pixel differently between the two
+    (the direct run drawn through an RGBA8 framebuffer object gives glremote's pixels)."""
+    direct_ppm = os.path.join(work, "direct.ppm")
+    remote_ppm = os.path.join(work, "glremote.ppm")
+    for size in ("256x192", "301x77"):
+        direct = run([args.scene, "--size", size, direct_ppm], servers.with_glx.display)
+        check(direct.returncode == 0, f"direct run: exit {direct.returncode}\n{direct.stderr}")
+        remote = run([args.launcher, "--", args.scene, "--size", size, remote_ppm], servers.without_glx.display)
+        check(remote.returncode == 0, f"under glremote: exit {remote.returncode}\n{remote.stderr}")
+        check(remote.stderr == "", f"under glremote, messages:\n{remote.stderr}")
+        w, h, reference = read_ppm(direct_ppm)
+        _w, _h, image = read_ppm(remote_ppm)
+        colors = len({reference[i:i + 3] for i in range(0, len(reference), 3)})
+        check(colors > 1000, f"the direct image has only {colors} colors: not the scene")
+        different, worst = compare(reference, image)
+        check(worst <= 1, f"{size}: {different} of {w * h} pixels differ, by up to {worst} LSB")
+        print(f"{size}: {different} of {w * h} pixels differ, by at most {worst} LSB ({colors} colors)")
+
+
+def glx_commands(glx_xml):
+    root = ET.parse(glx_xml).getroot()
+    return sorted(c.find("proto/name").text for c in root.find("commands").findall("command"))
+
+
+def glx_extension_commands(glx_xml):
+    root = ET.parse(glx_xml).getroot()
+    return {e.get("name"): [c.get("name") for c in e.iter("command")]
+            for e in root.iter("extension")}
+
+
+def case_entries(args, _servers, _work):
+    """Every GLX command of glx.xml is an exported entry of libglremote.so; every
+    extension glXQueryExtensionsString names has all its commands implemented (not NULL
+    from glXGetProcAddress), and the core GLX 1.4 commands glxinfo and glxgears use are."""
+    lib = ctypes.CDLL(args.lib)
+    commands = glx_commands(args.glx_xml)
+    missing = [name for name in commands if not hasattr(lib, name)
+               and name not in ("glXAssociateDMPbufferSGIX", "glXCreateGLXVideoSourceSGIX")]
+    check(not missing, f"{len(missing)} GLX commands have no entry: {missing[:8]}")
+    lib.glXQueryExtensionsString.restype = ctypes.c_char_p
+    lib.glXQueryExtensionsString.argtypes = [ctypes.c_void_p, ctypes.c_int]
+    advertised = lib.glXQueryExtensionsString(None, 0).decode().split()
+    lib.glXGetProcAddressARB.restype = ctypes.c_void_p
+    lib.glXGetProcAddressARB.argtypes = [ctypes.c_char_p]
+
+    def implemented(name):
+        return lib.glXGetProcAddressARB(name.encode()) is not None
+
+    extensions = glx_extension_commands(args.glx_xml)
+    for extension in advertised:
+        check(extension in extensions, f"advertised {extension} is not in glx.xml")
+        lacking = [c for c in extensions[extension] if not implemented(c)]
+        check(not lacking, f"{extension} is advertised but {lacking} are not implemented")
+    used = ["glXChooseVisual", "glXCreateContext", "glXMakeCurrent", "glXSwapBuffers", "glXChooseFBConfig",
+            "glXGetFBConfigAttrib", "glXGetVisualFromFBConfig", "glXCreateNewContext", "glXQueryDrawable",
+            "glXIsDirect", "glXDestroyContext", "glXGetConfig", "glXQueryExtensionsString"]
+    check(all(implemented(c) for c in used), f"not implemented: {[c for c in used if not implemented(c)]}")
+    unimplemented = [c for c in commands if hasattr(lib, c) and not implemented(c)]
+    check(implemented("glXGetProcAddressARB") and "glXCreatePbuffer" in unimplemented,
+          "glXGetProcAddress answers for commands glremote does not implement yet")
+    print(f"{len(commands)} GLX commands exported; {len(commands) - len(unimplemented)} implemented; "
+          f"advertised: {' '.join(advertised)}")
+
+
+def case_launcher_errors(args, servers, _work):
+    """Bad input: one `glremote: error:` line and a non-zero exit, never PROGRAM run."""
+    cases = [
+        (["--backend", "vulkan", "--", "true"], servers.without_glx.display, "--backend"),
+        (["--bogus", "--", "true"], servers.without_glx.display, "--bogus"),
+        (["--render-display", ":1", "--", "true"], servers.without_glx.display, "--render-display"),
+        (["--"], servers.without_glx.display, "PROGRAM"),
+        (["--", "true"], "", "DISPLAY"),
+        (["--", "/nonexistent/program"], servers.without_glx.display, "/nonexistent/program"),
+    ]
+    for options, display, where in cases:
+        result = run([args.launcher, *options], display)
+        lines = result.stderr.splitlines()
+        check(result.returncode != 0, f"glremote {' '.join(options)}: exit 0")
+        check(len(lines) == 1 and lines[0].startswith(f"glremote: error: {where}"),
+              f"glremote {' '.join(options)}: not one error line about {where}:\n{result.stderr}")
+    help_text = run([args.launcher, "--help"], servers.without_glx.display)
+    check(help_text.returncode == 0 and "--backend" in help_text.stdout and "--stats" in help_text.stdout,
+          "glremote --help does not show the options")
+    print(f"{len(cases)} bad command lines, one error line each")
+
+
+CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels,
+         "entries": case_entries, "launcher_errors": case_launcher_errors}
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--launcher", required=True)
+    parser.add_argument("--lib", required=True)
+    parser.add_argument("--scene", required=True)
+    parser.add_argument("--glewinfo", required=True)
+    parser.add_argument("--glx-xml", required=True)
+    parser.add_argument("case", choices=sorted(CASES))
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix=f"glremote-{args.case}-") as work:
+        servers = Servers(work) if args.case != "entries" else None
+        try:
+            CASES[args.case](args, servers, work)
+        except Failure as e:
+            print(f"FAIL: {e}")
+            return 1
+        finally:
+            if servers:
+                servers.stop()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
