@@ -9,8 +9,8 @@ find_package(X11 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 add_library(glremote_lib SHARED
   src/backend_egl.cpp src/displays.cpp src/fbconfigs.cpp src/framebuffers.cpp src/gl_default_framebuffer.cpp
-  src/gl_real.cpp src/glx_configs.cpp src/glx_contexts.cpp src/glx_drawables.cpp src/glx_queries.cpp
-  src/init.cpp src/log.cpp src/presenter.cpp src/stats.cpp src/x_errors.cpp
+  src/gl_real.cpp src/glx_configs.cpp src/glx_contexts.cpp src/glx_drawables.cpp src/glx_errors.cpp src/glx_queries.cpp
+  src/init.cpp src/log.cpp src/presenter.cpp src/stats.cpp
   "${gen}/glr_entries.c")
 add_dependencies(glremote_lib glremote_generate)
 preloaded_library_sanitizers(glremote_lib)

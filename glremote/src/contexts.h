@@ -46,6 +46,14 @@ Current &current();
 // The context behind a GLXContext handle, or nullptr if it is none of glremote's.
 Context *find_context(GLXContext handle);
 
+// Shows the current drawable's front buffer in its window if the program draws into it (a
+// single-buffered drawable, or GL_FRONT as the draw buffer): at glFlush, glFinish,
+// glXWaitGL and when the context is released.
+void show_front_buffer();
+
+// Resizes the current drawables' framebuffers to their windows' sizes now.
+void follow_window_size();
+
 // The drawable record of `id` (made for a window on first use). Callers hold registry_lock().
 DrawableRecord *find_drawable(Display *display, XID id, const FBConfig *config);
 

@@ -1,6 +1,6 @@
 #include "displays.h"
 
-#include "xlib_internal.h"
+#include "glx_errors.h"
 
 #include <algorithm>
 #include <atomic>
@@ -15,27 +15,35 @@ std::map<Display *, DisplayRecord> &records() {
 
 int forget_display(Display *display, XExtCodes *) {
     std::lock_guard lock(registry_lock());
+    forget_drawables(display);
+    auto it = records().find(display);
+    if (it != records().end() && it->second.presentation) XCloseDisplay(it->second.presentation);
     records().erase(display);
     return 0;
 }
 
-// Error and event codes above every extension the server has, so that glremote's GLX
-// codes never collide with a real extension's (the server has no GLX to give us any).
+// Every X error on glremote's own connection is dropped (False: not for the handler).
+Bool drop_error(Display *, XErrorEvent *, xError *) { return False; }
+
+// Numbers above every extension the server has, so that glremote's GLX codes never
+// collide with a real extension's (the server has no GLX to give us any).
 void pick_codes(Display *display, DisplayRecord &record) {
-    int first_error = 0, first_event = 0;
+    int major_opcode = 0, first_error = 0, first_event = 0;
     int count = 0;
     char **names = XListExtensions(display, &count);
     for (int i = 0; i < count; ++i) {
         int opcode = 0, event = 0, error = 0;
         if (XQueryExtension(display, names[i], &opcode, &event, &error)) {
+            major_opcode = std::max(major_opcode, opcode);
             first_error = std::max(first_error, error);
             first_event = std::max(first_event, event);
         }
     }
     XFreeExtensionList(names);
     // Each extension claims at most a few dozen codes; Xlib's numbers stop at 255 / 127.
-    record.error_base = std::clamp(first_error + 32, FirstExtensionError, 255 - 16);
-    record.event_base = std::clamp(first_event + 16, LASTEvent, 127 - 4);
+    record.major_opcode = std::clamp(major_opcode + 1, 128, 255);
+    record.error_base = std::clamp(first_error + 32, FirstExtensionError, 255 - __GLX_NUMBER_ERRORS);
+    record.event_base = std::clamp(first_event + 16, LASTEvent, 127 - __GLX_NUMBER_EVENTS);
 }
 
 }  // namespace
@@ -53,6 +61,16 @@ DisplayRecord &display_record(Display *display) {
         pick_codes(display, it->second);
     }
     return it->second;
+}
+
+Display *presentation_display(Display *display) {
+    DisplayRecord &record = display_record(display);
+    if (!record.presentation) {
+        record.presentation = XOpenDisplay(DisplayString(display));
+        if (!record.presentation) return nullptr;
+        for (int code = 1; code < 256; ++code) XESetWireToError(record.presentation, code, drop_error);
+    }
+    return record.presentation;
 }
 
 const std::vector<FBConfig> &screen_configs(Display *display, int screen) {

@@ -16,7 +16,13 @@ namespace glr {
 
 struct DisplayRecord {
     XExtCodes *codes = nullptr;  // glremote's extension entry in Xlib (close hook, errors)
-    int error_base = 0, event_base = 0;
+    // glremote's own connection to the same server, for frames: its X errors (a window the
+    // program destroyed) are dropped, the program's handler never sees them. Opened on
+    // first use, closed with the program's.
+    Display *presentation = nullptr;
+    // GLX's numbers on this display, above every extension the server has: the major
+    // opcode its errors name, its first error and first event.
+    int major_opcode = 0, error_base = 0, event_base = 0;
     std::map<int, std::vector<FBConfig>> screens;
     // The config a visual stands for: the one glXChooseVisual or glXGetVisualFromFBConfig
     // picked last, else the visual's first (double-buffered, depth and stencil).
@@ -28,6 +34,13 @@ std::recursive_mutex &registry_lock();
 
 // The record of `display` (made on first use). Callers hold registry_lock().
 DisplayRecord &display_record(Display *display);
+
+// glremote's own connection to `display`'s server; nullptr if it cannot be opened.
+// Callers hold registry_lock().
+Display *presentation_display(Display *display);
+
+// Called when the program closes `display`, before its record goes: drops what refers to it.
+void forget_drawables(Display *display);
 
 // The configs of one screen (made on first use). Callers hold registry_lock().
 const std::vector<FBConfig> &screen_configs(Display *display, int screen);

@@ -1,16 +1,29 @@
 #include "framebuffers.h"
 
+#include <utility>
+
 #include "gl_real.h"
-#include "log.h"
 
 namespace glr {
+
+BindingGuard::BindingGuard() {
+    gl().GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_);
+    gl().GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_);
+    gl().GetIntegerv(GL_RENDERBUFFER_BINDING, &renderbuffer_);
+}
+
+BindingGuard::~BindingGuard() {
+    gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_));
+    gl().BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_));
+    gl().BindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(renderbuffer_));
+}
 
 Framebuffer::Framebuffer(const FBConfig &config, int width, int height)
     : width_(width), height_(height), double_buffered_(config.double_buffer), depth_(config.depth),
       stencil_(config.stencil) {
     if (!double_buffered_) draw_buffer = read_buffer = GL_FRONT;
     gl().GenFramebuffers(1, &fbo_);
-    gl().GenRenderbuffers(1, &color_);
+    gl().GenRenderbuffers(double_buffered_ ? 2 : 1, color_);
     if (depth_ > 0 || stencil_ > 0) gl().GenRenderbuffers(1, &depth_stencil_);
     allocate();
 }
@@ -18,8 +31,8 @@ Framebuffer::Framebuffer(const FBConfig &config, int width, int height)
 Framebuffer::~Framebuffer() {
     if (fbo_ == 0) return;  // abandoned
     gl().DeleteFramebuffers(1, &fbo_);
-    GLuint renderbuffers[] = {color_, depth_stencil_};
-    gl().DeleteRenderbuffers(depth_stencil_ ? 2 : 1, renderbuffers);
+    const GLuint renderbuffers[] = {color_[0], color_[1], depth_stencil_};
+    gl().DeleteRenderbuffers(3, renderbuffers);  // the zeros are ignored
 }
 
 void Framebuffer::resize(int width, int height) {
@@ -30,43 +43,70 @@ void Framebuffer::resize(int width, int height) {
 }
 
 void Framebuffer::allocate() {
-    GLint renderbuffer = 0, draw = 0, read = 0;
-    gl().GetIntegerv(GL_RENDERBUFFER_BINDING, &renderbuffer);
-    gl().GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
-    gl().GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
-    const GLenum depth_format = stencil_ > 0 ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24;
-    const GLenum depth_attachment = stencil_ > 0 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
-    gl().BindRenderbuffer(GL_RENDERBUFFER, color_);
-    gl().RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+    BindingGuard guard;
+    for (GLuint color : color_) {
+        if (color == 0) continue;
+        gl().BindRenderbuffer(GL_RENDERBUFFER, color);
+        gl().RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+    }
     if (depth_stencil_) {
         gl().BindRenderbuffer(GL_RENDERBUFFER, depth_stencil_);
-        gl().RenderbufferStorage(GL_RENDERBUFFER, depth_format, width_, height_);
+        gl().RenderbufferStorage(GL_RENDERBUFFER, stencil_ > 0 ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24,
+                                 width_, height_);
     }
     gl().BindFramebuffer(GL_FRAMEBUFFER, fbo_);  // draw and read: glReadBuffer is the read binding's
-    gl().FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-    if (depth_stencil_)
-        gl().FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, depth_attachment, GL_RENDERBUFFER, depth_stencil_);
-    gl().DrawBuffer(attachment(draw_buffer));
-    gl().ReadBuffer(attachment(read_buffer));
-    gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
-    gl().BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
-    gl().BindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(renderbuffer));
+    attach_colors();
+    if (depth_stencil_) {
+        gl().FramebufferRenderbuffer(GL_FRAMEBUFFER, stencil_ > 0 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                                     GL_RENDERBUFFER, depth_stencil_);
+    }
+    GLenum draw[2], read[2];
+    gl().DrawBuffers(attachments(draw_buffer, draw), draw);
+    if (attachments(read_buffer, read) > 0) gl().ReadBuffer(read[0]);
 }
 
-GLenum Framebuffer::attachment(GLenum buffer) const {
+void Framebuffer::attach_colors() const {
+    gl().FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_[0]);
+    if (double_buffered_)
+        gl().FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, color_[1]);
+}
+
+void Framebuffer::swap_buffers() {
+    if (!double_buffered_) return;
+    std::swap(color_[0], color_[1]);
+    BindingGuard guard;
+    gl().BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    attach_colors();
+}
+
+int Framebuffer::attachments(GLenum buffer, GLenum out[2]) const {
     switch (buffer) {
-    case GL_NONE: return GL_NONE;
+    case GL_NONE: out[0] = GL_NONE; return 1;
     case GL_BACK:
     case GL_BACK_LEFT:
-        return double_buffered_ ? GL_COLOR_ATTACHMENT0 : 0;
+        if (!double_buffered_) return 0;
+        out[0] = back_attachment();
+        return 1;
     case GL_FRONT:
     case GL_FRONT_LEFT:
+        out[0] = front_attachment();
+        return 1;
     case GL_LEFT:
     case GL_FRONT_AND_BACK:
-        // One color buffer for now: front-buffer drawing is the next step of glremote.
-        return GL_COLOR_ATTACHMENT0;
+        out[0] = front_attachment();
+        if (!double_buffered_) return 1;
+        out[1] = back_attachment();
+        return 2;
     default: return 0;
     }
+}
+
+bool Framebuffer::draws_front(GLenum buffer) const {
+    GLenum names[2];
+    const int n = attachments(buffer, names);
+    for (int i = 0; i < n; ++i)
+        if (names[i] == front_attachment()) return true;
+    return false;
 }
 
 }  // namespace glr

@@ -1,6 +1,10 @@
 // framebuffers.h - a drawable as one context sees it: a framebuffer object whose
 // renderbuffers have the drawable's config and size. To the application it is framebuffer
 // 0, the window's: gl_default_framebuffer.cpp translates the names.
+//
+// Color attachment 0 is the back buffer of a double-buffered drawable, attachment 1 its
+// front; a single-buffered drawable has only the front, at attachment 0. A swap exchanges
+// the two renderbuffers, so the front holds what was shown.
 #pragma once
 
 #include "fbconfigs.h"
@@ -22,16 +26,20 @@ class Framebuffer {
     int height() const { return height_; }
     bool double_buffered() const { return double_buffered_; }
     // The owning context is gone or not current: its objects go with it, not through GL.
-    void abandon() { fbo_ = color_ = depth_stencil_ = 0; }
+    void abandon() { fbo_ = color_[0] = color_[1] = depth_stencil_ = 0; }
     // New storage of the new size (contents undefined, as a resized window's).
     void resize(int width, int height);
+    // glXSwapBuffers: the back buffer becomes the front (what was shown), the front the back.
+    void swap_buffers();
 
-    // The attachment a buffer name of the default framebuffer stands for (GL_BACK:
-    // the back buffer; GL_FRONT: the front, which is the back too until front-buffer
-    // drawing is built); GL_NONE for GL_NONE, 0 for a name this framebuffer lacks.
-    GLenum attachment(GLenum buffer) const;
-    // The attachment the swap shows.
+    // The attachments a buffer name of the default framebuffer stands for (GL_BACK, GL_FRONT,
+    // GL_FRONT_AND_BACK, ...): 0, 1 or 2 of them (0: a name this framebuffer lacks). GL_NONE
+    // stands for GL_NONE.
+    int attachments(GLenum buffer, GLenum out[2]) const;
     GLenum back_attachment() const { return GL_COLOR_ATTACHMENT0; }
+    GLenum front_attachment() const { return double_buffered_ ? GL_COLOR_ATTACHMENT1 : GL_COLOR_ATTACHMENT0; }
+    // Whether drawing with `buffer` as the draw buffer reaches the front (the window).
+    bool draws_front(GLenum buffer) const;
 
     // What the application set and reads back: GL_BACK or GL_FRONT, say.
     GLenum draw_buffer = GL_BACK;
@@ -39,11 +47,24 @@ class Framebuffer {
 
   private:
     void allocate();
+    void attach_colors() const;  // with this framebuffer bound to GL_FRAMEBUFFER
 
-    GLuint fbo_ = 0, color_ = 0, depth_stencil_ = 0;
+    GLuint fbo_ = 0, color_[2] = {0, 0}, depth_stencil_ = 0;  // color_[0]: the back (or only) buffer
     int width_, height_;
     bool double_buffered_;
     int depth_, stencil_;
+};
+
+// The application's framebuffer and renderbuffer bindings, put back when this goes.
+class BindingGuard {
+  public:
+    BindingGuard();
+    ~BindingGuard();
+    BindingGuard(const BindingGuard &) = delete;
+    BindingGuard &operator=(const BindingGuard &) = delete;
+
+  private:
+    GLint draw_ = 0, read_ = 0, renderbuffer_ = 0;
 };
 
 }  // namespace glr

@@ -24,11 +24,15 @@ Framebuffer *default_framebuffer(GLenum target) {
     return now.context->app_draw_binding == 0 ? now.draw_framebuffer : nullptr;
 }
 
+// An attachment name of the default framebuffer (GL_BACK_LEFT, GL_DEPTH, ...) as ours.
 GLenum default_attachment(Framebuffer &framebuffer, GLenum attachment) {
+    GLenum names[2];
     switch (attachment) {
     case GL_DEPTH: return GL_DEPTH_ATTACHMENT;
     case GL_STENCIL: return GL_STENCIL_ATTACHMENT;
-    default: return framebuffer.attachment(attachment);
+    case GL_FRONT_LEFT:
+    case GL_BACK_LEFT: return framebuffer.attachments(attachment, names) == 1 ? names[0] : 0;
+    default: return 0;
     }
 }
 
@@ -91,36 +95,59 @@ GLR_GL_EXPORT void glBindFramebufferEXT(GLenum target, GLuint framebuffer) { bin
 
 GLR_GL_EXPORT void glDrawBuffer(GLenum buf) {
     Framebuffer *framebuffer = default_framebuffer(GL_DRAW_FRAMEBUFFER);
-    const GLenum attachment = framebuffer ? framebuffer->attachment(buf) : 0;
-    if (!framebuffer || attachment == 0) {
+    GLenum names[2];
+    const int n = framebuffer ? framebuffer->attachments(buf, names) : 0;
+    if (n == 0) {
         gl().DrawBuffer(buf);  // an application object's, or a name the drawable lacks: GL's error
         return;
     }
-    gl().DrawBuffer(attachment);
+    gl().DrawBuffers(n, names);
     framebuffer->draw_buffer = buf;
 }
 
 GLR_GL_EXPORT void glDrawBuffers(GLsizei n, const GLenum *bufs) {
     Framebuffer *framebuffer = default_framebuffer(GL_DRAW_FRAMEBUFFER);
     // The default framebuffer takes one buffer name, of its own (GL 4.6, 17.4.1).
-    const GLenum attachment = framebuffer && n == 1 ? framebuffer->attachment(bufs[0]) : 0;
-    if (attachment == 0) {
+    GLenum names[2];
+    const int count = framebuffer && n == 1 ? framebuffer->attachments(bufs[0], names) : 0;
+    if (count == 0) {
         gl().DrawBuffers(n, bufs);
         return;
     }
-    gl().DrawBuffers(1, &attachment);
+    gl().DrawBuffers(count, names);
     framebuffer->draw_buffer = bufs[0];
 }
 
 GLR_GL_EXPORT void glReadBuffer(GLenum src) {
     Framebuffer *framebuffer = default_framebuffer(GL_READ_FRAMEBUFFER);
-    const GLenum attachment = framebuffer ? framebuffer->attachment(src) : 0;
-    if (!framebuffer || attachment == 0 || src == GL_FRONT_AND_BACK) {
+    GLenum names[2];
+    const int n = framebuffer && src != GL_FRONT_AND_BACK ? framebuffer->attachments(src, names) : 0;
+    if (n == 0) {
         gl().ReadBuffer(src);
         return;
     }
-    gl().ReadBuffer(attachment);
+    gl().ReadBuffer(names[0]);
     framebuffer->read_buffer = src;
+}
+
+// glFlush and glFinish show the front buffer where the program draws into it: a
+// single-buffered window, or glDrawBuffer(GL_FRONT) (GLX 1.4, 2.2: drawing to the front
+// appears on the screen by the next flush).
+GLR_GL_EXPORT void glFlush(void) {
+    gl().Flush();
+    show_front_buffer();
+}
+
+GLR_GL_EXPORT void glFinish(void) {
+    gl().Finish();
+    show_front_buffer();
+}
+
+// A program sets its viewport after its window changed size, so that is when the
+// framebuffer follows the window (as VirtualGL does); the swap checks again.
+GLR_GL_EXPORT void glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+    follow_window_size();
+    gl().Viewport(x, y, width, height);
 }
 
 GLR_GL_EXPORT void glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname,
@@ -164,6 +191,9 @@ glr_proc gl_override(const char *name) {
         {"glGetFloatv", reinterpret_cast<glr_proc>(glGetFloatv)},
         {"glGetDoublev", reinterpret_cast<glr_proc>(glGetDoublev)},
         {"glGetBooleanv", reinterpret_cast<glr_proc>(glGetBooleanv)},
+        {"glFlush", reinterpret_cast<glr_proc>(glFlush)},
+        {"glViewport", reinterpret_cast<glr_proc>(glViewport)},
+        {"glFinish", reinterpret_cast<glr_proc>(glFinish)},
     };
     for (const auto &entry : kOverrides)
         if (std::strcmp(entry.name, name) == 0) return entry.function;

@@ -5,6 +5,7 @@
 #include "contexts.h"
 #include "displays.h"
 #include "gl_real.h"
+#include "glx_errors.h"
 #include "glr_enums.h"
 #include "glr_runtime.h"
 #include "log.h"
@@ -35,15 +36,23 @@ void free_context(Context *context) {
     }
 }
 
+// `request_code`: the GLX request whose errors this call raises.
 GLXContext create_context(Display *display, const FBConfig *config, GLXContext share_handle,
-                          const ContextRequest &request) {
+                          const ContextRequest &request, int request_code) {
     std::lock_guard lock(registry_lock());
     Context *share = share_handle ? find_context(share_handle) : nullptr;
-    if (share_handle && !share) return nullptr;
+    if (share_handle && !share) {
+        raise_glx_error(display, GLXBadContext, 0, request_code);
+        return nullptr;
+    }
     std::string error;
     auto context = std::make_unique<Context>();
     context->backend = backend().create_context(request, share ? share->backend.get() : nullptr, error);
-    if (!context->backend) return nullptr;  // as GLX fails a version it lacks (programs try several)
+    if (!context->backend) {
+        // As Mesa's GLX answers a version or profile its driver lacks (programs try several).
+        raise_glx_error(display, GLXBadFBConfig, 0, request_code);
+        return nullptr;
+    }
     context->display = display;
     context->config = config;
     contexts().push_back(std::move(context));
@@ -64,6 +73,7 @@ Framebuffer *framebuffer_for(Context &context, Display *display, XID id) {
 void release_current() {
     Current &now = current();
     if (!now.context) return;
+    show_front_buffer();  // a release flushes
     backend().make_current(nullptr);
     now.context->current_on = 0;
     if (now.context->destroyed) free_context(now.context);
@@ -78,12 +88,25 @@ Bool make_current(Display *display, GLXDrawable draw, GLXDrawable read, GLXConte
         return True;
     }
     Context *context = find_context(handle);
-    if (!context || (draw == None) != (read == None)) return False;
-    if (context->current_on && now.context != context) return False;  // current in another thread
+    const int request = draw == read ? X_GLXMakeCurrent : X_GLXMakeContextCurrent;
+    if (!context) {
+        raise_glx_error(display, GLXBadContext, 0, request);
+        return False;
+    }
+    if ((draw == None) != (read == None)) {
+        raise_x_error(display, BadMatch, draw ? draw : read, request);
+        return False;
+    }
+    if (context->current_on && now.context != context) {  // current in another thread
+        raise_x_error(display, BadAccess, 0, request);
+        return False;
+    }
     if (now.context != context) {
         release_current();
         if (!backend().make_current(context->backend.get())) return False;
         context->current_on = 1;
+    } else if (now.draw != draw) {
+        show_front_buffer();  // the drawable it leaves
     }
     now.context = context;
     now.display = display;
@@ -93,6 +116,7 @@ Bool make_current(Display *display, GLXDrawable draw, GLXDrawable read, GLXConte
     now.read_framebuffer = read ? framebuffer_for(*context, display, read) : nullptr;
     if (draw && (!now.draw_framebuffer || !now.read_framebuffer)) {
         release_current();
+        raise_glx_error(display, GLXBadDrawable, now.draw_framebuffer ? read : draw, request);
         return False;
     }
     if (context->app_draw_binding == 0)
@@ -122,16 +146,24 @@ Context *find_context(GLXContext handle) {
 }
 
 DrawableRecord *find_drawable(Display *display, XID id, const FBConfig *config) {
-    auto &slot = drawables()[{display, id}];
-    if (!slot) {
-        if (!config) return nullptr;
-        slot = std::make_unique<DrawableRecord>();
-        slot->display = display;
-        slot->id = id;
-        slot->config = config;
-        slot->presenter = std::make_unique<WindowPresenter>(display, id);
-    }
-    return slot.get();
+    auto &map = drawables();
+    if (auto it = map.find({display, id}); it != map.end()) return it->second.get();
+    if (!config) return nullptr;
+    auto record = std::make_unique<DrawableRecord>();
+    record->display = display;
+    record->id = id;
+    record->config = config;
+    Display *presentation = presentation_display(display);
+    if (!presentation) return nullptr;
+    XSync(display, False);  // the server knows the program's window before glremote's connection asks
+    record->presenter = std::make_unique<WindowPresenter>(presentation, id);
+    if (!record->presenter->is_window()) return nullptr;  // no window of that name
+    return map.emplace(std::pair{display, id}, std::move(record)).first->second.get();
+}
+
+void forget_drawables(Display *display) {
+    auto &map = drawables();
+    for (auto it = map.begin(); it != map.end();) it = it->first.first == display ? map.erase(it) : std::next(it);
 }
 
 }  // namespace glr
@@ -141,22 +173,40 @@ using namespace glr;
 GLR_IMPL GLXContext glr_glXCreateContext(Display *dpy, XVisualInfo *vis, GLXContext shareList, Bool) {
     std::lock_guard lock(registry_lock());
     const FBConfig *config = vis ? visual_config(dpy, vis->visualid) : nullptr;
-    return config ? create_context(dpy, config, shareList, ContextRequest{}) : nullptr;
+    if (!config) {
+        raise_x_error(dpy, BadValue, vis ? vis->visualid : 0, X_GLXCreateContext);
+        return nullptr;
+    }
+    return create_context(dpy, config, shareList, ContextRequest{}, X_GLXCreateContext);
 }
 
 GLR_IMPL GLXContext glr_glXCreateNewContext(Display *dpy, GLXFBConfig config, int render_type, GLXContext share_list,
                                             Bool) {
     std::lock_guard lock(registry_lock());
     const FBConfig *found = find_config(dpy, config);
-    if (!found || render_type != GLX_RGBA_TYPE) return nullptr;
-    return create_context(dpy, found, share_list, ContextRequest{});
+    if (!found) {
+        raise_glx_error(dpy, GLXBadFBConfig, 0, X_GLXCreateNewContext);
+        return nullptr;
+    }
+    if (render_type != GLX_RGBA_TYPE) {
+        raise_x_error(dpy, BadValue, static_cast<XID>(render_type), X_GLXCreateNewContext);
+        return nullptr;
+    }
+    return create_context(dpy, found, share_list, ContextRequest{}, X_GLXCreateNewContext);
 }
 
 GLR_IMPL GLXContext glr_glXCreateContextAttribsARB(Display *dpy, GLXFBConfig config, GLXContext share_context, Bool,
                                                    const int *attrib_list) {
     std::lock_guard lock(registry_lock());
     const FBConfig *found = find_config(dpy, config);
-    if (!found) return nullptr;
+    if (!found) {
+        raise_glx_error(dpy, GLXBadFBConfig, 0, X_GLXCreateContextAttribsARB);
+        return nullptr;
+    }
+    auto bad_value = [dpy](int value) {
+        raise_x_error(dpy, BadValue, static_cast<XID>(value), X_GLXCreateContextAttribsARB);
+        return nullptr;
+    };
     ContextRequest request;
     for (const int *p = attrib_list; p != nullptr && *p != None; p += 2) {
         switch (p[0]) {
@@ -170,19 +220,22 @@ GLR_IMPL GLXContext glr_glXCreateContextAttribsARB(Display *dpy, GLXFBConfig con
             if (p[1] == GLX_CONTEXT_CORE_PROFILE_BIT_ARB) request.profile = ContextRequest::Profile::kCore;
             else if (p[1] == GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB)
                 request.profile = ContextRequest::Profile::kCompatibility;
-            else return nullptr;
+            else {
+                raise_glx_error(dpy, GLXBadProfileARB, 0, X_GLXCreateContextAttribsARB);
+                return nullptr;
+            }
             break;
         case GLX_RENDER_TYPE:
-            if (p[1] != GLX_RGBA_TYPE) return nullptr;
+            if (p[1] != GLX_RGBA_TYPE) return bad_value(p[1]);
             break;
-        default: return nullptr;
+        default: return bad_value(p[0]);
         }
     }
     // GLX_ARB_create_context: a version below 3.2 has no profile; the default is 1.0.
     if (request.major > 0 && request.major * 10 + request.minor < 32 &&
         request.profile != ContextRequest::Profile::kAny)
         request.profile = ContextRequest::Profile::kAny;
-    return create_context(dpy, found, share_context, request);
+    return create_context(dpy, found, share_context, request, X_GLXCreateContextAttribsARB);
 }
 
 GLR_IMPL void glr_glXDestroyContext(Display *, GLXContext ctx) {

@@ -4,19 +4,50 @@
 #include "gl_real.h"
 #include "glr_enums.h"
 #include "glr_runtime.h"
+#include "glx_errors.h"
+
+namespace glr {
+
+void show_front_buffer() {
+    std::lock_guard lock(registry_lock());
+    Current &now = current();
+    Framebuffer *framebuffer = now.draw_framebuffer;
+    if (!now.context || !framebuffer || !framebuffer->draws_front(framebuffer->draw_buffer)) return;
+    if (DrawableRecord *record = find_drawable(now.display, now.draw, nullptr))
+        record->presenter->present(*framebuffer, framebuffer->front_attachment());
+}
+
+void follow_window_size() {
+    std::lock_guard lock(registry_lock());
+    Current &now = current();
+    auto follow = [&](XID id, Framebuffer *framebuffer) {
+        DrawableRecord *record = framebuffer ? find_drawable(now.display, id, nullptr) : nullptr;
+        int width = 0, height = 0;
+        if (record && record->presenter->window_size(width, height)) framebuffer->resize(width, height);
+    };
+    follow(now.draw, now.draw_framebuffer);
+    if (now.read_framebuffer != now.draw_framebuffer) follow(now.read, now.read_framebuffer);
+}
+
+}  // namespace glr
 
 using namespace glr;
 
 GLR_IMPL void glr_glXSwapBuffers(Display *dpy, GLXDrawable drawable) {
     std::lock_guard lock(registry_lock());
+    DrawableRecord *record = find_drawable(dpy, drawable, nullptr);
+    if (!record) {
+        raise_glx_error(dpy, GLXBadDrawable, drawable, X_GLXSwapBuffers);
+        return;
+    }
     Current &now = current();
     if (!now.context) return;
     auto it = now.context->framebuffers.find(drawable);
-    DrawableRecord *record = find_drawable(dpy, drawable, nullptr);
-    if (it == now.context->framebuffers.end() || !record) return;
+    if (it == now.context->framebuffers.end()) return;  // not drawn in this thread's context
     Framebuffer &framebuffer = *it->second;
     if (!framebuffer.double_buffered()) return;  // GLX: no effect on a single-buffered drawable
-    record->presenter->present(framebuffer);
+    record->presenter->present(framebuffer, framebuffer.back_attachment());
+    framebuffer.swap_buffers();
     int width = 0, height = 0;
     if (record->presenter->window_size(width, height)) framebuffer.resize(width, height);
 }
@@ -33,7 +64,10 @@ GLR_IMPL void glr_glXDestroyWindow(Display *, GLXWindow) {}
 GLR_IMPL void glr_glXQueryDrawable(Display *dpy, GLXDrawable draw, int attribute, unsigned int *value) {
     std::lock_guard lock(registry_lock());
     DrawableRecord *record = find_drawable(dpy, draw, nullptr);
-    if (!record) return;
+    if (!record) {
+        raise_glx_error(dpy, GLXBadDrawable, draw, X_GLXGetDrawableAttributes);
+        return;
+    }
     int width = 0, height = 0;
     record->presenter->window_size(width, height);
     switch (attribute) {
@@ -46,9 +80,12 @@ GLR_IMPL void glr_glXQueryDrawable(Display *dpy, GLXDrawable draw, int attribute
     }
 }
 
-// The rendering is done when glFinish returns; X's requests are the server's to order.
+// The rendering is done when glFinish returns, and the front buffer shown if drawn;
+// X's requests are the server's to order.
 GLR_IMPL void glr_glXWaitGL(void) {
-    if (current().context) gl().Finish();
+    if (!current().context) return;
+    gl().Finish();
+    show_front_buffer();
 }
 
 GLR_IMPL void glr_glXWaitX(void) {

@@ -5,7 +5,6 @@
 #include "gl_real.h"
 #include "log.h"
 #include "stats.h"
-#include "x_errors.h"
 
 namespace glr {
 namespace {
@@ -40,8 +39,7 @@ class PackStateGuard {
 
 WindowPresenter::WindowPresenter(Display *display, Window window) : display_(display), window_(window) {
     XWindowAttributes attributes{};
-    XErrorTrap trap(display_);
-    if (!XGetWindowAttributes(display_, window_, &attributes) || trap.failed()) return;
+    if (!XGetWindowAttributes(display_, window_, &attributes)) return;  // no window of that name
     visual_ = attributes.visual;
     depth_ = attributes.depth;
     if (visual_->red_mask == 0xff0000 && visual_->blue_mask == 0xff) format_ = GL_BGRA;
@@ -62,8 +60,7 @@ bool WindowPresenter::window_size(int &width, int &height) {
     Window root;
     int x, y;
     unsigned w = 0, h = 0, border, depth;
-    XErrorTrap trap(display_);
-    if (!XGetGeometry(display_, window_, &root, &x, &y, &w, &h, &border, &depth) || trap.failed()) return false;
+    if (!XGetGeometry(display_, window_, &root, &x, &y, &w, &h, &border, &depth)) return false;
     width = static_cast<int>(w);
     height = static_cast<int>(h);
     return true;
@@ -85,7 +82,7 @@ bool WindowPresenter::ensure_image(int width, int height) {
     return true;
 }
 
-void WindowPresenter::present(const Framebuffer &framebuffer) {
+void WindowPresenter::present(const Framebuffer &framebuffer, GLenum attachment) {
     if (!gc_ || format_ == 0) {
         static bool warned = false;
         if (!warned) warn("a window's visual is not 24-bit RGB; its frames are not shown");
@@ -101,9 +98,10 @@ void WindowPresenter::present(const Framebuffer &framebuffer) {
     {
         PackStateGuard guard;
         gl().BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer.name());
-        gl().ReadBuffer(framebuffer.back_attachment());
+        gl().ReadBuffer(attachment);
         gl().ReadPixels(0, 0, width, height, format_, GL_UNSIGNED_BYTE, rows_.data());
-        gl().ReadBuffer(framebuffer.attachment(framebuffer.read_buffer));
+        GLenum names[2];  // the application's read buffer back
+        if (framebuffer.attachments(framebuffer.read_buffer, names) > 0) gl().ReadBuffer(names[0]);
     }
     // GL's rows run bottom up, X's top down.
     for (int y = 0; y < height; ++y)
@@ -111,7 +109,8 @@ void WindowPresenter::present(const Framebuffer &framebuffer) {
                     rows_.data() + static_cast<std::size_t>(height - 1 - y) * row_bytes, row_bytes);
     const double read = now_ms();
     XPutImage(display_, window_, gc_, image_, 0, 0, 0, 0, width, height);
-    XFlush(display_);
+    // Synchronous for now: once the swap returns, the program's own requests see the frame.
+    XSync(display_, False);
     stats().record_frame(read - start, now_ms() - read, static_cast<std::size_t>(image_->bytes_per_line) * height);
 }
 

@@ -1,5 +1,6 @@
-// presenter.h - shows frames in an X window: the framebuffer's back buffer read with
-// glReadPixels and drawn with XPutImage on the application's own display connection.
+// presenter.h - shows frames in an X window: a color buffer of the framebuffer read with
+// glReadPixels and drawn with XPutImage on glremote's own connection to the program's X
+// server (displays.h), whose errors (a window already destroyed) never reach the program.
 //
 // Synchronous for now (the swap returns once the image is in Xlib's queue); the pipelined
 // readback through a ring of pixel buffers, on a thread of its own, is the next step.
@@ -14,16 +15,19 @@ namespace glr {
 
 class WindowPresenter {
   public:
+    // `display`: glremote's connection (presentation_display), not the program's.
     WindowPresenter(Display *display, Window window);
     ~WindowPresenter();
     WindowPresenter(const WindowPresenter &) = delete;
     WindowPresenter &operator=(const WindowPresenter &) = delete;
 
+    // Whether the window existed when the presenter was made.
+    bool is_window() const { return gc_ != nullptr; }
     // The window's size now; false when it is no window (destroyed, or never one).
     bool window_size(int &width, int &height);
-    // Reads the back buffer of `framebuffer` (current in this thread's context) and
-    // draws it into the window at its top left.
-    void present(const Framebuffer &framebuffer);
+    // Reads the color buffer at `attachment` of `framebuffer` (current in this thread's
+    // context) and draws it into the window at its top left.
+    void present(const Framebuffer &framebuffer, GLenum attachment);
 
   private:
     bool ensure_image(int width, int height);

@@ -2,9 +2,10 @@
 (`-extension GLX`), checked against what the same programs do directly on an Xvfb with
 GLX, against glx.xml read here with xml.etree, and against the X server's own pixels.
 
-    glremote_test.py --launcher PATH --lib PATH --scene PATH --glewinfo PATH --glx-xml PATH CASE
+    glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --glewinfo PATH
+                     --glx-xml PATH CASE
 
-Cases: glxinfo, glxgears, pixels, entries, launcher_errors. Exit 0 on success, 1 with the
+Cases: glxinfo, glxgears, pixels, errors, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
 import argparse
@@ -138,27 +139,55 @@ def compare(a, b):
     return len(different), worst
 
 
+# (mode, window size): glx_scene's drawing modes, each compared with the direct run.
+SCENES = [("double", "256x192"), ("double", "301x77"), ("single", "256x192"), ("front", "256x192"),
+          ("resize", "256x192"), ("two-windows", "160x120"), ("two-threads", "160x120")]
+
+
 def case_pixels(args, servers, work):
-    """The double-buffered scene: the window's pixels under glremote on the server without
-    GLX against the window's pixels of the direct run on GLX. Never more than 1 LSB apart:
-    glremote renders into an RGBA8 framebuffer object, the direct run into the window's
-    BGRA8 buffer, and llvmpipe's blending rounds a rare pixel differently between the two
-    (the direct run drawn through an RGBA8 framebuffer object gives glremote's pixels)."""
+    """The test scene in every mode (double- and single-buffered, front-buffer drawing, a
+    resize sequence, two windows, two threads): the windows' pixels under glremote on the
+    server without GLX against the windows' pixels of the direct run on GLX, both read with
+    XGetImage. Never more than 1 LSB apart: glremote renders into RGBA8 framebuffer objects,
+    the direct run into the window's BGRA8 buffer, and llvmpipe rounds a rare blended pixel
+    differently between the two (the direct program drawn through an RGBA8 framebuffer
+    object gives glremote's pixels exactly)."""
     direct_ppm = os.path.join(work, "direct.ppm")
     remote_ppm = os.path.join(work, "glremote.ppm")
-    for size in ("256x192", "301x77"):
-        direct = run([args.scene, "--size", size, direct_ppm], servers.with_glx.display)
-        check(direct.returncode == 0, f"direct run: exit {direct.returncode}\n{direct.stderr}")
-        remote = run([args.launcher, "--", args.scene, "--size", size, remote_ppm], servers.without_glx.display)
-        check(remote.returncode == 0, f"under glremote: exit {remote.returncode}\n{remote.stderr}")
-        check(remote.stderr == "", f"under glremote, messages:\n{remote.stderr}")
+    for mode, size in SCENES:
+        scene = [args.scene, "--mode", mode, "--size", size]
+        direct = run(scene + [direct_ppm], servers.with_glx.display)
+        check(direct.returncode == 0, f"{mode}, direct: exit {direct.returncode}\n{direct.stderr}")
+        remote = run([args.launcher, "--"] + scene + [remote_ppm], servers.without_glx.display)
+        check(remote.returncode == 0, f"{mode}, under glremote: exit {remote.returncode}\n{remote.stderr}")
+        check(remote.stderr == "", f"{mode}, under glremote, messages:\n{remote.stderr}")
         w, h, reference = read_ppm(direct_ppm)
-        _w, _h, image = read_ppm(remote_ppm)
+        size_seen = read_ppm(remote_ppm)
+        check(size_seen[:2] == (w, h), f"{mode}: {size_seen[:2]} under glremote, {(w, h)} directly")
         colors = len({reference[i:i + 3] for i in range(0, len(reference), 3)})
-        check(colors > 1000, f"the direct image has only {colors} colors: not the scene")
-        different, worst = compare(reference, image)
-        check(worst <= 1, f"{size}: {different} of {w * h} pixels differ, by up to {worst} LSB")
-        print(f"{size}: {different} of {w * h} pixels differ, by at most {worst} LSB ({colors} colors)")
+        check(colors > 1000, f"{mode}: the direct image has only {colors} colors: not the scene")
+        different, worst = compare(reference, size_seen[2])
+        check(worst <= 1, f"{mode} {size}: {different} of {w * h} pixels differ, by up to {worst} LSB")
+        print(f"{mode} {w}x{h}: {different} of {w * h} pixels differ, by at most {worst} LSB ({colors} colors)")
+
+
+def case_errors(args, servers, _work):
+    """GLXBadDrawable, GLXBadProfileARB, GLXBadFBConfig, BadMatch and BadValue reach the
+    program's X error handler under glremote, with no GLX on the server, with the same codes
+    as from Mesa's GLX directly; the program's own handler's record is compared."""
+    direct = run([args.errors], servers.with_glx.display)
+    remote = run([args.launcher, "--", args.errors], servers.without_glx.display)
+    check(direct.returncode == 0 and remote.returncode == 0,
+          f"exit {direct.returncode} directly, {remote.returncode} under glremote:\n{direct.stderr}{remote.stderr}")
+
+    def codes(output):  # the case and its error code (the minor opcode is printed, not compared)
+        return [re.sub(r" request \d+", "", line) for line in output.splitlines()]
+
+    check(codes(direct.stdout) == codes(remote.stdout),
+          f"error codes differ:\ndirect:\n{direct.stdout}under glremote:\n{remote.stdout}")
+    for needed in ("GLX+2", "GLX+13", "error 8 ", "error 2 "):
+        check(needed in direct.stdout, f"the direct run raised no {needed.strip()}: the test's premise is wrong")
+    print(remote.stdout, end="")
 
 
 def glx_commands(glx_xml):
@@ -228,7 +257,7 @@ def case_launcher_errors(args, servers, _work):
     print(f"{len(cases)} bad command lines, one error line each")
 
 
-CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels,
+CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels, "errors": case_errors,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 
@@ -237,6 +266,7 @@ def main():
     parser.add_argument("--launcher", required=True)
     parser.add_argument("--lib", required=True)
     parser.add_argument("--scene", required=True)
+    parser.add_argument("--errors", required=True)
     parser.add_argument("--glewinfo", required=True)
     parser.add_argument("--glx-xml", required=True)
     parser.add_argument("case", choices=sorted(CASES))

@@ -1,18 +1,30 @@
-/* glx_scene - a fixed, non-uniform GLX scene whose window is read back with XGetImage.
+/* glx_scene - a fixed, non-uniform GLX scene whose windows are read back with XGetImage.
  *
- *   glx_scene [--frames N] [--size WxH] OUT.ppm
+ *   glx_scene [--mode MODE] [--frames N] [--size WxH] OUT.ppm
  *
- * Opens a double-buffered RGBA window with a depth buffer, draws N frames (smooth-shaded,
- * depth-tested and blended triangles that move from frame to frame), swaps each, and
- * writes what the X server holds in the window after the last swap as a binary PPM. The
- * glremote tests run it directly on GLX and under glremote on a server without GLX and
- * compare the two images: the X server's pixels are the oracle, not glremote's own record.
+ * Draws N frames (smooth-shaded, depth-tested and blended triangles that move from frame to
+ * frame) and writes what the X server holds in the window after the last one as a binary
+ * PPM; with two windows, the two side by side. MODE:
+ *   double       a double-buffered window, glXSwapBuffers after each frame (the default)
+ *   single       a single-buffered window, glFlush after each frame
+ *   front        double-buffered, every frame drawn into the front buffer
+ *                (glDrawBuffer(GL_FRONT)) with a mark over it, then glFlush; no swaps.
+ *                (What the front holds after a swap is left out: GLX says the shown
+ *                frame, Mesa's software GLX keeps a front of its own that a swap does
+ *                not touch.)
+ *   resize       double-buffered, the window resized before each frame (WxH, then
+ *                smaller and larger), glViewport to the new size
+ *   two-windows  one context drawing two windows in turn
+ *   two-threads  two threads, each with its own window and context
+ * The glremote tests run it directly on GLX and under glremote on a server without GLX and
+ * compare the images: the X server's pixels are the oracle, not glremote's own record.
  * Exit status 0, or 1 with one line `glx_scene: error: <what>` on stderr. */
 #include <GL/gl.h>
 #include <GL/glx.h>
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,65 +63,182 @@ static void draw_frame(int frame) {
   glDisable(GL_BLEND);
 }
 
-static void write_window(Display *display, Window window, int width, int height, const char *path) {
-  XImage *image = XGetImage(display, window, 0, 0, (unsigned)width, (unsigned)height, AllPlanes, ZPixmap);
-  if (!image) fail("XGetImage of the window failed");
+/* A mark over the frame. */
+static void draw_mark(int frame) {
+  glDisable(GL_DEPTH_TEST);
+  glLoadIdentity();
+  glBegin(GL_TRIANGLES);
+  glColor3f(1.0f, 1.0f, 1.0f); glVertex2f(-0.5f + 0.1f * (float)frame, -0.5f);
+  glColor3f(0.9f, 0.1f, 0.1f); glVertex2f(0.5f, -0.4f);
+  glColor3f(0.1f, 0.1f, 0.9f); glVertex2f(0.0f, 0.3f);
+  glEnd();
+}
+
+struct window {
+  Display *display;
+  Window id;
+  GLXContext context;
+  int width, height;
+};
+
+static XVisualInfo *choose_visual(Display *display, int double_buffered) {
+  int attributes[] = {GLX_RGBA, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 24,
+                      double_buffered ? GLX_DOUBLEBUFFER : None, None};
+  XVisualInfo *visual = glXChooseVisual(display, DefaultScreen(display), attributes);
+  if (!visual) fail("no RGBA visual with depth");
+  return visual;
+}
+
+/* A mapped window of `visual` (drawn only once it is on the screen) and a context for it. */
+static struct window open_window(Display *display, XVisualInfo *visual, int x, int width, int height) {
+  struct window w = {display, 0, NULL, width, height};
+  Window root = RootWindow(display, visual->screen);
+  XSetWindowAttributes set = {0};
+  set.colormap = XCreateColormap(display, root, visual->visual, AllocNone);
+  set.event_mask = StructureNotifyMask;
+  w.id = XCreateWindow(display, root, x, 0, (unsigned)width, (unsigned)height, 0, visual->depth, InputOutput,
+                       visual->visual, CWColormap | CWEventMask | CWBorderPixel, &set);
+  XMapWindow(display, w.id);
+  for (XEvent event;;) {
+    XWindowEvent(display, w.id, StructureNotifyMask, &event);
+    if (event.type == MapNotify) break;
+  }
+  w.context = glXCreateContext(display, visual, NULL, True);
+  if (!w.context) fail("cannot create a GLX context");
+  return w;
+}
+
+static void close_window(struct window *w) {
+  glXMakeCurrent(w->display, None, NULL);
+  glXDestroyContext(w->display, w->context);
+  XDestroyWindow(w->display, w->id);
+}
+
+static void resize_window(struct window *w, int width, int height) {
+  XResizeWindow(w->display, w->id, (unsigned)width, (unsigned)height);
+  for (XEvent event;;) {
+    XWindowEvent(w->display, w->id, StructureNotifyMask, &event);
+    if (event.type == ConfigureNotify && event.xconfigure.width == width && event.xconfigure.height == height) break;
+  }
+  w->width = width;
+  w->height = height;
+  glViewport(0, 0, width, height);
+}
+
+/* Each window's pixels as RGB rows, the windows side by side. */
+static void write_windows(struct window *windows, int count, const char *path) {
+  const int height = windows[0].height;
+  int width = 0;
+  for (int i = 0; i < count; ++i) width += windows[i].width;
+  unsigned char *rgb = calloc((size_t)width * (size_t)height, 3);
+  int left = 0;
+  for (int i = 0; i < count; ++i) {
+    XImage *image = XGetImage(windows[i].display, windows[i].id, 0, 0, (unsigned)windows[i].width,
+                              (unsigned)windows[i].height, AllPlanes, ZPixmap);
+    if (!image) fail("XGetImage of the window failed");
+    for (int y = 0; y < windows[i].height && y < height; ++y) {
+      for (int x = 0; x < windows[i].width; ++x) {
+        const unsigned long pixel = XGetPixel(image, x, y);
+        unsigned char *out = rgb + ((size_t)y * (size_t)width + (size_t)(left + x)) * 3;
+        out[0] = (unsigned char)((pixel & image->red_mask) >> 16);
+        out[1] = (unsigned char)((pixel & image->green_mask) >> 8);
+        out[2] = (unsigned char)(pixel & image->blue_mask);
+      }
+    }
+    XDestroyImage(image);
+    left += windows[i].width;
+  }
   FILE *out = fopen(path, "wb");
   if (!out) fail("cannot write the output image");
   fprintf(out, "P6\n%d %d\n255\n", width, height);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const unsigned long pixel = XGetPixel(image, x, y);
-      const unsigned char rgb[3] = {(unsigned char)((pixel & image->red_mask) >> 16),
-                                    (unsigned char)((pixel & image->green_mask) >> 8),
-                                    (unsigned char)(pixel & image->blue_mask)};
-      fwrite(rgb, 1, 3, out);
-    }
-  }
+  fwrite(rgb, 3, (size_t)width * (size_t)height, out);
   if (fclose(out) != 0) fail("cannot write the output image");
-  XDestroyImage(image);
+  free(rgb);
+}
+
+struct thread_job {
+  Display *display;
+  XVisualInfo *visual;
+  struct window *window;
+  int index, frames;
+};
+
+static void *draw_in_thread(void *argument) {
+  struct thread_job *job = argument;
+  if (!glXMakeCurrent(job->display, job->window->id, job->window->context)) fail("make current in a thread");
+  for (int frame = 0; frame < job->frames; ++frame) {
+    draw_frame(frame + 5 * job->index);
+    glXSwapBuffers(job->display, job->window->id);
+  }
+  glFinish();
+  glXMakeCurrent(job->display, None, NULL);
+  return NULL;
 }
 
 int main(int argc, char **argv) {
   int frames = 3, width = 256, height = 192;
-  const char *out = NULL;
+  const char *out = NULL, *mode = "double";
   for (int i = 1; i < argc; ++i) {
     if (strcmp(argv[i], "--frames") == 0 && i + 1 < argc) frames = atoi(argv[++i]);
+    else if (strcmp(argv[i], "--mode") == 0 && i + 1 < argc) mode = argv[++i];
     else if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
       if (sscanf(argv[++i], "%dx%d", &width, &height) != 2) fail("--size: not WxH");
     } else out = argv[i];
   }
-  if (!out || frames < 1 || width < 1 || height < 1) fail("usage: glx_scene [--frames N] [--size WxH] OUT.ppm");
-
+  if (!out || frames < 1 || width < 8 || height < 8)
+    fail("usage: glx_scene [--mode MODE] [--frames N] [--size WxH] OUT.ppm");
+  const int threads = strcmp(mode, "two-threads") == 0;
+  if (threads && !XInitThreads()) fail("XInitThreads failed");
   Display *display = XOpenDisplay(NULL);
   if (!display) fail("cannot open the display");
-  int attributes[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
-                      GLX_DEPTH_SIZE, 24, None};
-  XVisualInfo *visual = glXChooseVisual(display, DefaultScreen(display), attributes);
-  if (!visual) fail("no double-buffered RGBA visual with depth");
-  Window root = RootWindow(display, visual->screen);
-  XSetWindowAttributes set = {0};
-  set.colormap = XCreateColormap(display, root, visual->visual, AllocNone);
-  set.event_mask = StructureNotifyMask | ExposureMask;
-  Window window = XCreateWindow(display, root, 0, 0, (unsigned)width, (unsigned)height, 0, visual->depth,
-                                InputOutput, visual->visual, CWColormap | CWEventMask | CWBorderPixel, &set);
-  XMapWindow(display, window);
-  for (XEvent event;;) { /* drawn only once the window is on the screen */
-    XNextEvent(display, &event);
-    if (event.type == MapNotify) break;
+  const int single = strcmp(mode, "single") == 0;
+  XVisualInfo *visual = choose_visual(display, !single);
+  struct window windows[2];
+  int count = 1;
+  windows[0] = open_window(display, visual, 0, width, height);
+
+  if (strcmp(mode, "double") == 0 || single || strcmp(mode, "front") == 0 || strcmp(mode, "resize") == 0) {
+    if (!glXMakeCurrent(display, windows[0].id, windows[0].context)) fail("cannot make the context current");
+    const int front = strcmp(mode, "front") == 0;
+    if (front) glDrawBuffer(GL_FRONT);
+    for (int frame = 0; frame < frames; ++frame) {
+      if (strcmp(mode, "resize") == 0 && frame > 0) {
+        static const int scale[] = {60, 130, 85};
+        resize_window(&windows[0], width * scale[frame % 3] / 100, height * scale[(frame + 1) % 3] / 100);
+      }
+      draw_frame(frame);
+      if (front) draw_mark(frame);
+      if (single || front) glFlush();
+      else glXSwapBuffers(display, windows[0].id);
+    }
+    /* No glFinish: for the single-buffered and front modes, glFlush alone must show the frame. */
+  } else if (strcmp(mode, "two-windows") == 0) {
+    windows[1] = open_window(display, visual, width + 10, width, height);
+    count = 2;
+    for (int frame = 0; frame < frames; ++frame) {
+      for (int i = 0; i < 2; ++i) {  /* the first window's context draws both */
+        if (!glXMakeCurrent(display, windows[i].id, windows[0].context)) fail("cannot make the context current");
+        draw_frame(frame + 5 * i);
+        glXSwapBuffers(display, windows[i].id);
+      }
+    }
+    glFinish();
+  } else if (threads) {
+    windows[1] = open_window(display, visual, width + 10, width, height);
+    count = 2;
+    pthread_t thread[2];
+    struct thread_job jobs[2];
+    for (int i = 0; i < 2; ++i) {
+      jobs[i] = (struct thread_job){display, visual, &windows[i], i, frames};
+      if (pthread_create(&thread[i], NULL, draw_in_thread, &jobs[i]) != 0) fail("pthread_create failed");
+    }
+    for (int i = 0; i < 2; ++i) pthread_join(thread[i], NULL);
+  } else {
+    fail("--mode: not double, single, front, resize, two-windows or two-threads");
   }
-  GLXContext context = glXCreateContext(display, visual, NULL, True);
-  if (!context || !glXMakeCurrent(display, window, context)) fail("cannot make a GLX context current");
-  for (int frame = 0; frame < frames; ++frame) {
-    draw_frame(frame);
-    glXSwapBuffers(display, window);
-  }
-  glFinish();
   XSync(display, False);
-  write_window(display, window, width, height, out);
-  glXMakeCurrent(display, None, NULL);
-  glXDestroyContext(display, context);
-  XDestroyWindow(display, window);
+  write_windows(windows, count, out);
+  for (int i = 0; i < count; ++i) close_window(&windows[i]);
   XFree(visual);
   XCloseDisplay(display);
   return 0;

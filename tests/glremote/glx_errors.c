@@ -1,0 +1,85 @@
+/* glx_errors - provokes GLX errors and prints what the program's X error handler receives.
+ *
+ * Each line: `<case>: error <GLX+code relative to GLX's error base, or the core code>
+ * request <GLX minor opcode> returned <what the call returned>`, or `<case>: no error,
+ * returned <value>`. The glremote test runs it directly on GLX and under glremote on a
+ * server without GLX and compares the error codes, so the program's own record of its
+ * errors is the oracle. (A bogus drawable in glXMakeCurrent is left out: Mesa's direct
+ * GLX answers it with the core BadDrawable of an XGetGeometry of its own and True.) */
+#include <GL/glx.h>
+#include <X11/Xlib.h>
+
+#include <stdio.h>
+#include <string.h>
+
+static int error_base, last_error, last_minor, errors;
+
+static int record(Display *display, XErrorEvent *event) {
+  (void)display;
+  last_error = event->error_code;
+  last_minor = event->minor_code;
+  ++errors;
+  return 0;
+}
+
+static void report(Display *display, const char *name, long returned) {
+  XSync(display, False);
+  if (errors == 0) {
+    printf("%s: no error, returned %ld\n", name, returned);
+  } else {
+    const int code = last_error >= error_base ? last_error - error_base : last_error;
+    printf("%s: error %s%d request %d returned %ld\n", name, last_error >= error_base ? "GLX+" : "", code,
+           last_minor, returned);
+  }
+  errors = 0;
+}
+
+int main(void) {
+  Display *display = XOpenDisplay(NULL);
+  if (!display) {
+    fprintf(stderr, "glx_errors: error: cannot open the display\n");
+    return 1;
+  }
+  int event_base;
+  if (!glXQueryExtension(display, &error_base, &event_base)) {
+    fprintf(stderr, "glx_errors: error: no GLX\n");
+    return 1;
+  }
+  XSetErrorHandler(record);
+  int attributes[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_DEPTH_SIZE, 24, None};
+  XVisualInfo *visual = glXChooseVisual(display, DefaultScreen(display), attributes);
+  Window root = DefaultRootWindow(display);
+  XSetWindowAttributes set = {0};
+  set.colormap = XCreateColormap(display, root, visual->visual, AllocNone);
+  Window window = XCreateWindow(display, root, 0, 0, 64, 64, 0, visual->depth, InputOutput, visual->visual,
+                                CWColormap | CWBorderPixel, &set);
+  GLXContext context = glXCreateContext(display, visual, NULL, True);
+  const GLXDrawable bogus = window + 0x1000;  /* an XID of this client's that names nothing */
+
+  report(display, "make current on the window", glXMakeCurrent(display, window, context));
+  glXSwapBuffers(display, bogus);
+  report(display, "swap a bogus drawable", 0);
+
+  int count = 0;
+  GLXFBConfig *configs = glXGetFBConfigs(display, DefaultScreen(display), &count);
+  typedef GLXContext (*CreateAttribs)(Display *, GLXFBConfig, GLXContext, Bool, const int *);
+  CreateAttribs create = (CreateAttribs)glXGetProcAddressARB((const GLubyte *)"glXCreateContextAttribsARB");
+  const int too_new[] = {GLX_CONTEXT_MAJOR_VERSION_ARB, 9, GLX_CONTEXT_MINOR_VERSION_ARB, 9, None};
+  report(display, "context of version 9.9", create && count ? create(display, configs[0], NULL, True, too_new) != NULL : -1);
+  const int bad_profile[] = {GLX_CONTEXT_MAJOR_VERSION_ARB, 3, GLX_CONTEXT_MINOR_VERSION_ARB, 3,
+                             GLX_CONTEXT_PROFILE_MASK_ARB, 0x100, None};
+  report(display, "context of an unknown profile", create && count ? create(display, configs[0], NULL, True, bad_profile) != NULL : -1);
+  const int bad_attribute[] = {0x7fff, 1, None};
+  report(display, "context with an unknown attribute", create && count ? create(display, configs[0], NULL, True, bad_attribute) != NULL : -1);
+  report(display, "make current with draw but no read", glXMakeContextCurrent(display, window, None, context));
+  glXDestroyContext(display, (GLXContext)0);
+  report(display, "destroy a null context", 0);
+
+  glXMakeCurrent(display, None, NULL);
+  glXDestroyContext(display, context);
+  XFree(configs);
+  XDestroyWindow(display, window);
+  XFree(visual);
+  XCloseDisplay(display);
+  return 0;
+}
