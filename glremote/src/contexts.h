@@ -9,17 +9,9 @@
 #include "fbconfigs.h"
 #include "framebuffers.h"
 #include "glr_types.h"
-#include "presenter.h"
+#include "drawables.h"
 
 namespace glr {
-
-// A GLX drawable: for now an X window of the application's, shown by a presenter.
-struct DrawableRecord {
-    Display *display = nullptr;
-    XID id = 0;
-    const FBConfig *config = nullptr;
-    std::unique_ptr<WindowPresenter> presenter;
-};
 
 struct Context {
     std::unique_ptr<BackendContext> backend;
@@ -51,10 +43,11 @@ Context *find_context(GLXContext handle);
 // glXWaitGL and when the context is released.
 void show_front_buffer();
 
+// Deletes the current context's framebuffers of drawables that are gone (other contexts do
+// it when next made current).
+void drop_forgotten_framebuffers();
+
 // Resizes the current drawables' framebuffers to their windows' sizes now.
 void follow_window_size();
-
-// The drawable record of `id` (made for a window on first use). Callers hold registry_lock().
-DrawableRecord *find_drawable(Display *display, XID id, const FBConfig *config);
 
 }  // namespace glr

@@ -1,5 +1,6 @@
 #include "displays.h"
 
+#include "drawables.h"
 #include "glx_errors.h"
 
 #include <algorithm>

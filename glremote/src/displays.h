@@ -39,9 +39,6 @@ DisplayRecord &display_record(Display *display);
 // Callers hold registry_lock().
 Display *presentation_display(Display *display);
 
-// Called when the program closes `display`, before its record goes: drops what refers to it.
-void forget_drawables(Display *display);
-
 // The configs of one screen (made on first use). Callers hold registry_lock().
 const std::vector<FBConfig> &screen_configs(Display *display, int screen);
 

@@ -60,7 +60,7 @@ int fbconfig_attribute(const FBConfig &c, int attribute, int *value) {
     case GLX_ACCUM_BLUE_SIZE:
     case GLX_ACCUM_ALPHA_SIZE: *value = 0; break;
     case GLX_RENDER_TYPE: *value = GLX_RGBA_BIT; break;
-    case GLX_DRAWABLE_TYPE: *value = GLX_WINDOW_BIT; break;
+    case GLX_DRAWABLE_TYPE: *value = GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT; break;
     case GLX_X_RENDERABLE: *value = True; break;
     case GLX_VISUAL_ID: *value = static_cast<int>(c.visual_id); break;
     case GLX_X_VISUAL_TYPE: *value = c.visual_type; break;
@@ -72,8 +72,8 @@ int fbconfig_attribute(const FBConfig &c, int attribute, int *value) {
     case GLX_TRANSPARENT_BLUE_VALUE:
     case GLX_TRANSPARENT_ALPHA_VALUE: *value = 0; break;
     case GLX_MAX_PBUFFER_WIDTH:
-    case GLX_MAX_PBUFFER_HEIGHT: *value = 0; break;
-    case GLX_MAX_PBUFFER_PIXELS: *value = 0; break;
+    case GLX_MAX_PBUFFER_HEIGHT: *value = kMaxPbufferSize; break;
+    case GLX_MAX_PBUFFER_PIXELS: *value = kMaxPbufferSize * kMaxPbufferSize; break;
     case GLX_SAMPLE_BUFFERS: *value = 0; break;
     case GLX_SAMPLES: *value = 0; break;
     case GLX_SCREEN: *value = c.screen; break;

@@ -13,6 +13,9 @@
 
 namespace glr {
 
+// The largest pbuffer side: GL_MAX_RENDERBUFFER_SIZE of llvmpipe, and at most that of GPUs.
+constexpr int kMaxPbufferSize = 16384;
+
 struct FBConfig {
     int id = 0;  // GLX_FBCONFIG_ID, unique in the process
     int screen = 0;

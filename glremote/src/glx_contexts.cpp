@@ -18,11 +18,6 @@ std::vector<std::unique_ptr<Context>> &contexts() {
     return *list;
 }
 
-std::map<std::pair<Display *, XID>, std::unique_ptr<DrawableRecord>> &drawables() {
-    static auto *map = new std::map<std::pair<Display *, XID>, std::unique_ptr<DrawableRecord>>;
-    return *map;
-}
-
 // Frees a context that is current nowhere. Its framebuffer objects die with it in the back
 // end; deleting them through GL would need it current, and another context may be.
 void free_context(Context *context) {
@@ -61,13 +56,24 @@ GLXContext create_context(Display *display, const FBConfig *config, GLXContext s
 
 // The framebuffer of `id` in `context`, made or resized to the window's size now.
 Framebuffer *framebuffer_for(Context &context, Display *display, XID id) {
-    DrawableRecord *drawable = find_drawable(display, id, context.config);
+    DrawableRecord *drawable = find_drawable(display, id);
+    if (!drawable && context.config) drawable = window_drawable(display, id, *context.config);
     int width = 0, height = 0;
-    if (!drawable || !drawable->presenter->window_size(width, height)) return nullptr;
+    if (!drawable || !drawable->size(width, height)) return nullptr;
     auto &slot = context.framebuffers[id];
-    if (!slot) slot = std::make_unique<Framebuffer>(*drawable->config, width, height);
+    if (!slot) slot = std::make_unique<Framebuffer>(drawable->config, width, height);
     slot->resize(width, height);
     return slot.get();
+}
+
+// Deletes the current context's framebuffers of drawables the program destroyed.
+void drop_forgotten_framebuffers_of(Context &context) {
+    Current &now = current();
+    for (auto it = context.framebuffers.begin(); it != context.framebuffers.end();) {
+        const bool in_use = it->second.get() == now.draw_framebuffer || it->second.get() == now.read_framebuffer;
+        if (!in_use && !find_drawable(context.display, it->first)) it = context.framebuffers.erase(it);
+        else ++it;
+    }
 }
 
 void release_current() {
@@ -114,6 +120,7 @@ Bool make_current(Display *display, GLXDrawable draw, GLXDrawable read, GLXConte
     now.read = read;
     now.draw_framebuffer = draw ? framebuffer_for(*context, display, draw) : nullptr;
     now.read_framebuffer = read ? framebuffer_for(*context, display, read) : nullptr;
+    drop_forgotten_framebuffers_of(*context);
     if (draw && (!now.draw_framebuffer || !now.read_framebuffer)) {
         release_current();
         raise_glx_error(display, GLXBadDrawable, now.draw_framebuffer ? read : draw, request);
@@ -134,6 +141,10 @@ Bool make_current(Display *display, GLXDrawable draw, GLXDrawable read, GLXConte
 
 }  // namespace
 
+void drop_forgotten_framebuffers() {
+    if (Context *context = current().context) drop_forgotten_framebuffers_of(*context);
+}
+
 Current &current() {
     thread_local Current state;
     return state;
@@ -143,27 +154,6 @@ Context *find_context(GLXContext handle) {
     for (const auto &context : contexts())
         if (reinterpret_cast<GLXContext>(context.get()) == handle && !context->destroyed) return context.get();
     return nullptr;
-}
-
-DrawableRecord *find_drawable(Display *display, XID id, const FBConfig *config) {
-    auto &map = drawables();
-    if (auto it = map.find({display, id}); it != map.end()) return it->second.get();
-    if (!config) return nullptr;
-    auto record = std::make_unique<DrawableRecord>();
-    record->display = display;
-    record->id = id;
-    record->config = config;
-    Display *presentation = presentation_display(display);
-    if (!presentation) return nullptr;
-    XSync(display, False);  // the server knows the program's window before glremote's connection asks
-    record->presenter = std::make_unique<WindowPresenter>(presentation, id);
-    if (!record->presenter->is_window()) return nullptr;  // no window of that name
-    return map.emplace(std::pair{display, id}, std::move(record)).first->second.get();
-}
-
-void forget_drawables(Display *display) {
-    auto &map = drawables();
-    for (auto it = map.begin(); it != map.end();) it = it->first.first == display ? map.erase(it) : std::next(it);
 }
 
 }  // namespace glr

@@ -1,10 +1,14 @@
-// glx_drawables.cpp - swaps (the frame goes to the window), GLX windows, drawable queries.
+// glx_drawables.cpp - swaps and front buffers (the frame goes to the window or pixmap), GLX
+// windows, pbuffers and pixmaps, drawable queries, and the program's XDestroyWindow.
+#include <dlfcn.h>
+
 #include "contexts.h"
 #include "displays.h"
 #include "gl_real.h"
 #include "glr_enums.h"
 #include "glr_runtime.h"
 #include "glx_errors.h"
+#include "log.h"
 
 namespace glr {
 
@@ -13,17 +17,17 @@ void show_front_buffer() {
     Current &now = current();
     Framebuffer *framebuffer = now.draw_framebuffer;
     if (!now.context || !framebuffer || !framebuffer->draws_front(framebuffer->draw_buffer)) return;
-    if (DrawableRecord *record = find_drawable(now.display, now.draw, nullptr))
-        record->presenter->present(*framebuffer, framebuffer->front_attachment());
+    DrawableRecord *record = find_drawable(now.display, now.draw);
+    if (record && record->presenter) record->presenter->present(*framebuffer, framebuffer->front_attachment());
 }
 
 void follow_window_size() {
     std::lock_guard lock(registry_lock());
     Current &now = current();
     auto follow = [&](XID id, Framebuffer *framebuffer) {
-        DrawableRecord *record = framebuffer ? find_drawable(now.display, id, nullptr) : nullptr;
+        DrawableRecord *record = framebuffer ? find_drawable(now.display, id) : nullptr;
         int width = 0, height = 0;
-        if (record && record->presenter->window_size(width, height)) framebuffer->resize(width, height);
+        if (record && record->size(width, height)) framebuffer->resize(width, height);
     };
     follow(now.draw, now.draw_framebuffer);
     if (now.read_framebuffer != now.draw_framebuffer) follow(now.read, now.read_framebuffer);
@@ -33,9 +37,33 @@ void follow_window_size() {
 
 using namespace glr;
 
+namespace {
+
+// The config handle's record, or a GLXBadFBConfig error of `request`.
+const FBConfig *config_or_error(Display *dpy, GLXFBConfig config, int request) {
+    const FBConfig *found = find_config(dpy, config);
+    if (!found) raise_glx_error(dpy, GLXBadFBConfig, 0, request);
+    return found;
+}
+
+void destroy_drawable(Display *dpy, XID id, DrawableRecord::Kind kind, int error, int request) {
+    std::lock_guard lock(registry_lock());
+    DrawableRecord *record = find_drawable(dpy, id);
+    if (!record || record->kind != kind) {
+        raise_glx_error(dpy, error, id, request);
+        return;
+    }
+    forget_drawable(dpy, id);
+    drop_forgotten_framebuffers();
+}
+
+}  // namespace
+
 GLR_IMPL void glr_glXSwapBuffers(Display *dpy, GLXDrawable drawable) {
     std::lock_guard lock(registry_lock());
-    DrawableRecord *record = find_drawable(dpy, drawable, nullptr);
+    DrawableRecord *record = find_drawable(dpy, drawable);
+    if (!record && current().context && current().context->config)
+        record = window_drawable(dpy, drawable, *current().context->config);
     if (!record) {
         raise_glx_error(dpy, GLXBadDrawable, drawable, X_GLXSwapBuffers);
         return;
@@ -46,36 +74,101 @@ GLR_IMPL void glr_glXSwapBuffers(Display *dpy, GLXDrawable drawable) {
     if (it == now.context->framebuffers.end()) return;  // not drawn in this thread's context
     Framebuffer &framebuffer = *it->second;
     if (!framebuffer.double_buffered()) return;  // GLX: no effect on a single-buffered drawable
-    record->presenter->present(framebuffer, framebuffer.back_attachment());
+    if (record->presenter) record->presenter->present(framebuffer, framebuffer.back_attachment());
     framebuffer.swap_buffers();
     int width = 0, height = 0;
-    if (record->presenter->window_size(width, height)) framebuffer.resize(width, height);
+    if (record->size(width, height)) framebuffer.resize(width, height);
 }
 
 GLR_IMPL GLXWindow glr_glXCreateWindow(Display *dpy, GLXFBConfig config, Window win, const int *) {
     std::lock_guard lock(registry_lock());
-    const FBConfig *found = find_config(dpy, config);
+    const FBConfig *found = config_or_error(dpy, config, X_GLXCreateWindow);
+    if (!found) return None;
     // The GLX window is the X window itself: one record, whichever name the program uses.
-    return found && find_drawable(dpy, win, found) ? win : None;
+    if (window_drawable(dpy, win, *found)) return win;
+    raise_x_error(dpy, BadWindow, win, X_GLXCreateWindow);
+    return None;
 }
 
-GLR_IMPL void glr_glXDestroyWindow(Display *, GLXWindow) {}
+GLR_IMPL void glr_glXDestroyWindow(Display *dpy, GLXWindow win) {
+    destroy_drawable(dpy, win, DrawableRecord::Kind::kWindow, GLXBadWindow, X_GLXDestroyWindow);
+}
+
+GLR_IMPL GLXPbuffer glr_glXCreatePbuffer(Display *dpy, GLXFBConfig config, const int *attrib_list) {
+    std::lock_guard lock(registry_lock());
+    const FBConfig *found = config_or_error(dpy, config, X_GLXCreatePbuffer);
+    if (!found) return None;
+    int width = 0, height = 0;
+    bool preserved = true, largest = false;
+    for (const int *p = attrib_list; p != nullptr && *p != None; p += 2) {
+        switch (p[0]) {
+        case GLX_PBUFFER_WIDTH: width = p[1]; break;
+        case GLX_PBUFFER_HEIGHT: height = p[1]; break;
+        case GLX_PRESERVED_CONTENTS: preserved = p[1] != 0; break;
+        case GLX_LARGEST_PBUFFER: largest = p[1] != 0; break;
+        default: raise_x_error(dpy, BadValue, static_cast<XID>(p[0]), X_GLXCreatePbuffer); return None;
+        }
+    }
+    if (largest) {
+        width = std::min(width, kMaxPbufferSize);
+        height = std::min(height, kMaxPbufferSize);
+    }
+    if (width < 0 || height < 0 || width > kMaxPbufferSize || height > kMaxPbufferSize) {
+        raise_x_error(dpy, BadAlloc, 0, X_GLXCreatePbuffer);
+        return None;
+    }
+    // GLX's default size is 0x0; a framebuffer object needs at least one pixel.
+    return add_pbuffer(dpy, *found, std::max(width, 1), std::max(height, 1), preserved, largest);
+}
+
+GLR_IMPL void glr_glXDestroyPbuffer(Display *dpy, GLXPbuffer pbuf) {
+    destroy_drawable(dpy, pbuf, DrawableRecord::Kind::kPbuffer, GLXBadPbuffer, X_GLXDestroyPbuffer);
+}
+
+GLR_IMPL GLXPixmap glr_glXCreatePixmap(Display *dpy, GLXFBConfig config, Pixmap pixmap, const int *) {
+    std::lock_guard lock(registry_lock());
+    const FBConfig *found = config_or_error(dpy, config, X_GLXCreatePixmap);
+    if (!found) return None;
+    const XID id = add_pixmap(dpy, *found, pixmap);
+    if (id == None) raise_x_error(dpy, BadPixmap, pixmap, X_GLXCreatePixmap);
+    return id;
+}
+
+GLR_IMPL GLXPixmap glr_glXCreateGLXPixmap(Display *dpy, XVisualInfo *visual, Pixmap pixmap) {
+    std::lock_guard lock(registry_lock());
+    const FBConfig *config = visual ? visual_config(dpy, visual->visualid) : nullptr;
+    if (!config) {
+        raise_x_error(dpy, BadValue, visual ? visual->visualid : 0, X_GLXCreateGLXPixmap);
+        return None;
+    }
+    const XID id = add_pixmap(dpy, *config, pixmap);
+    if (id == None) raise_x_error(dpy, BadPixmap, pixmap, X_GLXCreateGLXPixmap);
+    return id;
+}
+
+GLR_IMPL void glr_glXDestroyPixmap(Display *dpy, GLXPixmap pixmap) {
+    destroy_drawable(dpy, pixmap, DrawableRecord::Kind::kPixmap, GLXBadPixmap, X_GLXDestroyPixmap);
+}
+
+GLR_IMPL void glr_glXDestroyGLXPixmap(Display *dpy, GLXPixmap pixmap) {
+    destroy_drawable(dpy, pixmap, DrawableRecord::Kind::kPixmap, GLXBadPixmap, X_GLXDestroyGLXPixmap);
+}
 
 GLR_IMPL void glr_glXQueryDrawable(Display *dpy, GLXDrawable draw, int attribute, unsigned int *value) {
     std::lock_guard lock(registry_lock());
-    DrawableRecord *record = find_drawable(dpy, draw, nullptr);
+    DrawableRecord *record = find_drawable(dpy, draw);
     if (!record) {
         raise_glx_error(dpy, GLXBadDrawable, draw, X_GLXGetDrawableAttributes);
         return;
     }
     int width = 0, height = 0;
-    record->presenter->window_size(width, height);
+    record->size(width, height);
     switch (attribute) {
     case GLX_WIDTH: *value = static_cast<unsigned>(width); break;
     case GLX_HEIGHT: *value = static_cast<unsigned>(height); break;
-    case GLX_FBCONFIG_ID: *value = static_cast<unsigned>(record->config->id); break;
-    case GLX_PRESERVED_CONTENTS:
-    case GLX_LARGEST_PBUFFER: *value = 0; break;
+    case GLX_FBCONFIG_ID: *value = static_cast<unsigned>(record->config.id); break;
+    case GLX_PRESERVED_CONTENTS: *value = record->preserved; break;
+    case GLX_LARGEST_PBUFFER: *value = record->largest; break;
     default: break;
     }
 }
@@ -90,4 +183,18 @@ GLR_IMPL void glr_glXWaitGL(void) {
 
 GLR_IMPL void glr_glXWaitX(void) {
     if (current().display) XSync(current().display, False);
+}
+
+// A destroyed window's record (its presenter's GC on glremote's connection) goes with it, so
+// a program that opens and closes windows in turn holds no more than one of its own.
+extern "C" GLR_EXPORT int XDestroyWindow(Display *display, Window window) {
+    using Real = int (*)(Display *, Window);
+    static Real real = reinterpret_cast<Real>(dlsym(RTLD_NEXT, "XDestroyWindow"));
+    if (!real) fatal("XDestroyWindow: not found in libX11");
+    {
+        std::lock_guard lock(registry_lock());
+        forget_drawable(display, window);
+        drop_forgotten_framebuffers();
+    }
+    return real(display, window);
 }

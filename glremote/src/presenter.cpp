@@ -37,17 +37,31 @@ class PackStateGuard {
 
 }  // namespace
 
-WindowPresenter::WindowPresenter(Display *display, Window window) : display_(display), window_(window) {
+Presenter::Presenter(Display *display, Drawable target, VisualID visual) : display_(display), target_(target) {
+    Window root;
+    int x, y;
+    unsigned w, h, border, depth;
+    if (!XGetGeometry(display_, target_, &root, &x, &y, &w, &h, &border, &depth)) return;  // no such drawable
+    depth_ = static_cast<int>(depth);
     XWindowAttributes attributes{};
-    if (!XGetWindowAttributes(display_, window_, &attributes)) return;  // no window of that name
-    visual_ = attributes.visual;
-    depth_ = attributes.depth;
+    XVisualInfo pattern{};
+    pattern.visualid = visual;
+    int count = 0;
+    XVisualInfo *found = nullptr;
+    if (XGetWindowAttributes(display_, target_, &attributes)) {
+        visual_ = attributes.visual;  // a window: its own visual
+    } else if ((found = XGetVisualInfo(display_, VisualIDMask, &pattern, &count)) != nullptr) {
+        visual_ = found->visual;  // a pixmap: its config's
+        XFree(found);
+    } else {
+        return;
+    }
     if (visual_->red_mask == 0xff0000 && visual_->blue_mask == 0xff) format_ = GL_BGRA;
     if (visual_->red_mask == 0xff && visual_->blue_mask == 0xff0000) format_ = GL_RGBA;
-    gc_ = XCreateGC(display_, window_, 0, nullptr);
+    gc_ = XCreateGC(display_, target_, 0, nullptr);
 }
 
-WindowPresenter::~WindowPresenter() {
+Presenter::~Presenter() {
     if (image_) {
         image_->data = nullptr;  // pixels_, not Xlib's to free
         XDestroyImage(image_);
@@ -55,18 +69,18 @@ WindowPresenter::~WindowPresenter() {
     if (gc_) XFreeGC(display_, gc_);
 }
 
-bool WindowPresenter::window_size(int &width, int &height) {
+bool Presenter::size(int &width, int &height) {
     if (!gc_) return false;
     Window root;
     int x, y;
     unsigned w = 0, h = 0, border, depth;
-    if (!XGetGeometry(display_, window_, &root, &x, &y, &w, &h, &border, &depth)) return false;
+    if (!XGetGeometry(display_, target_, &root, &x, &y, &w, &h, &border, &depth)) return false;
     width = static_cast<int>(w);
     height = static_cast<int>(h);
     return true;
 }
 
-bool WindowPresenter::ensure_image(int width, int height) {
+bool Presenter::ensure_image(int width, int height) {
     if (image_ && image_->width == width && image_->height == height) return true;
     if (image_) {
         image_->data = nullptr;
@@ -82,10 +96,10 @@ bool WindowPresenter::ensure_image(int width, int height) {
     return true;
 }
 
-void WindowPresenter::present(const Framebuffer &framebuffer, GLenum attachment) {
+void Presenter::present(const Framebuffer &framebuffer, GLenum attachment) {
     if (!gc_ || format_ == 0) {
         static bool warned = false;
-        if (!warned) warn("a window's visual is not 24-bit RGB; its frames are not shown");
+        if (!warned) warn("a drawable's visual is not 24-bit RGB; its frames are not shown");
         warned = true;
         return;
     }
@@ -108,7 +122,7 @@ void WindowPresenter::present(const Framebuffer &framebuffer, GLenum attachment)
         std::memcpy(pixels_.data() + static_cast<std::size_t>(y) * image_->bytes_per_line,
                     rows_.data() + static_cast<std::size_t>(height - 1 - y) * row_bytes, row_bytes);
     const double read = now_ms();
-    XPutImage(display_, window_, gc_, image_, 0, 0, 0, 0, width, height);
+    XPutImage(display_, target_, gc_, image_, 0, 0, 0, 0, width, height);
     // Synchronous for now: once the swap returns, the program's own requests see the frame.
     XSync(display_, False);
     stats().record_frame(read - start, now_ms() - read, static_cast<std::size_t>(image_->bytes_per_line) * height);

@@ -1,4 +1,4 @@
-// presenter.h - shows frames in an X window: a color buffer of the framebuffer read with
+// presenter.h - shows frames in an X window or pixmap: a color buffer of the framebuffer read with
 // glReadPixels and drawn with XPutImage on glremote's own connection to the program's X
 // server (displays.h), whose errors (a window already destroyed) never reach the program.
 //
@@ -13,27 +13,28 @@
 
 namespace glr {
 
-class WindowPresenter {
+class Presenter {
   public:
-    // `display`: glremote's connection (presentation_display), not the program's.
-    WindowPresenter(Display *display, Window window);
-    ~WindowPresenter();
-    WindowPresenter(const WindowPresenter &) = delete;
-    WindowPresenter &operator=(const WindowPresenter &) = delete;
+    // `display`: glremote's connection (presentation_display), not the program's. A
+    // window's pixel layout is its visual's; a pixmap's is `visual`'s (its config's).
+    Presenter(Display *display, Drawable target, VisualID visual);
+    ~Presenter();
+    Presenter(const Presenter &) = delete;
+    Presenter &operator=(const Presenter &) = delete;
 
-    // Whether the window existed when the presenter was made.
-    bool is_window() const { return gc_ != nullptr; }
-    // The window's size now; false when it is no window (destroyed, or never one).
-    bool window_size(int &width, int &height);
+    // Whether the target existed when the presenter was made.
+    bool valid() const { return gc_ != nullptr; }
+    // The target's size now; false when it is gone.
+    bool size(int &width, int &height);
     // Reads the color buffer at `attachment` of `framebuffer` (current in this thread's
-    // context) and draws it into the window at its top left.
+    // context) and draws it into the target at its top left.
     void present(const Framebuffer &framebuffer, GLenum attachment);
 
   private:
     bool ensure_image(int width, int height);
 
     Display *display_;
-    Window window_;
+    Drawable target_;
     GC gc_ = nullptr;
     Visual *visual_ = nullptr;
     int depth_ = 0;

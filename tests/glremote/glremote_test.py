@@ -2,10 +2,10 @@
 (`-extension GLX`), checked against what the same programs do directly on an Xvfb with
 GLX, against glx.xml read here with xml.etree, and against the X server's own pixels.
 
-    glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --glewinfo PATH
-                     --glx-xml PATH CASE
+    glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
+                     --glewinfo PATH --glx-xml PATH [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, errors, entries, launcher_errors. Exit 0 on success, 1 with the
+Cases: glxinfo, glxgears, pixels, errors, lifetime, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
 import argparse
@@ -139,14 +139,19 @@ def compare(a, b):
     return len(different), worst
 
 
-# (mode, window size): glx_scene's drawing modes, each compared with the direct run.
-SCENES = [("double", "256x192"), ("double", "301x77"), ("single", "256x192"), ("front", "256x192"),
-          ("resize", "256x192"), ("two-windows", "160x120"), ("two-threads", "160x120")]
+# (mode, window size, the direct run's mode): glx_scene's drawing modes, each compared with the
+# direct run of the same mode, but the pbuffer's: Mesa's software GLX fails its own pbuffers on
+# Xvfb (an X_ShmPutImage BadMatch), so the pbuffer, drawn into the window with glDrawPixels,
+# is held against the direct double-buffered window of the same scene.
+SCENES = [("double", "256x192", "double"), ("double", "301x77", "double"), ("single", "256x192", "single"),
+          ("front", "256x192", "front"), ("resize", "256x192", "resize"), ("two-windows", "160x120", "two-windows"),
+          ("two-threads", "160x120", "two-threads"), ("pbuffer", "256x192", "double"),
+          ("pixmap", "256x192", "pixmap")]
 
 
 def case_pixels(args, servers, work):
     """The test scene in every mode (double- and single-buffered, front-buffer drawing, a
-    resize sequence, two windows, two threads): the windows' pixels under glremote on the
+    resize sequence, two windows, two threads, a pbuffer, a pixmap): the windows' pixels under glremote on the
     server without GLX against the windows' pixels of the direct run on GLX, both read with
     XGetImage. Never more than 1 LSB apart: glremote renders into RGBA8 framebuffer objects,
     the direct run into the window's BGRA8 buffer, and llvmpipe rounds a rare blended pixel
@@ -154,9 +159,9 @@ def case_pixels(args, servers, work):
     object gives glremote's pixels exactly)."""
     direct_ppm = os.path.join(work, "direct.ppm")
     remote_ppm = os.path.join(work, "glremote.ppm")
-    for mode, size in SCENES:
+    for mode, size, direct_mode in SCENES:
         scene = [args.scene, "--mode", mode, "--size", size]
-        direct = run(scene + [direct_ppm], servers.with_glx.display)
+        direct = run([args.scene, "--mode", direct_mode, "--size", size, direct_ppm], servers.with_glx.display)
         check(direct.returncode == 0, f"{mode}, direct: exit {direct.returncode}\n{direct.stderr}")
         remote = run([args.launcher, "--"] + scene + [remote_ppm], servers.without_glx.display)
         check(remote.returncode == 0, f"{mode}, under glremote: exit {remote.returncode}\n{remote.stderr}")
@@ -188,6 +193,30 @@ def case_errors(args, servers, _work):
     for needed in ("GLX+2", "GLX+13", "error 8 ", "error 2 "):
         check(needed in direct.stdout, f"the direct run raised no {needed.strip()}: the test's premise is wrong")
     print(remote.stdout, end="")
+
+
+def case_lifetime(args, servers, _work):
+    """A program that exits with its window and context alive ends within 5 s; 300 windows
+    opened and closed in turn leave at most one extra X connection (glremote's own, counted
+    as sockets in /proc/PID/fd); 30 threads, each with its own window and context, run
+    without a failure --runs times in a row (the stress target runs it 100 times)."""
+    display = servers.without_glx.display
+    started = time.monotonic()
+    alive = run([args.launcher, "--", args.lifetime, "--exit-alive"], display, timeout=5)
+    check(alive.returncode == 0, f"--exit-alive: exit {alive.returncode}\n{alive.stderr}")
+    print(f"exit with a window and a context alive: ended in {time.monotonic() - started:.2f} s")
+
+    windows = run([args.launcher, "--", args.lifetime, "--windows", "300"], display, timeout=120)
+    check(windows.returncode == 0, f"--windows 300: exit {windows.returncode}\n{windows.stderr}")
+    before, after = (int(n) for n in re.search(r"sockets (\d+) (\d+)", windows.stdout).groups())
+    check(after - before <= 1, f"300 windows left {after - before} extra sockets ({before} before, {after} after)")
+    print(f"300 windows in turn: {before} socket before, {after} after")
+
+    for attempt in range(args.runs):
+        threads = run([args.launcher, "--", args.lifetime, "--threads", "30"], display, timeout=60)
+        check(threads.returncode == 0 and "threads 30 ok" in threads.stdout,
+              f"30 threads, run {attempt + 1}: exit {threads.returncode}\n{threads.stdout}{threads.stderr}")
+    print(f"30 threads with a window and context each: {args.runs} runs in a row without a failure")
 
 
 def glx_commands(glx_xml):
@@ -229,7 +258,7 @@ def case_entries(args, _servers, _work):
             "glXIsDirect", "glXDestroyContext", "glXGetConfig", "glXQueryExtensionsString"]
     check(all(implemented(c) for c in used), f"not implemented: {[c for c in used if not implemented(c)]}")
     unimplemented = [c for c in commands if hasattr(lib, c) and not implemented(c)]
-    check(implemented("glXGetProcAddressARB") and "glXCreatePbuffer" in unimplemented,
+    check(implemented("glXGetProcAddressARB") and "glXCopyContext" in unimplemented,
           "glXGetProcAddress answers for commands glremote does not implement yet")
     print(f"{len(commands)} GLX commands exported; {len(commands) - len(unimplemented)} implemented; "
           f"advertised: {' '.join(advertised)}")
@@ -258,6 +287,7 @@ def case_launcher_errors(args, servers, _work):
 
 
 CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels, "errors": case_errors,
+         "lifetime": case_lifetime,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 
@@ -267,6 +297,8 @@ def main():
     parser.add_argument("--lib", required=True)
     parser.add_argument("--scene", required=True)
     parser.add_argument("--errors", required=True)
+    parser.add_argument("--lifetime", required=True)
+    parser.add_argument("--runs", type=int, default=3, help="lifetime: runs of the 30 threads")
     parser.add_argument("--glewinfo", required=True)
     parser.add_argument("--glx-xml", required=True)
     parser.add_argument("case", choices=sorted(CASES))

@@ -16,6 +16,10 @@
  *                smaller and larger), glViewport to the new size
  *   two-windows  one context drawing two windows in turn
  *   two-threads  two threads, each with its own window and context
+ *   pbuffer      drawn into a pbuffer (GLX 1.3), read back with glReadPixels, and that
+ *                image drawn into the window with glDrawPixels and swapped
+ *   pixmap       drawn into a GLX pixmap of a single-buffered visual, glXWaitGL, and the
+ *                pixmap (not a window) read with XGetImage
  * The glremote tests run it directly on GLX and under glremote on a server without GLX and
  * compare the images: the X server's pixels are the oracle, not glremote's own record.
  * Exit status 0, or 1 with one line `glx_scene: error: <what>` on stderr. */
@@ -125,6 +129,45 @@ static void resize_window(struct window *w, int width, int height) {
   glViewport(0, 0, width, height);
 }
 
+/* The pbuffer mode: the frames drawn into a pbuffer of the window's size, its pixels read
+ * back and drawn into the (double-buffered) window. */
+static void draw_through_pbuffer(struct window *w, int frames) {
+  int count = 0;
+  /* alpha 8 leaves out Mesa's 10-bit configs (10/10/10/2), which sort first */
+  const int attributes[] = {GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT, GLX_RED_SIZE, 8, GLX_ALPHA_SIZE, 8,
+                            GLX_DEPTH_SIZE, 24, GLX_DOUBLEBUFFER, False, None};
+  GLXFBConfig *configs = glXChooseFBConfig(w->display, DefaultScreen(w->display), attributes, &count);
+  if (!configs || count == 0) fail("no pbuffer config");
+  const int size[] = {GLX_PBUFFER_WIDTH, w->width, GLX_PBUFFER_HEIGHT, w->height, None};
+  GLXPbuffer pbuffer = glXCreatePbuffer(w->display, configs[0], size);
+  GLXContext context = glXCreateNewContext(w->display, configs[0], GLX_RGBA_TYPE, NULL, True);
+  if (!pbuffer || !context || !glXMakeContextCurrent(w->display, pbuffer, pbuffer, context))
+    fail("cannot make a pbuffer current");
+  unsigned int width = 0;
+  glXQueryDrawable(w->display, pbuffer, GLX_WIDTH, &width);
+  if ((int)width != w->width) fail("glXQueryDrawable: the pbuffer's width is not the one asked for");
+  for (int frame = 0; frame < frames; ++frame) draw_frame(frame);
+  unsigned char *pixels = malloc((size_t)w->width * (size_t)w->height * 4);
+  glReadBuffer(GL_FRONT);
+  glReadPixels(0, 0, w->width, w->height, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  if (!glXMakeCurrent(w->display, w->id, w->context)) fail("cannot make the window current");
+  glDrawBuffer(GL_BACK);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glRasterPos2f(-1.0f, -1.0f); /* the bottom-left pixel, with identity matrices */
+  glDrawPixels(w->width, w->height, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  glXSwapBuffers(w->display, w->id);
+  glFinish();
+  free(pixels);
+  glXDestroyContext(w->display, context);
+  glXDestroyPbuffer(w->display, pbuffer);
+  XFree(configs);
+}
+
+/* The pixmap mode: the frames drawn into a GLX pixmap; the pixmap is what is written. */
+static void draw_into_pixmap(Display *display, XVisualInfo *visual, int width, int height, int frames,
+                             const char *path);
+
 /* Each window's pixels as RGB rows, the windows side by side. */
 static void write_windows(struct window *windows, int count, const char *path) {
   const int height = windows[0].height;
@@ -136,6 +179,11 @@ static void write_windows(struct window *windows, int count, const char *path) {
     XImage *image = XGetImage(windows[i].display, windows[i].id, 0, 0, (unsigned)windows[i].width,
                               (unsigned)windows[i].height, AllPlanes, ZPixmap);
     if (!image) fail("XGetImage of the window failed");
+    if (image->red_mask == 0) { /* a pixmap's image has no visual: the 24-bit TrueColor layout */
+      image->red_mask = 0xff0000;
+      image->green_mask = 0xff00;
+      image->blue_mask = 0xff;
+    }
     for (int y = 0; y < windows[i].height && y < height; ++y) {
       for (int x = 0; x < windows[i].width; ++x) {
         const unsigned long pixel = XGetPixel(image, x, y);
@@ -154,6 +202,25 @@ static void write_windows(struct window *windows, int count, const char *path) {
   fwrite(rgb, 3, (size_t)width * (size_t)height, out);
   if (fclose(out) != 0) fail("cannot write the output image");
   free(rgb);
+}
+
+static void draw_into_pixmap(Display *display, XVisualInfo *visual, int width, int height, int frames,
+                             const char *path) {
+  Pixmap pixmap = XCreatePixmap(display, RootWindow(display, visual->screen), (unsigned)width, (unsigned)height,
+                                (unsigned)visual->depth);
+  GLXPixmap glx_pixmap = glXCreateGLXPixmap(display, visual, pixmap);
+  GLXContext context = glXCreateContext(display, visual, NULL, True);
+  if (!glx_pixmap || !context || !glXMakeCurrent(display, glx_pixmap, context)) fail("cannot make a pixmap current");
+  glViewport(0, 0, width, height);
+  for (int frame = 0; frame < frames; ++frame) draw_frame(frame);
+  glXWaitGL();
+  XSync(display, False);
+  struct window as_window = {display, pixmap, context, width, height};
+  write_windows(&as_window, 1, path);  /* XGetImage works on pixmaps as on windows */
+  glXMakeCurrent(display, None, NULL);
+  glXDestroyContext(display, context);
+  glXDestroyGLXPixmap(display, glx_pixmap);
+  XFreePixmap(display, pixmap);
 }
 
 struct thread_job {
@@ -191,8 +258,14 @@ int main(int argc, char **argv) {
   if (threads && !XInitThreads()) fail("XInitThreads failed");
   Display *display = XOpenDisplay(NULL);
   if (!display) fail("cannot open the display");
-  const int single = strcmp(mode, "single") == 0;
+  const int single = strcmp(mode, "single") == 0 || strcmp(mode, "pixmap") == 0;
   XVisualInfo *visual = choose_visual(display, !single);
+  if (strcmp(mode, "pixmap") == 0) {
+    draw_into_pixmap(display, visual, width, height, frames, out);
+    XFree(visual);
+    XCloseDisplay(display);
+    return 0;
+  }
   struct window windows[2];
   int count = 1;
   windows[0] = open_window(display, visual, 0, width, height);
@@ -212,6 +285,8 @@ int main(int argc, char **argv) {
       else glXSwapBuffers(display, windows[0].id);
     }
     /* No glFinish: for the single-buffered and front modes, glFlush alone must show the frame. */
+  } else if (strcmp(mode, "pbuffer") == 0) {
+    draw_through_pbuffer(&windows[0], frames);
   } else if (strcmp(mode, "two-windows") == 0) {
     windows[1] = open_window(display, visual, width + 10, width, height);
     count = 2;
@@ -234,7 +309,7 @@ int main(int argc, char **argv) {
     }
     for (int i = 0; i < 2; ++i) pthread_join(thread[i], NULL);
   } else {
-    fail("--mode: not double, single, front, resize, two-windows or two-threads");
+    fail("--mode: not double, single, front, resize, two-windows, two-threads, pbuffer or pixmap");
   }
   XSync(display, False);
   write_windows(windows, count, out);
