@@ -48,16 +48,22 @@ class Servers:
         self.with_glx.stop()
 
 
-def environment(display):
+def environment(display, reference=False):
     env = dict(os.environ)
     env["DISPLAY"] = display
+    if reference and "ASAN_OPTIONS" in env:
+        # The direct runs are the oracle, not code under test: in the sanitized pass, Mesa's
+        # GLX leaves a few allocations in a module it has unloaded, which LeakSanitizer can
+        # name no suppression for.
+        env["ASAN_OPTIONS"] += ":detect_leaks=0"
     for name in ("LD_PRELOAD", "GLREMOTE_BACKEND", "GLREMOTE_STATS", "GLREMOTE_LIB"):
         env.pop(name, None)
     return env
 
 
-def run(command, display, timeout=60):
-    return subprocess.run(command, env=environment(display), capture_output=True, text=True, timeout=timeout)
+def run(command, display, timeout=60, reference=False):
+    return subprocess.run(command, env=environment(display, reference), capture_output=True, text=True,
+                          timeout=timeout)
 
 
 def needs(program):
@@ -161,7 +167,8 @@ def case_pixels(args, servers, work):
     remote_ppm = os.path.join(work, "glremote.ppm")
     for mode, size, direct_mode in SCENES:
         scene = [args.scene, "--mode", mode, "--size", size]
-        direct = run([args.scene, "--mode", direct_mode, "--size", size, direct_ppm], servers.with_glx.display)
+        direct = run([args.scene, "--mode", direct_mode, "--size", size, direct_ppm], servers.with_glx.display,
+                     reference=True)
         check(direct.returncode == 0, f"{mode}, direct: exit {direct.returncode}\n{direct.stderr}")
         remote = run([args.launcher, "--"] + scene + [remote_ppm], servers.without_glx.display)
         check(remote.returncode == 0, f"{mode}, under glremote: exit {remote.returncode}\n{remote.stderr}")
@@ -180,7 +187,7 @@ def case_errors(args, servers, _work):
     """GLXBadDrawable, GLXBadProfileARB, GLXBadFBConfig, BadMatch and BadValue reach the
     program's X error handler under glremote, with no GLX on the server, with the same codes
     as from Mesa's GLX directly; the program's own handler's record is compared."""
-    direct = run([args.errors], servers.with_glx.display)
+    direct = run([args.errors], servers.with_glx.display, reference=True)
     remote = run([args.launcher, "--", args.errors], servers.without_glx.display)
     check(direct.returncode == 0 and remote.returncode == 0,
           f"exit {direct.returncode} directly, {remote.returncode} under glremote:\n{direct.stderr}{remote.stderr}")
