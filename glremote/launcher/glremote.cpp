@@ -26,6 +26,8 @@ struct Options {
     std::string backend = "egl";
     std::string render_display;
     bool stats = false;
+    bool no_spoil = false;
+    double fps = 0;  // 0: no cap
     std::string lib;
     std::vector<std::string> command;
 };
@@ -35,6 +37,16 @@ const CLI::Validator kBackend(
         if (name == "egl") return {};
         if (name == "osmesa" || name == "glx") return "'" + name + "' is not built yet (this build has: egl)";
         return "unknown back end '" + name + "' (egl, osmesa or glx)";
+    },
+    "");
+
+const CLI::Validator kFps(
+    [](std::string &text) -> std::string {
+        char *end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(value >= 0 && value <= 1000))
+            return "'" + text + "' is not a number of frames a second from 0 to 1000";
+        return {};
     },
     "");
 
@@ -52,7 +64,15 @@ std::optional<Options> parse_options(int argc, char **argv) {
     launcher::add_value(app, "--render-display", opts.render_display,
                         "The GLX display the glx back end renders on", "DISPLAY", launcher::kNonEmptyPath);
     launcher::add_flag(app, "--stats", opts.stats,
-                       "Print frames delivered and per-stage times at exit (and on SIGTERM, SIGINT, SIGHUP)");
+                       "Print frames delivered and dropped, per-stage times and image bytes at exit (and on "
+                       "SIGTERM, SIGINT, SIGHUP)");
+    launcher::add_value(app, "--fps", opts.fps,
+                        "Show at most N frames a second per window (0: no cap, the default); the newest frame is "
+                        "always shown once it is due",
+                        "N", kFps);
+    launcher::add_flag(app, "--no-spoil", opts.no_spoil,
+                       "Never drop a frame: the program waits for the display instead (by default a frame still "
+                       "waiting when the next one comes is dropped)");
     launcher::add_value(app, "--lib", opts.lib, "Preload this libglremote.so instead of the one found", "PATH",
                         launcher::kNonEmptyPath);
     std::optional<std::vector<std::string>> command = launcher::parse(app, argc, argv, kUsage);
@@ -75,6 +95,8 @@ int main(int argc, char **argv) {
         launcher::EnvVars environment = {
             {"GLREMOTE_BACKEND", opts->backend},
             {"GLREMOTE_STATS", opts->stats ? "1" : "0"},
+            {"GLREMOTE_SPOIL", opts->no_spoil ? "0" : "1"},
+            {"GLREMOTE_FPS", std::to_string(opts->fps)},
         };
         const std::string lib = launcher::find_library(
             "--lib", opts->lib, "GLREMOTE_LIB", argv[0],

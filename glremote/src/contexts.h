@@ -10,11 +10,14 @@
 #include "framebuffers.h"
 #include "glr_types.h"
 #include "drawables.h"
+#include "frame_pipeline.h"
 
 namespace glr {
 
 struct Context {
     std::unique_ptr<BackendContext> backend;
+    ContextRequest request;
+    std::shared_ptr<ShareGroup> group;  // with glremote's helper context, made at the first frame
     Display *display = nullptr;
     const FBConfig *config = nullptr;  // nullptr: a context without a config
     // The drawables this context has been current on, as its framebuffer objects.
@@ -42,6 +45,9 @@ Context *find_context(GLXContext handle);
 // single-buffered drawable, or GL_FRONT as the draw buffer): at glFlush, glFinish,
 // glXWaitGL and when the context is released.
 void show_front_buffer();
+
+// glFinish and glXWaitGL: returns once the current drawable's frames are on the X server.
+void finish_frames();
 
 // Deletes the current context's framebuffers of drawables that are gone (other contexts do
 // it when next made current).

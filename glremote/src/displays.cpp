@@ -17,14 +17,17 @@ std::map<Display *, DisplayRecord> &records() {
 int forget_display(Display *display, XExtCodes *) {
     std::lock_guard lock(registry_lock());
     forget_drawables(display);
-    auto it = records().find(display);
-    if (it != records().end() && it->second.presentation) XCloseDisplay(it->second.presentation);
     records().erase(display);
     return 0;
 }
 
+std::atomic<unsigned long> errors_dropped{0};
+
 // Every X error on glremote's own connection is dropped (False: not for the handler).
-Bool drop_error(Display *, XErrorEvent *, xError *) { return False; }
+Bool drop_error(Display *, XErrorEvent *, xError *) {
+    ++errors_dropped;
+    return False;
+}
 
 // Numbers above every extension the server has, so that glremote's GLX codes never
 // collide with a real extension's (the server has no GLX to give us any).
@@ -64,12 +67,15 @@ DisplayRecord &display_record(Display *display) {
     return it->second;
 }
 
-Display *presentation_display(Display *display) {
+unsigned long dropped_errors() { return errors_dropped.load(); }
+
+std::shared_ptr<PresentationConnection> presentation_connection(Display *display) {
     DisplayRecord &record = display_record(display);
     if (!record.presentation) {
-        record.presentation = XOpenDisplay(DisplayString(display));
-        if (!record.presentation) return nullptr;
-        for (int code = 1; code < 256; ++code) XESetWireToError(record.presentation, code, drop_error);
+        Display *opened = XOpenDisplay(DisplayString(display));
+        if (!opened) return nullptr;
+        for (int code = 1; code < 256; ++code) XESetWireToError(opened, code, drop_error);
+        record.presentation = std::make_shared<PresentationConnection>(opened);
     }
     return record.presentation;
 }

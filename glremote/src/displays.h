@@ -6,11 +6,13 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <mutex>
 #include <vector>
 
 #include "fbconfigs.h"
 #include "glr_types.h"
+#include "presenter.h"
 
 namespace glr {
 
@@ -18,8 +20,8 @@ struct DisplayRecord {
     XExtCodes *codes = nullptr;  // glremote's extension entry in Xlib (close hook, errors)
     // glremote's own connection to the same server, for frames: its X errors (a window the
     // program destroyed) are dropped, the program's handler never sees them. Opened on
-    // first use, closed with the program's.
-    Display *presentation = nullptr;
+    // first use; let go when the program closes its display (frames in flight hold it).
+    std::shared_ptr<PresentationConnection> presentation;
     // GLX's numbers on this display, above every extension the server has: the major
     // opcode its errors name, its first error and first event.
     int major_opcode = 0, error_base = 0, event_base = 0;
@@ -37,7 +39,10 @@ DisplayRecord &display_record(Display *display);
 
 // glremote's own connection to `display`'s server; nullptr if it cannot be opened.
 // Callers hold registry_lock().
-Display *presentation_display(Display *display);
+std::shared_ptr<PresentationConnection> presentation_connection(Display *display);
+
+// X errors dropped on glremote's connections so far: a request failed if it grew.
+unsigned long dropped_errors();
 
 // The configs of one screen (made on first use). Callers hold registry_lock().
 const std::vector<FBConfig> &screen_configs(Display *display, int screen);

@@ -13,11 +13,11 @@ std::map<std::pair<Display *, XID>, std::unique_ptr<DrawableRecord>> &records() 
 }
 
 // A presenter on glremote's connection for `target`; nullptr when there is no such drawable.
-std::unique_ptr<Presenter> make_presenter(Display *display, Drawable target, VisualID visual) {
-    Display *presentation = presentation_display(display);
-    if (!presentation) return nullptr;
+std::shared_ptr<Presenter> make_presenter(Display *display, Drawable target, VisualID visual) {
+    auto connection = presentation_connection(display);
+    if (!connection) return nullptr;
     XSync(display, False);  // the server knows the program's drawable before glremote's connection asks
-    auto presenter = std::make_unique<Presenter>(presentation, target, visual);
+    auto presenter = std::make_shared<Presenter>(std::move(connection), target, visual);
     return presenter->valid() ? std::move(presenter) : nullptr;
 }
 

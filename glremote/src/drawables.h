@@ -19,7 +19,7 @@ struct DrawableRecord {
     FBConfig config;  // a pixmap's is single-buffered whatever its config says
     int width = 0, height = 0;  // a pbuffer's
     bool preserved = false, largest = false;  // a pbuffer's attributes, as asked
-    std::unique_ptr<Presenter> presenter;  // windows and pixmaps
+    std::shared_ptr<Presenter> presenter;  // windows and pixmaps (frames in flight share it)
 
     // The size now: a window's or pixmap's from the server, a pbuffer's own.
     bool size(int &out_width, int &out_height) const;

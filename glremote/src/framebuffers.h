@@ -7,9 +7,12 @@
 // the two renderbuffers, so the front holds what was shown.
 #pragma once
 
+#include <memory>
+
 #include "fbconfigs.h"
 #include "glr_enums.h"
 #include "glr_types.h"
+#include "readback.h"
 
 namespace glr {
 
@@ -26,7 +29,15 @@ class Framebuffer {
     int height() const { return height_; }
     bool double_buffered() const { return double_buffered_; }
     // The owning context is gone or not current: its objects go with it, not through GL.
-    void abandon() { fbo_ = color_[0] = color_[1] = depth_stencil_ = 0; }
+    void abandon() {
+        fbo_ = color_[0] = color_[1] = depth_stencil_ = 0;
+        if (pbos_) pbos_->abandon();
+    }
+    // The pixel buffer objects frames of this framebuffer are read into (made on first use).
+    PboRing &pbos() {
+        if (!pbos_) pbos_ = std::make_unique<PboRing>();
+        return *pbos_;
+    }
     // New storage of the new size (contents undefined, as a resized window's).
     void resize(int width, int height);
     // glXSwapBuffers: the back buffer becomes the front (what was shown), the front the back.
@@ -50,6 +61,7 @@ class Framebuffer {
     void attach_colors() const;  // with this framebuffer bound to GL_FRAMEBUFFER
 
     GLuint fbo_ = 0, color_[2] = {0, 0}, depth_stencil_ = 0;  // color_[0]: the back (or only) buffer
+    std::unique_ptr<PboRing> pbos_;  // declared last: freed first, once the frame thread let go
     int width_, height_;
     bool double_buffered_;
     int depth_, stencil_;

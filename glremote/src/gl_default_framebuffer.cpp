@@ -138,9 +138,11 @@ GLR_GL_EXPORT void glFlush(void) {
     show_front_buffer();
 }
 
+// glFinish: also every frame shown so far is on the X server when it returns.
 GLR_GL_EXPORT void glFinish(void) {
     gl().Finish();
     show_front_buffer();
+    finish_frames();
 }
 
 // A program sets its viewport after its window changed size, so that is when the

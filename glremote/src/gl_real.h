@@ -33,7 +33,15 @@ namespace glr {
     X(void, Scissor, GLint, GLint, GLsizei, GLsizei)                                               \
     X(void, Finish, void)                                                                          \
     X(void, Flush, void)                                                                           \
-    X(GLenum, GetError, void)
+    X(GLenum, GetError, void)                                                                      \
+    X(void, GenBuffers, GLsizei, GLuint *)                                                         \
+    X(void, DeleteBuffers, GLsizei, const GLuint *)                                                \
+    X(void, BufferData, GLenum, GLsizeiptr, const void *, GLenum)                                  \
+    X(void *, MapBufferRange, GLenum, GLintptr, GLsizeiptr, GLbitfield)                            \
+    X(GLboolean, UnmapBuffer, GLenum)                                                              \
+    X(GLsync, FenceSync, GLenum, GLbitfield)                                                       \
+    X(GLenum, ClientWaitSync, GLsync, GLbitfield, GLuint64)                                        \
+    X(void, DeleteSync, GLsync)
 
 struct RealGL {
 #define GLR_DECLARE(ret, name, ...) ret (*name)(__VA_ARGS__) = nullptr;

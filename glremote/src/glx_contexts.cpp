@@ -50,6 +50,8 @@ GLXContext create_context(Display *display, const FBConfig *config, GLXContext s
     }
     context->display = display;
     context->config = config;
+    context->request = request;
+    context->group = share ? share->group : std::make_shared<ShareGroup>();
     contexts().push_back(std::move(context));
     return reinterpret_cast<GLXContext>(contexts().back().get());
 }

@@ -9,16 +9,67 @@
 #include "glr_runtime.h"
 #include "glx_errors.h"
 #include "log.h"
+#include "stats.h"
 
 namespace glr {
+namespace {
+
+// glremote's context in `context`'s share group, made on first use; false if the back end
+// cannot make one (then no frame is shown).
+bool ensure_helper(Context &context) {
+    if (context.group->helper) return true;
+    std::string error;
+    context.group->helper = backend().create_context(context.request, context.backend.get(), error);
+    if (!context.group->helper) {
+        static bool warned = false;
+        if (!warned) warn("no context for the frame thread (%s): frames are not shown", error.c_str());
+        warned = true;
+    }
+    return context.group->helper != nullptr;
+}
+
+// Starts the readback of `attachment` and hands the frame to the frame thread. `started_ms`:
+// when the program's call began, for the swap-to-screen latency.
+void submit_frame(Context &context, DrawableRecord &record, Framebuffer &framebuffer, GLenum attachment,
+                  double started_ms) {
+    if (!record.presenter || record.presenter->format() == 0 || !ensure_helper(context)) return;
+    PboRing &pbos = framebuffer.pbos();
+    int slot = pbos.try_acquire();
+    if (slot < 0) {
+        pipeline().drop_waiting(record.presenter.get());
+        slot = pbos.acquire();
+    }
+    Frame frame;
+    frame.presenter = record.presenter;
+    frame.group = context.group;
+    frame.ring = &pbos;
+    frame.slot = slot;
+    frame.pixels = start_readback(framebuffer, attachment, record.presenter->format(), pbos.name(slot));
+    frame.swapped_ms = started_ms;
+    pipeline().submit(std::move(frame));
+}
+
+}  // namespace
 
 void show_front_buffer() {
+    const double started = now_ms();
     std::lock_guard lock(registry_lock());
     Current &now = current();
     Framebuffer *framebuffer = now.draw_framebuffer;
     if (!now.context || !framebuffer || !framebuffer->draws_front(framebuffer->draw_buffer)) return;
-    DrawableRecord *record = find_drawable(now.display, now.draw);
-    if (record && record->presenter) record->presenter->present(*framebuffer, framebuffer->front_attachment());
+    if (DrawableRecord *record = find_drawable(now.display, now.draw))
+        submit_frame(*now.context, *record, *framebuffer, framebuffer->front_attachment(), started);
+}
+
+void finish_frames() {
+    std::shared_ptr<Presenter> presenter;
+    {
+        std::lock_guard lock(registry_lock());
+        Current &now = current();
+        DrawableRecord *record = now.context ? find_drawable(now.display, now.draw) : nullptr;
+        if (record) presenter = record->presenter;
+    }
+    if (presenter) pipeline().drain(presenter.get());  // without the registry lock: the thread may need it
 }
 
 void follow_window_size() {
@@ -60,6 +111,7 @@ void destroy_drawable(Display *dpy, XID id, DrawableRecord::Kind kind, int error
 }  // namespace
 
 GLR_IMPL void glr_glXSwapBuffers(Display *dpy, GLXDrawable drawable) {
+    const double started = now_ms();
     std::lock_guard lock(registry_lock());
     DrawableRecord *record = find_drawable(dpy, drawable);
     if (!record && current().context && current().context->config)
@@ -74,10 +126,11 @@ GLR_IMPL void glr_glXSwapBuffers(Display *dpy, GLXDrawable drawable) {
     if (it == now.context->framebuffers.end()) return;  // not drawn in this thread's context
     Framebuffer &framebuffer = *it->second;
     if (!framebuffer.double_buffered()) return;  // GLX: no effect on a single-buffered drawable
-    if (record->presenter) record->presenter->present(framebuffer, framebuffer.back_attachment());
+    submit_frame(*now.context, *record, framebuffer, framebuffer.back_attachment(), started);
     framebuffer.swap_buffers();
     int width = 0, height = 0;
     if (record->size(width, height)) framebuffer.resize(width, height);
+    stats().record_swap(now_ms() - started);
 }
 
 GLR_IMPL GLXWindow glr_glXCreateWindow(Display *dpy, GLXFBConfig config, Window win, const int *) {
@@ -179,6 +232,7 @@ GLR_IMPL void glr_glXWaitGL(void) {
     if (!current().context) return;
     gl().Finish();
     show_front_buffer();
+    finish_frames();
 }
 
 GLR_IMPL void glr_glXWaitX(void) {

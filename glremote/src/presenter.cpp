@@ -1,43 +1,19 @@
 #include "presenter.h"
 
+#include <sys/ipc.h>
+#include <sys/shm.h>
+
 #include <cstring>
 
-#include "gl_real.h"
+#include "displays.h"
+#include "glr_enums.h"
 #include "log.h"
-#include "stats.h"
 
 namespace glr {
-namespace {
 
-// The application's pixel-pack state, set to GL's defaults for our read and put back after.
-class PackStateGuard {
-  public:
-    PackStateGuard() {
-        for (std::size_t i = 0; i < kCount; ++i) gl().GetIntegerv(kNames[i], &saved_[i]);
-        gl().GetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &pack_buffer_);
-        gl().GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_framebuffer_);
-        for (std::size_t i = 0; i < kCount; ++i) gl().PixelStorei(kNames[i], kDefaults[i]);
-        if (pack_buffer_) gl().BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    }
-    ~PackStateGuard() {
-        for (std::size_t i = 0; i < kCount; ++i) gl().PixelStorei(kNames[i], saved_[i]);
-        if (pack_buffer_) gl().BindBuffer(GL_PIXEL_PACK_BUFFER, static_cast<GLuint>(pack_buffer_));
-        gl().BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_framebuffer_));
-    }
-
-  private:
-    static constexpr std::size_t kCount = 8;
-    static constexpr GLenum kNames[kCount] = {GL_PACK_ALIGNMENT,  GL_PACK_ROW_LENGTH,  GL_PACK_SKIP_PIXELS,
-                                              GL_PACK_SKIP_ROWS,  GL_PACK_SWAP_BYTES,  GL_PACK_LSB_FIRST,
-                                              GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES};
-    static constexpr GLint kDefaults[kCount] = {4, 0, 0, 0, 0, 0, 0, 0};
-    GLint saved_[kCount] = {};
-    GLint pack_buffer_ = 0, read_framebuffer_ = 0;
-};
-
-}  // namespace
-
-Presenter::Presenter(Display *display, Drawable target, VisualID visual) : display_(display), target_(target) {
+Presenter::Presenter(std::shared_ptr<PresentationConnection> connection, Drawable target, VisualID visual)
+    : connection_(std::move(connection)), display_(connection_->display), target_(target) {
+    std::lock_guard lock(connection_->lock);
     Window root;
     int x, y;
     unsigned w, h, border, depth;
@@ -58,19 +34,19 @@ Presenter::Presenter(Display *display, Drawable target, VisualID visual) : displ
     }
     if (visual_->red_mask == 0xff0000 && visual_->blue_mask == 0xff) format_ = GL_BGRA;
     if (visual_->red_mask == 0xff && visual_->blue_mask == 0xff0000) format_ = GL_RGBA;
+    if (format_ == 0) warn("a drawable's visual is not 8-bit RGB; its frames are not shown");
     gc_ = XCreateGC(display_, target_, 0, nullptr);
 }
 
 Presenter::~Presenter() {
-    if (image_) {
-        image_->data = nullptr;  // pixels_, not Xlib's to free
-        XDestroyImage(image_);
-    }
+    std::lock_guard lock(connection_->lock);
+    free_image();
     if (gc_) XFreeGC(display_, gc_);
 }
 
 bool Presenter::size(int &width, int &height) {
     if (!gc_) return false;
+    std::lock_guard lock(connection_->lock);
     Window root;
     int x, y;
     unsigned w = 0, h = 0, border, depth;
@@ -80,52 +56,99 @@ bool Presenter::size(int &width, int &height) {
     return true;
 }
 
-bool Presenter::ensure_image(int width, int height) {
-    if (image_ && image_->width == width && image_->height == height) return true;
-    if (image_) {
+void Presenter::free_image() {
+    if (!image_) return;
+    if (shm_image_) {
+        XShmDetach(display_, &shm_);
+        XSync(display_, False);
+        shmdt(shm_.shmaddr);
+    }
+    image_->data = nullptr;  // own_pixels_ or the segment: not Xlib's to free
+    XDestroyImage(image_);
+    image_ = nullptr;
+    shm_image_ = false;
+}
+
+bool Presenter::make_shm_image(int width, int height) {
+    if (connection_->shm_failed || !XShmQueryExtension(display_)) return false;
+    image_ = XShmCreateImage(display_, visual_, depth_, ZPixmap, nullptr, &shm_, width, height);
+    if (!image_) return false;
+    shm_.shmid = shmget(IPC_PRIVATE, static_cast<std::size_t>(image_->bytes_per_line) * height, IPC_CREAT | 0600);
+    void *address = shm_.shmid >= 0 ? shmat(shm_.shmid, nullptr, 0) : reinterpret_cast<void *>(-1);
+    if (address == reinterpret_cast<void *>(-1)) {
+        if (shm_.shmid >= 0) shmctl(shm_.shmid, IPC_RMID, nullptr);
+        XDestroyImage(image_);
+        image_ = nullptr;
+        return false;
+    }
+    shm_.shmaddr = image_->data = static_cast<char *>(address);
+    shm_.readOnly = False;
+    const unsigned long errors = dropped_errors();
+    XShmAttach(display_, &shm_);
+    XSync(display_, False);
+    shmctl(shm_.shmid, IPC_RMID, nullptr);  // freed once both sides detach
+    if (dropped_errors() != errors) {  // the server cannot attach: it is not on this machine
+        connection_->shm_failed = true;
+        shmdt(shm_.shmaddr);
         image_->data = nullptr;
         XDestroyImage(image_);
         image_ = nullptr;
+        return false;
     }
-    image_ = XCreateImage(display_, visual_, depth_, ZPixmap, 0, nullptr, width, height, 32, 0);
-    if (!image_) return false;
-    image_->byte_order = LSBFirst;  // our bytes are in this machine's order; Xlib swaps if need be
-    image_->bitmap_bit_order = LSBFirst;
-    pixels_.assign(static_cast<std::size_t>(image_->bytes_per_line) * height, 0);
-    image_->data = reinterpret_cast<char *>(pixels_.data());
+    shm_image_ = true;
     return true;
 }
 
-void Presenter::present(const Framebuffer &framebuffer, GLenum attachment) {
-    if (!gc_ || format_ == 0) {
-        static bool warned = false;
-        if (!warned) warn("a drawable's visual is not 24-bit RGB; its frames are not shown");
-        warned = true;
-        return;
+bool Presenter::ensure_image(int width, int height) {
+    if (image_ && image_->width == width && image_->height == height) return true;
+    free_image();
+    if (!make_shm_image(width, height)) {
+        image_ = XCreateImage(display_, visual_, depth_, ZPixmap, 0, nullptr, width, height, 32, 0);
+        if (!image_) return false;
+        own_pixels_.assign(static_cast<std::size_t>(image_->bytes_per_line) * height, 0);
+        image_->data = reinterpret_cast<char *>(own_pixels_.data());
     }
-    const int width = framebuffer.width(), height = framebuffer.height();
-    if (!ensure_image(width, height)) return;
-    const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
-    rows_.resize(row_bytes * height);
+    image_->byte_order = LSBFirst;  // our bytes are in this machine's order; Xlib swaps if need be
+    image_->bitmap_bit_order = LSBFirst;
+    changed_.assign(height, true);  // a new image: every row is news
+    return true;
+}
 
-    const double start = now_ms();
-    {
-        PackStateGuard guard;
-        gl().BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer.name());
-        gl().ReadBuffer(attachment);
-        gl().ReadPixels(0, 0, width, height, format_, GL_UNSIGNED_BYTE, rows_.data());
-        GLenum names[2];  // the application's read buffer back
-        if (framebuffer.attachments(framebuffer.read_buffer, names) > 0) gl().ReadBuffer(names[0]);
+void Presenter::load(const unsigned char *rows, int width, int height) {
+    std::lock_guard lock(connection_->lock);
+    if (!gc_ || format_ == 0 || !ensure_image(width, height)) return;
+    const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y) {  // GL's rows run bottom up, X's top down
+        const unsigned char *from = rows + static_cast<std::size_t>(height - 1 - y) * row_bytes;
+        char *to = image_->data + static_cast<std::size_t>(y) * image_->bytes_per_line;
+        if (std::memcmp(to, from, row_bytes) == 0) continue;
+        std::memcpy(to, from, row_bytes);
+        changed_[y] = true;
     }
-    // GL's rows run bottom up, X's top down.
-    for (int y = 0; y < height; ++y)
-        std::memcpy(pixels_.data() + static_cast<std::size_t>(y) * image_->bytes_per_line,
-                    rows_.data() + static_cast<std::size_t>(height - 1 - y) * row_bytes, row_bytes);
-    const double read = now_ms();
-    XPutImage(display_, target_, gc_, image_, 0, 0, 0, 0, width, height);
-    // Synchronous for now: once the swap returns, the program's own requests see the frame.
-    XSync(display_, False);
-    stats().record_frame(read - start, now_ms() - read, static_cast<std::size_t>(image_->bytes_per_line) * height);
+}
+
+std::size_t Presenter::send() {
+    std::lock_guard lock(connection_->lock);
+    if (!image_) return 0;
+    std::size_t bytes = 0;
+    for (int y = 0; y < image_->height;) {
+        if (!changed_[y]) {
+            ++y;
+            continue;
+        }
+        int end = y;
+        while (end < image_->height && changed_[end]) changed_[end++] = false;
+        const unsigned rows = static_cast<unsigned>(end - y);
+        if (shm_image_)
+            XShmPutImage(display_, target_, gc_, image_, 0, y, 0, y, image_->width, rows, False);
+        else
+            XPutImage(display_, target_, gc_, image_, 0, y, 0, y, image_->width, rows);
+        bytes += static_cast<std::size_t>(image_->bytes_per_line) * rows;
+        y = end;
+    }
+    // The server has the rows (and is done with the shared segment) once this returns.
+    if (bytes > 0) XSync(display_, False);
+    return bytes;
 }
 
 }  // namespace glr

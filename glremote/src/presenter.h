@@ -1,23 +1,35 @@
-// presenter.h - shows frames in an X window or pixmap: a color buffer of the framebuffer read with
-// glReadPixels and drawn with XPutImage on glremote's own connection to the program's X
-// server (displays.h), whose errors (a window already destroyed) never reach the program.
-//
-// Synchronous for now (the swap returns once the image is in Xlib's queue); the pipelined
-// readback through a ring of pixel buffers, on a thread of its own, is the next step.
+// presenter.h - the X side of a frame: pixels drawn into an X window or pixmap on glremote's
+// own connection to the program's X server (displays.h), whose errors (a window already
+// destroyed) never reach the program. Only the rows that changed since the frame shown last
+// are sent, with XShmPutImage where the server shares memory with us (MIT-SHM on this
+// machine), else XPutImage.
 #pragma once
 
+#include <X11/Xlib.h>
+#include <X11/extensions/XShm.h>
+
+#include <memory>
+#include <mutex>
 #include <vector>
 
-#include "framebuffers.h"
 #include "glr_types.h"
 
 namespace glr {
 
+// glremote's connection to a program's X server, locked by whoever uses it (the program's
+// threads ask sizes, the frame thread draws); closed when the last user lets go.
+struct PresentationConnection {
+    explicit PresentationConnection(Display *opened) : display(opened) {}
+    ~PresentationConnection() { XCloseDisplay(display); }
+    Display *display;
+    std::mutex lock;
+    bool shm_failed = false;  // an XShmAttach failed once: the server is not on this machine
+};
+
 class Presenter {
   public:
-    // `display`: glremote's connection (presentation_display), not the program's. A
-    // window's pixel layout is its visual's; a pixmap's is `visual`'s (its config's).
-    Presenter(Display *display, Drawable target, VisualID visual);
+    // A window's pixel layout is its visual's; a pixmap's is `visual`'s (its config's).
+    Presenter(std::shared_ptr<PresentationConnection> connection, Drawable target, VisualID visual);
     ~Presenter();
     Presenter(const Presenter &) = delete;
     Presenter &operator=(const Presenter &) = delete;
@@ -26,22 +38,32 @@ class Presenter {
     bool valid() const { return gc_ != nullptr; }
     // The target's size now; false when it is gone.
     bool size(int &width, int &height);
-    // Reads the color buffer at `attachment` of `framebuffer` (current in this thread's
-    // context) and draws it into the target at its top left.
-    void present(const Framebuffer &framebuffer, GLenum attachment);
+    // The GL format of the target's pixels in memory: GL_BGRA or GL_RGBA (0: neither).
+    GLenum format() const { return format_; }
+
+    // The frame thread's two steps: copy GL's rows (bottom up, `format()`) into the image,
+    // noting the rows that differ from the frame shown last; then send those rows and wait
+    // until the server has them. send() returns the image bytes passed to X.
+    void load(const unsigned char *rows, int width, int height);
+    std::size_t send();
 
   private:
     bool ensure_image(int width, int height);
+    bool make_shm_image(int width, int height);
+    void free_image();
 
+    std::shared_ptr<PresentationConnection> connection_;
     Display *display_;
     Drawable target_;
     GC gc_ = nullptr;
     Visual *visual_ = nullptr;
     int depth_ = 0;
-    GLenum format_ = 0;  // GL_BGRA or GL_RGBA: the window's pixel layout in memory
+    GLenum format_ = 0;
     XImage *image_ = nullptr;
-    std::vector<unsigned char> rows_;    // GL's rows, bottom up
-    std::vector<unsigned char> pixels_;  // the XImage's, top down
+    XShmSegmentInfo shm_{};
+    bool shm_image_ = false;
+    std::vector<unsigned char> own_pixels_;  // the image's data without MIT-SHM
+    std::vector<bool> changed_;              // per row of the image, since the last send
 };
 
 }  // namespace glr

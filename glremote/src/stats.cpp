@@ -13,20 +13,33 @@
 #include <ctime>
 #include <mutex>
 
-#include "backend.h"
-
 namespace glr {
 namespace {
 
-constexpr std::size_t kSamples = 1 << 14;  // the last 16 k frames' times
+constexpr std::size_t kSamples = 1 << 14;  // the last 16 k of each
+
+// The last kSamples values of one measure, and their percentiles.
+struct Series {
+    float values[kSamples];
+    unsigned long count = 0;
+
+    void add(double value) { values[count++ % kSamples] = static_cast<float>(value); }
+    double percentile(float *scratch, double p) const {
+        const std::size_t n = std::min<std::size_t>(count, kSamples);
+        if (n == 0) return 0;
+        std::copy(values, values + n, scratch);
+        const std::size_t k = std::min(n - 1, static_cast<std::size_t>(p * (n - 1) + 0.5));
+        std::nth_element(scratch, scratch + k, scratch + n);
+        return scratch[k];
+    }
+};
 
 struct Record {
     std::mutex lock;
-    unsigned long frames = 0;
+    unsigned long frames = 0, dropped = 0;
     unsigned long long bytes = 0;
-    float readback[kSamples];
-    float transfer[kSamples];
-    float sorted[kSamples];
+    Series render_wait, readback, transfer, latency, swap;
+    float scratch[kSamples];
     std::atomic<bool> printed{false};
     char backend[64] = "none (no GL was used)";
 };
@@ -34,14 +47,6 @@ struct Record {
 Record &record() {
     static Record *r = new Record;  // never destroyed: exit handlers may print after statics die
     return *r;
-}
-
-double percentile(const float *samples, std::size_t count, float *scratch, double p) {
-    if (count == 0) return 0;
-    std::copy(samples, samples + count, scratch);
-    std::size_t k = std::min(count - 1, static_cast<std::size_t>(p * (count - 1) + 0.5));
-    std::nth_element(scratch, scratch + k, scratch + count);
-    return scratch[k];
 }
 
 void print_at_exit() { stats().print(); }
@@ -69,14 +74,28 @@ void Stats::set_backend(const char *description) {
     std::snprintf(record().backend, sizeof record().backend, "%s", description);
 }
 
-void Stats::record_frame(double readback_ms, double transfer_ms, std::size_t image_bytes) {
+void Stats::record_frame(double render_wait_ms, double readback_ms, double transfer_ms, double latency_ms,
+                         std::size_t image_bytes) {
     Record &r = record();
     std::lock_guard lock(r.lock);
-    const std::size_t slot = r.frames % kSamples;
-    r.readback[slot] = static_cast<float>(readback_ms);
-    r.transfer[slot] = static_cast<float>(transfer_ms);
+    r.render_wait.add(render_wait_ms);
+    r.readback.add(readback_ms);
+    r.transfer.add(transfer_ms);
+    r.latency.add(latency_ms);
     ++r.frames;
     r.bytes += image_bytes;
+}
+
+void Stats::record_dropped() {
+    Record &r = record();
+    std::lock_guard lock(r.lock);
+    ++r.dropped;
+}
+
+void Stats::record_swap(double ms) {
+    Record &r = record();
+    std::lock_guard lock(r.lock);
+    r.swap.add(ms);
 }
 
 void Stats::print() {
@@ -84,17 +103,19 @@ void Stats::print() {
     if (r.printed.exchange(true)) return;
     // try_lock: a signal may arrive while a frame is being recorded on this very thread
     const bool locked = r.lock.try_lock();
-    const std::size_t n = std::min<std::size_t>(r.frames, kSamples);
-    char line[512];
+    float *s = r.scratch;
+    char line[1024];
     const int length = std::snprintf(
         line, sizeof line,
-        "glremote: stats: back end %s; %lu frames delivered, 0 dropped; readback p50 %.2f ms, p99 %.2f ms; "
-        "transfer to the X server p50 %.2f ms, p99 %.2f ms; %llu image bytes (%llu per frame)\n",
-        r.backend, r.frames, percentile(r.readback, n, r.sorted, 0.5), percentile(r.readback, n, r.sorted, 0.99),
-        percentile(r.transfer, n, r.sorted, 0.5), percentile(r.transfer, n, r.sorted, 0.99), r.bytes,
-        r.frames ? r.bytes / r.frames : 0ULL);
+        "glremote: stats: back end %s; %lu frames delivered, %lu dropped; p50/p99 ms: render wait %.2f/%.2f, "
+        "readback %.2f/%.2f, transfer to the X server %.2f/%.2f, swap to screen %.2f/%.2f, inside glXSwapBuffers "
+        "%.3f/%.3f; %llu image bytes to XPutImage/XShmPutImage (%llu per frame)\n",
+        r.backend, r.frames, r.dropped, r.render_wait.percentile(s, 0.5), r.render_wait.percentile(s, 0.99),
+        r.readback.percentile(s, 0.5), r.readback.percentile(s, 0.99), r.transfer.percentile(s, 0.5),
+        r.transfer.percentile(s, 0.99), r.latency.percentile(s, 0.5), r.latency.percentile(s, 0.99),
+        r.swap.percentile(s, 0.5), r.swap.percentile(s, 0.99), r.bytes, r.frames ? r.bytes / r.frames : 0ULL);
     if (locked) r.lock.unlock();
-    ssize_t ignored = write(STDERR_FILENO, line, static_cast<std::size_t>(std::max(length, 0)));
+    ssize_t ignored = write(STDERR_FILENO, line, static_cast<std::size_t>(std::clamp(length, 0, 1023)));
     (void)ignored;
 }
 

@@ -11,7 +11,13 @@ class Stats {
   public:
     // Named in the summary: where GL ran.
     void set_backend(const char *description);
-    void record_frame(double readback_ms, double transfer_ms, std::size_t image_bytes);
+    // A frame shown: the wait for its rendering, the map and copy of its pixels, the transfer
+    // to the X server, the time from the swap to the server having it, the bytes sent.
+    void record_frame(double render_wait_ms, double readback_ms, double transfer_ms, double latency_ms,
+                      std::size_t image_bytes);
+    void record_dropped();
+    // The time the program spent inside one glXSwapBuffers.
+    void record_swap(double ms);
     // The summary on stderr, once; safe to call from a signal handler that then re-raises.
     void print();
 };

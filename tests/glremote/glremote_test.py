@@ -5,7 +5,7 @@ GLX, against glx.xml read here with xml.etree, and against the X server's own pi
     glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
                      --glewinfo PATH --glx-xml PATH [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, errors, lifetime, entries, launcher_errors. Exit 0 on success, 1 with the
+Cases: glxinfo, glxgears, pixels, frames, errors, lifetime, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
 import argparse
@@ -56,7 +56,8 @@ def environment(display, reference=False):
         # GLX leaves a few allocations in a module it has unloaded, which LeakSanitizer can
         # name no suppression for.
         env["ASAN_OPTIONS"] += ":detect_leaks=0"
-    for name in ("LD_PRELOAD", "GLREMOTE_BACKEND", "GLREMOTE_STATS", "GLREMOTE_LIB"):
+    for name in ("LD_PRELOAD", "GLREMOTE_BACKEND", "GLREMOTE_STATS", "GLREMOTE_LIB", "GLREMOTE_FPS",
+                 "GLREMOTE_SPOIL"):
         env.pop(name, None)
     return env
 
@@ -170,9 +171,15 @@ def case_pixels(args, servers, work):
         direct = run([args.scene, "--mode", direct_mode, "--size", size, direct_ppm], servers.with_glx.display,
                      reference=True)
         check(direct.returncode == 0, f"{mode}, direct: exit {direct.returncode}\n{direct.stderr}")
-        remote = run([args.launcher, "--"] + scene + [remote_ppm], servers.without_glx.display)
+        remote = run([args.launcher, "--stats", "--"] + scene + [remote_ppm], servers.without_glx.display)
         check(remote.returncode == 0, f"{mode}, under glremote: exit {remote.returncode}\n{remote.stderr}")
-        check(remote.stderr == "", f"{mode}, under glremote, messages:\n{remote.stderr}")
+        stats = stats_line(remote.stderr)
+        check(remote.stderr.count("\n") == 1, f"{mode}, under glremote, messages:\n{remote.stderr}")
+        if mode in ("single", "front"):
+            # Each of the 3 frames' glFlush shows one (or drops it for a newer one), besides
+            # the final glXWaitGL's and the release's: not only those two.
+            shown = sum(int(n) for n in re.search(r"(\d+) frames delivered, (\d+) dropped", stats).groups())
+            check(shown >= 4, f"{mode}: glFlush showed no frame ({stats})")
         w, h, reference = read_ppm(direct_ppm)
         size_seen = read_ppm(remote_ppm)
         check(size_seen[:2] == (w, h), f"{mode}: {size_seen[:2]} under glremote, {(w, h)} directly")
@@ -226,6 +233,49 @@ def case_lifetime(args, servers, _work):
     print(f"30 threads with a window and context each: {args.runs} runs in a row without a failure")
 
 
+def stats_numbers(line):
+    delivered, dropped = (int(n) for n in re.search(r"(\d+) frames delivered, (\d+) dropped", line).groups())
+    image_bytes = int(re.search(r"(\d+) image bytes", line).group(1))
+    return delivered, dropped, image_bytes
+
+
+def run_for(command, display, seconds):
+    """Runs `command` for `seconds`, then SIGTERM; its stderr."""
+    process = subprocess.Popen(command, env=environment(display), stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE, text=True)
+    time.sleep(seconds)
+    process.send_signal(signal.SIGTERM)
+    try:
+        return process.communicate(timeout=10)[1]
+    except subprocess.TimeoutExpired:
+        process.kill()
+        raise Failure(f"{command} did not end within 10 s of SIGTERM")
+
+
+def case_frames(args, servers, _work):
+    """What goes to the X server: a static scene sends its first frame whole and nothing after
+    (rows that did not change are not sent); --fps 10 shows at most 10 frames a second,
+    dropping the rest; --no-spoil drops none."""
+    display = servers.without_glx.display
+    still = run([args.launcher, "--stats", "--", args.scene, "--mode", "static", "--frames", "10",
+                 os.path.join(_work, "static.ppm")], display)
+    check(still.returncode == 0, f"static scene: exit {still.returncode}\n{still.stderr}")
+    delivered, dropped, image_bytes = stats_numbers(stats_line(still.stderr))
+    check(delivered + dropped == 10, f"static scene: {delivered} shown and {dropped} dropped of 10 frames")
+    check(image_bytes == 256 * 192 * 4, f"static scene: {image_bytes} image bytes, not one frame's {256 * 192 * 4}")
+    print(f"static scene, 10 frames: {image_bytes} image bytes in all (the first frame), {delivered} frames shown")
+
+    needs("glxgears")
+    capped = stats_line(run_for([args.launcher, "--stats", "--fps", "10", "--", "glxgears"], display, 2))
+    delivered, dropped, _ = stats_numbers(capped)
+    check(delivered <= 2 * 10 + 3 and dropped > 0, f"--fps 10 for 2 s: {capped}")
+    print(f"glxgears --fps 10 for 2 s: {delivered} frames shown, {dropped} dropped")
+    unspoiled = stats_line(run_for([args.launcher, "--stats", "--no-spoil", "--", "glxgears"], display, 2))
+    delivered, dropped, _ = stats_numbers(unspoiled)
+    check(dropped == 0 and delivered > 10, f"--no-spoil for 2 s: {unspoiled}")
+    print(f"glxgears --no-spoil for 2 s: {delivered} frames shown, none dropped")
+
+
 def glx_commands(glx_xml):
     root = ET.parse(glx_xml).getroot()
     return sorted(c.find("proto/name").text for c in root.find("commands").findall("command"))
@@ -277,6 +327,8 @@ def case_launcher_errors(args, servers, _work):
         (["--backend", "vulkan", "--", "true"], servers.without_glx.display, "--backend"),
         (["--bogus", "--", "true"], servers.without_glx.display, "--bogus"),
         (["--render-display", ":1", "--", "true"], servers.without_glx.display, "--render-display"),
+        (["--fps", "fast", "--", "true"], servers.without_glx.display, "--fps"),
+        (["--fps", "-3", "--", "true"], servers.without_glx.display, "--fps"),
         (["--"], servers.without_glx.display, "PROGRAM"),
         (["--", "true"], "", "DISPLAY"),
         (["--", "/nonexistent/program"], servers.without_glx.display, "/nonexistent/program"),
@@ -294,7 +346,7 @@ def case_launcher_errors(args, servers, _work):
 
 
 CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels, "errors": case_errors,
-         "lifetime": case_lifetime,
+         "lifetime": case_lifetime, "frames": case_frames,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 

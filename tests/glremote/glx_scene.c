@@ -6,6 +6,7 @@
  * frame) and writes what the X server holds in the window after the last one as a binary
  * PPM; with two windows, the two side by side. MODE:
  *   double       a double-buffered window, glXSwapBuffers after each frame (the default)
+ *   static       as double, but every frame the same as the first
  *   single       a single-buffered window, glFlush after each frame
  *   front        double-buffered, every frame drawn into the front buffer
  *                (glDrawBuffer(GL_FRONT)) with a mark over it, then glFlush; no swaps.
@@ -157,7 +158,7 @@ static void draw_through_pbuffer(struct window *w, int frames) {
   glRasterPos2f(-1.0f, -1.0f); /* the bottom-left pixel, with identity matrices */
   glDrawPixels(w->width, w->height, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
   glXSwapBuffers(w->display, w->id);
-  glFinish();
+  glXWaitGL();
   free(pixels);
   glXDestroyContext(w->display, context);
   glXDestroyPbuffer(w->display, pbuffer);
@@ -237,7 +238,7 @@ static void *draw_in_thread(void *argument) {
     draw_frame(frame + 5 * job->index);
     glXSwapBuffers(job->display, job->window->id);
   }
-  glFinish();
+  glXWaitGL();
   glXMakeCurrent(job->display, None, NULL);
   return NULL;
 }
@@ -270,7 +271,8 @@ int main(int argc, char **argv) {
   int count = 1;
   windows[0] = open_window(display, visual, 0, width, height);
 
-  if (strcmp(mode, "double") == 0 || single || strcmp(mode, "front") == 0 || strcmp(mode, "resize") == 0) {
+  const int still = strcmp(mode, "static") == 0;
+  if (strcmp(mode, "double") == 0 || still || single || strcmp(mode, "front") == 0 || strcmp(mode, "resize") == 0) {
     if (!glXMakeCurrent(display, windows[0].id, windows[0].context)) fail("cannot make the context current");
     const int front = strcmp(mode, "front") == 0;
     if (front) glDrawBuffer(GL_FRONT);
@@ -279,12 +281,12 @@ int main(int argc, char **argv) {
         static const int scale[] = {60, 130, 85};
         resize_window(&windows[0], width * scale[frame % 3] / 100, height * scale[(frame + 1) % 3] / 100);
       }
-      draw_frame(frame);
+      draw_frame(still ? 0 : frame);
       if (front) draw_mark(frame);
       if (single || front) glFlush();
       else glXSwapBuffers(display, windows[0].id);
     }
-    /* No glFinish: for the single-buffered and front modes, glFlush alone must show the frame. */
+    glXWaitGL(); /* GL's results before the X requests that follow (the XGetImage) */
   } else if (strcmp(mode, "pbuffer") == 0) {
     draw_through_pbuffer(&windows[0], frames);
   } else if (strcmp(mode, "two-windows") == 0) {
@@ -297,7 +299,10 @@ int main(int argc, char **argv) {
         glXSwapBuffers(display, windows[i].id);
       }
     }
-    glFinish();
+    for (int i = 0; i < 2; ++i) {
+      glXMakeCurrent(display, windows[i].id, windows[0].context);
+      glXWaitGL();
+    }
   } else if (threads) {
     windows[1] = open_window(display, visual, width + 10, width, height);
     count = 2;
@@ -309,7 +314,7 @@ int main(int argc, char **argv) {
     }
     for (int i = 0; i < 2; ++i) pthread_join(thread[i], NULL);
   } else {
-    fail("--mode: not double, single, front, resize, two-windows, two-threads, pbuffer or pixmap");
+    fail("--mode: not double, static, single, front, resize, two-windows, two-threads, pbuffer or pixmap");
   }
   XSync(display, False);
   write_windows(windows, count, out);

@@ -1,0 +1,198 @@
+// frame_pipeline.cpp - one thread for every drawable of the process: frames in order of
+// arrival, at most one waiting per drawable, each shown within its drawable's --fps period.
+#include "frame_pipeline.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "gl_real.h"
+#include "glr_enums.h"
+#include "log.h"
+#include "presenter.h"
+#include "stats.h"
+
+namespace glr {
+namespace {
+
+// GLREMOTE_SPOIL=0: never drop a frame (the program waits for the display instead).
+bool spoiling() {
+    const char *value = std::getenv("GLREMOTE_SPOIL");
+    return value == nullptr || std::string(value) != "0";
+}
+
+// GLREMOTE_FPS=N: at most N frames a second per drawable (0: no cap).
+double min_period_ms() {
+    const char *value = std::getenv("GLREMOTE_FPS");
+    const double fps = value ? std::atof(value) : 0.0;
+    return fps > 0 ? 1000.0 / fps : 0.0;
+}
+
+class Pipeline : public FramePipeline {
+  public:
+    Pipeline() : spoil_(spoiling()), period_ms_(min_period_ms()) {}
+
+    void submit(Frame frame) override {
+        std::unique_lock lock(lock_);
+        start_thread();
+        const Presenter *presenter = frame.presenter.get();
+        if (spoil_) {
+            drop_waiting_locked(presenter);
+        } else {
+            changed_.wait(lock, [&] { return !waiting(presenter); });
+        }
+        queue_.push_back(std::move(frame));
+        changed_.notify_all();
+    }
+
+    bool drop_waiting(const Presenter *presenter) override {
+        std::lock_guard lock(lock_);
+        return drop_waiting_locked(presenter);
+    }
+
+    void drain(const Presenter *presenter) override {
+        std::unique_lock lock(lock_);
+        changed_.wait(lock, [&] { return !waiting(presenter) && showing_ != presenter; });
+    }
+
+    // At exit, before the GL libraries' own handlers: the frame being shown is finished, the
+    // waiting ones are dropped, and the thread ends.
+    void stop() {
+        {
+            std::unique_lock lock(lock_);
+            if (!thread_.joinable()) return;
+            stopping_ = true;
+            changed_.notify_all();
+        }
+        thread_.join();
+    }
+
+  private:
+    bool waiting(const Presenter *presenter) const {
+        return std::any_of(queue_.begin(), queue_.end(), [&](const Frame &f) { return f.presenter.get() == presenter; });
+    }
+
+    // In the program's thread with its context current (the fence is deleted there).
+    bool drop_waiting_locked(const Presenter *presenter) {
+        auto it = std::find_if(queue_.begin(), queue_.end(),
+                               [&](const Frame &f) { return f.presenter.get() == presenter; });
+        if (it == queue_.end()) return false;
+        gl().DeleteSync(it->pixels.fence);
+        it->ring->release(it->slot);
+        queue_.erase(it);
+        stats().record_dropped();
+        changed_.notify_all();
+        return true;
+    }
+
+    void start_thread() {
+        if (thread_.joinable()) return;
+        thread_ = std::thread([this] { run(); });
+        static Pipeline *self = this;
+        std::atexit([] { self->stop(); });
+    }
+
+    // The next frame whose drawable is due, or the time the first one will be.
+    std::deque<Frame>::iterator next_due(double now, double &wake_at) {
+        wake_at = 0;
+        for (auto it = queue_.begin(); it != queue_.end(); ++it) {
+            const double due = last_shown_[it->presenter.get()] + period_ms_;
+            if (period_ms_ == 0 || due <= now) return it;
+            if (wake_at == 0 || due < wake_at) wake_at = due;
+        }
+        return queue_.end();
+    }
+
+    void run() {
+        std::shared_ptr<ShareGroup> current_group;
+        std::unique_lock lock(lock_);
+        for (;;) {
+            double wake_at = 0;
+            auto it = next_due(now_ms(), wake_at);
+            if (stopping_) break;
+            if (it == queue_.end()) {
+                if (queue_.empty() && current_group) {  // idle: let the helper go
+                    lock.unlock();
+                    backend().make_current(nullptr);
+                    current_group.reset();
+                    lock.lock();
+                    continue;
+                }
+                if (wake_at > 0)
+                    changed_.wait_for(lock, std::chrono::duration<double, std::milli>(wake_at - now_ms()));
+                else
+                    changed_.wait(lock);
+                continue;
+            }
+            Frame frame = std::move(*it);
+            queue_.erase(it);
+            showing_ = frame.presenter.get();
+            lock.unlock();
+            if (current_group != frame.group) {
+                current_group = frame.group;
+                backend().make_current(current_group->helper.get());
+            }
+            show(frame);
+            lock.lock();
+            last_shown_[showing_] = now_ms();
+            if (frame.presenter.use_count() == 1) last_shown_.erase(showing_);  // the drawable is gone
+            showing_ = nullptr;
+            frame = Frame{};  // the presenter may go here, with the lock held
+            changed_.notify_all();
+        }
+        for (Frame &frame : queue_) frame.ring->release(frame.slot);  // fences die with the process
+        queue_.clear();
+        lock.unlock();
+        if (current_group) backend().make_current(nullptr);
+    }
+
+    static void show(Frame &frame) {
+        const double start = now_ms();
+        // Bounded, so that a frame whose context died can never hang the thread (or the exit).
+        GLenum state = GL_TIMEOUT_EXPIRED;
+        for (int tries = 0; state == GL_TIMEOUT_EXPIRED && tries < 50; ++tries)
+            state = gl().ClientWaitSync(frame.pixels.fence, 0, 100'000'000);
+        gl().DeleteSync(frame.pixels.fence);
+        const double rendered = now_ms();
+        if (state != GL_ALREADY_SIGNALED && state != GL_CONDITION_SATISFIED) {
+            warn("a frame's rendering did not finish within 5 s; it is not shown");
+            frame.ring->release(frame.slot);
+            return;
+        }
+        gl().BindBuffer(GL_PIXEL_PACK_BUFFER, frame.pixels.pbo);
+        const auto bytes = static_cast<GLsizeiptr>(frame.pixels.width) * frame.pixels.height * 4;
+        const void *mapped = gl().MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, bytes, GL_MAP_READ_BIT);
+        if (mapped) frame.presenter->load(static_cast<const unsigned char *>(mapped), frame.pixels.width,
+                                          frame.pixels.height);
+        gl().UnmapBuffer(GL_PIXEL_PACK_BUFFER);
+        gl().BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        frame.ring->release(frame.slot);
+        const double read = now_ms();
+        const std::size_t sent = frame.presenter->send();
+        const double done = now_ms();
+        stats().record_frame(rendered - start, read - rendered, done - read, done - frame.swapped_ms, sent);
+    }
+
+    const bool spoil_;
+    const double period_ms_;
+    std::mutex lock_;
+    std::condition_variable changed_;
+    std::deque<Frame> queue_;
+    std::map<const Presenter *, double> last_shown_;
+    const Presenter *showing_ = nullptr;
+    bool stopping_ = false;
+    std::thread thread_;
+};
+
+}  // namespace
+
+FramePipeline &pipeline() {
+    static auto *instance = new Pipeline;  // never destroyed: its thread stops at exit
+    return *instance;
+}
+
+}  // namespace glr
