@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "gl_real.h"
 #include "glr_enums.h"
@@ -59,6 +60,28 @@ class Pipeline : public FramePipeline {
         changed_.wait(lock, [&] { return !waiting(presenter) && showing_ != presenter; });
     }
 
+    void release_renderbuffers(const ShareGroup *group, const GLuint *renderbuffers, int count) override {
+        auto uses = [&](const Frame &f) {
+            return f.renderbuffer != 0 && f.group.get() == group &&
+                   std::find(renderbuffers, renderbuffers + count, f.renderbuffer) != renderbuffers + count;
+        };
+        std::unique_lock lock(lock_);
+        if (spoil_) {
+            for (auto it = queue_.begin(); it != queue_.end();) {
+                if (!uses(*it)) {
+                    ++it;
+                    continue;
+                }
+                gl().DeleteSync(it->pixels.fence);
+                it = queue_.erase(it);
+                stats().record_dropped();
+            }
+        }
+        changed_.wait(lock, [&] {
+            return std::none_of(queue_.begin(), queue_.end(), uses) && !(showing_frame_ && uses(*showing_frame_));
+        });
+    }
+
     // At exit, before the GL libraries' own handlers: the frame being shown is finished, the
     // waiting ones are dropped, and the thread ends.
     void stop() {
@@ -82,7 +105,7 @@ class Pipeline : public FramePipeline {
                                [&](const Frame &f) { return f.presenter.get() == presenter; });
         if (it == queue_.end()) return false;
         gl().DeleteSync(it->pixels.fence);
-        it->ring->release(it->slot);
+        if (it->ring) it->ring->release(it->slot);
         queue_.erase(it);
         stats().record_dropped();
         changed_.notify_all();
@@ -131,6 +154,7 @@ class Pipeline : public FramePipeline {
             Frame frame = std::move(*it);
             queue_.erase(it);
             showing_ = frame.presenter.get();
+            showing_frame_ = &frame;
             lock.unlock();
             if (current_group != frame.group) {
                 current_group = frame.group;
@@ -141,13 +165,42 @@ class Pipeline : public FramePipeline {
             last_shown_[showing_] = now_ms();
             if (frame.presenter.use_count() == 1) last_shown_.erase(showing_);  // the drawable is gone
             showing_ = nullptr;
+            showing_frame_ = nullptr;
             frame = Frame{};  // the presenter may go here, with the lock held
             changed_.notify_all();
         }
-        for (Frame &frame : queue_) frame.ring->release(frame.slot);  // fences die with the process
+        for (Frame &frame : queue_)
+            if (frame.ring) frame.ring->release(frame.slot);  // fences die with the process
         queue_.clear();
         lock.unlock();
         if (current_group) backend().make_current(nullptr);
+    }
+
+    // The frame's pixels, bottom up: read from its renderbuffer through the helper's own
+    // framebuffer object, or mapped from its pixel buffer object; `done` when they are no
+    // longer needed.
+    template <typename Use>
+    static void with_pixels(Frame &frame, Use use) {
+        const int width = frame.pixels.width, height = frame.pixels.height;
+        if (frame.renderbuffer) {
+            thread_local std::vector<unsigned char> rows;
+            rows.resize(static_cast<std::size_t>(width) * height * 4);
+            if (frame.group->read_framebuffer == 0) gl().GenFramebuffers(1, &frame.group->read_framebuffer);
+            gl().BindFramebuffer(GL_READ_FRAMEBUFFER, frame.group->read_framebuffer);
+            gl().FramebufferRenderbuffer(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, frame.renderbuffer);
+            gl().ReadBuffer(GL_COLOR_ATTACHMENT0);
+            gl().ReadPixels(0, 0, width, height, frame.pixels.format, GL_UNSIGNED_BYTE, rows.data());
+            gl().FramebufferRenderbuffer(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, 0);
+            use(rows.data());
+            return;
+        }
+        gl().BindBuffer(GL_PIXEL_PACK_BUFFER, frame.pixels.pbo);
+        const auto bytes = static_cast<GLsizeiptr>(width) * height * 4;
+        const void *mapped = gl().MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, bytes, GL_MAP_READ_BIT);
+        if (mapped) use(static_cast<const unsigned char *>(mapped));
+        gl().UnmapBuffer(GL_PIXEL_PACK_BUFFER);
+        gl().BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        frame.ring->release(frame.slot);
     }
 
     static void show(Frame &frame) {
@@ -160,17 +213,12 @@ class Pipeline : public FramePipeline {
         const double rendered = now_ms();
         if (state != GL_ALREADY_SIGNALED && state != GL_CONDITION_SATISFIED) {
             warn("a frame's rendering did not finish within 5 s; it is not shown");
-            frame.ring->release(frame.slot);
+            if (frame.ring) frame.ring->release(frame.slot);
             return;
         }
-        gl().BindBuffer(GL_PIXEL_PACK_BUFFER, frame.pixels.pbo);
-        const auto bytes = static_cast<GLsizeiptr>(frame.pixels.width) * frame.pixels.height * 4;
-        const void *mapped = gl().MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, bytes, GL_MAP_READ_BIT);
-        if (mapped) frame.presenter->load(static_cast<const unsigned char *>(mapped), frame.pixels.width,
-                                          frame.pixels.height);
-        gl().UnmapBuffer(GL_PIXEL_PACK_BUFFER);
-        gl().BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-        frame.ring->release(frame.slot);
+        with_pixels(frame, [&](const unsigned char *rows) {
+            frame.presenter->load(rows, frame.pixels.width, frame.pixels.height);
+        });
         const double read = now_ms();
         const std::size_t sent = frame.presenter->send();
         const double done = now_ms();
@@ -184,6 +232,7 @@ class Pipeline : public FramePipeline {
     std::deque<Frame> queue_;
     std::map<const Presenter *, double> last_shown_;
     const Presenter *showing_ = nullptr;
+    const Frame *showing_frame_ = nullptr;  // the frame thread's, while it is read and sent
     bool stopping_ = false;
     std::thread thread_;
 };

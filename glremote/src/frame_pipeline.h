@@ -1,8 +1,12 @@
-// frame_pipeline.h - glremote's frame thread: it maps the pixel buffer objects the program's
-// swaps filled (readback.h), once their fences have signalled, and draws the frames into
-// their windows, while the program renders its next frame. A frame still waiting when the
-// next one of the same drawable comes is dropped (spoiled), unless --no-spoil; --fps caps the
-// frames shown per drawable, the newest always shown once it is due.
+// frame_pipeline.h - glremote's frame thread: it reads each frame once the fence after its
+// rendering has signalled and draws it into its window, while the program renders its next
+// frame. A swapped frame is read by the thread itself from the renderbuffer that is now the
+// front (renderbuffers are shared in the share group), so the swap never waits for the
+// rendering; a front-buffer frame (glFlush), whose buffer the program goes on drawing into,
+// is read into a pixel buffer object by the program's context first (readback.h) and only
+// mapped here. A frame still waiting when the next one of the same drawable comes is dropped
+// (spoiled), unless --no-spoil; --fps caps the frames shown per drawable, the newest always
+// shown once it is due.
 #pragma once
 
 #include <memory>
@@ -18,15 +22,19 @@ class Presenter;
 // context of the same group that the frame thread makes current to map them.
 struct ShareGroup {
     std::unique_ptr<BackendContext> helper;
+    GLuint read_framebuffer = 0;  // the helper's, for reading renderbuffers (the frame thread's)
 };
 
 struct Frame {
     std::shared_ptr<Presenter> presenter;
     std::shared_ptr<ShareGroup> group;
+    // Either the frame is in a renderbuffer (a swap) ...
+    GLuint renderbuffer = 0;
+    // ... or in a slot of a ring of pixel buffer objects (a front-buffer frame).
     PboRing *ring = nullptr;
     int slot = -1;
-    StartedReadback pixels;
-    double swapped_ms = 0;  // when the program swapped (or flushed)
+    StartedReadback pixels;  // the fence, size and format; pixels.pbo for the second kind
+    double swapped_ms = 0;   // when the program swapped (or flushed)
 };
 
 class FramePipeline {
@@ -39,6 +47,10 @@ class FramePipeline {
     virtual bool drop_waiting(const Presenter *presenter) = 0;
     // Returns once every frame of `presenter` submitted so far has been shown (or dropped).
     virtual void drain(const Presenter *presenter) = 0;
+    // Returns once no frame reads `renderbuffers` of `group`: the waiting ones are dropped
+    // (or, with --no-spoil, shown), the one being read is finished. Before the program
+    // draws into them again or they are resized or deleted.
+    virtual void release_renderbuffers(const ShareGroup *group, const GLuint *renderbuffers, int count) = 0;
 };
 
 // The process's pipeline; its thread starts with the first frame and stops at exit.

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "frame_pipeline.h"
 #include "gl_real.h"
 
 namespace glr {
@@ -18,9 +19,9 @@ BindingGuard::~BindingGuard() {
     gl().BindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(renderbuffer_));
 }
 
-Framebuffer::Framebuffer(const FBConfig &config, int width, int height)
+Framebuffer::Framebuffer(const FBConfig &config, int width, int height, const ShareGroup *group)
     : width_(width), height_(height), double_buffered_(config.double_buffer), depth_(config.depth),
-      stencil_(config.stencil) {
+      stencil_(config.stencil), group_(group) {
     if (!double_buffered_) draw_buffer = read_buffer = GL_FRONT;
     gl().GenFramebuffers(1, &fbo_);
     gl().GenRenderbuffers(double_buffered_ ? 2 : 1, color_);
@@ -30,6 +31,7 @@ Framebuffer::Framebuffer(const FBConfig &config, int width, int height)
 
 Framebuffer::~Framebuffer() {
     if (fbo_ == 0) return;  // abandoned
+    pipeline().release_renderbuffers(group_, color_, 2);
     gl().DeleteFramebuffers(1, &fbo_);
     const GLuint renderbuffers[] = {color_[0], color_[1], depth_stencil_};
     gl().DeleteRenderbuffers(3, renderbuffers);  // the zeros are ignored
@@ -43,6 +45,7 @@ void Framebuffer::resize(int width, int height) {
 }
 
 void Framebuffer::allocate() {
+    pipeline().release_renderbuffers(group_, color_, 2);  // new storage: no frame may read the old
     BindingGuard guard;
     for (GLuint color : color_) {
         if (color == 0) continue;
@@ -73,6 +76,8 @@ void Framebuffer::attach_colors() const {
 
 void Framebuffer::swap_buffers() {
     if (!double_buffered_) return;
+    // The front becomes the back, which the program draws into next: no frame may read it.
+    pipeline().release_renderbuffers(group_, &color_[1], 1);
     std::swap(color_[0], color_[1]);
     BindingGuard guard;
     gl().BindFramebuffer(GL_FRAMEBUFFER, fbo_);

@@ -15,11 +15,15 @@
 #include "readback.h"
 
 namespace glr {
+struct ShareGroup;
+}
+
+namespace glr {
 
 class Framebuffer {
   public:
-    // Made in the current context; bound to nothing on return.
-    Framebuffer(const FBConfig &config, int width, int height);
+    // Made in the current context, of `group`; bound to nothing on return.
+    Framebuffer(const FBConfig &config, int width, int height, const ShareGroup *group);
     ~Framebuffer();
     Framebuffer(const Framebuffer &) = delete;
     Framebuffer &operator=(const Framebuffer &) = delete;
@@ -48,6 +52,8 @@ class Framebuffer {
     // stands for GL_NONE.
     int attachments(GLenum buffer, GLenum out[2]) const;
     GLenum back_attachment() const { return GL_COLOR_ATTACHMENT0; }
+    // The renderbuffer of the back buffer: what a swap shows.
+    GLuint back_renderbuffer() const { return color_[0]; }
     GLenum front_attachment() const { return double_buffered_ ? GL_COLOR_ATTACHMENT1 : GL_COLOR_ATTACHMENT0; }
     // Whether drawing with `buffer` as the draw buffer reaches the front (the window).
     bool draws_front(GLenum buffer) const;
@@ -65,6 +71,7 @@ class Framebuffer {
     int width_, height_;
     bool double_buffered_;
     int depth_, stencil_;
+    const ShareGroup *group_;  // whose frame thread may be reading a renderbuffer of ours
 };
 
 // The application's framebuffer and renderbuffer bindings, put back when this goes.

@@ -63,7 +63,7 @@ Framebuffer *framebuffer_for(Context &context, Display *display, XID id) {
     int width = 0, height = 0;
     if (!drawable || !drawable->size(width, height)) return nullptr;
     auto &slot = context.framebuffers[id];
-    if (!slot) slot = std::make_unique<Framebuffer>(drawable->config, width, height);
+    if (!slot) slot = std::make_unique<Framebuffer>(drawable->config, width, height, context.group.get());
     slot->resize(width, height);
     return slot.get();
 }

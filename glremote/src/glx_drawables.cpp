@@ -28,11 +28,33 @@ bool ensure_helper(Context &context) {
     return context.group->helper != nullptr;
 }
 
-// Starts the readback of `attachment` and hands the frame to the frame thread. `started_ms`:
-// when the program's call began, for the swap-to-screen latency.
+bool can_show(Context &context, const DrawableRecord &record) {
+    return record.presenter && record.presenter->format() != 0 && ensure_helper(context);
+}
+
+// A swap: the back buffer's renderbuffer, fenced, to the frame thread, which reads it once the
+// rendering is done. The swap does not wait for the rendering.
+void submit_back_buffer(Context &context, DrawableRecord &record, Framebuffer &framebuffer, double started_ms) {
+    if (!can_show(context, record)) return;
+    Frame frame;
+    frame.presenter = record.presenter;
+    frame.group = context.group;
+    frame.renderbuffer = framebuffer.back_renderbuffer();
+    frame.pixels.fence = gl().FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl().Flush();  // so that the frame thread's wait can see the fence signal
+    frame.pixels.width = framebuffer.width();
+    frame.pixels.height = framebuffer.height();
+    frame.pixels.format = record.presenter->format();
+    frame.swapped_ms = started_ms;
+    pipeline().submit(std::move(frame));
+}
+
+// A front-buffer frame: read into a pixel buffer object now (the program goes on drawing
+// into that buffer), handed to the frame thread to map. `started_ms`: when the program's
+// call began, for the swap-to-screen latency.
 void submit_frame(Context &context, DrawableRecord &record, Framebuffer &framebuffer, GLenum attachment,
                   double started_ms) {
-    if (!record.presenter || record.presenter->format() == 0 || !ensure_helper(context)) return;
+    if (!can_show(context, record)) return;
     PboRing &pbos = framebuffer.pbos();
     int slot = pbos.try_acquire();
     if (slot < 0) {
@@ -126,7 +148,7 @@ GLR_IMPL void glr_glXSwapBuffers(Display *dpy, GLXDrawable drawable) {
     if (it == now.context->framebuffers.end()) return;  // not drawn in this thread's context
     Framebuffer &framebuffer = *it->second;
     if (!framebuffer.double_buffered()) return;  // GLX: no effect on a single-buffered drawable
-    submit_frame(*now.context, *record, framebuffer, framebuffer.back_attachment(), started);
+    submit_back_buffer(*now.context, *record, framebuffer, started);
     framebuffer.swap_buffers();
     int width = 0, height = 0;
     if (record->size(width, height)) framebuffer.resize(width, height);
