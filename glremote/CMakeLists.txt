@@ -25,7 +25,7 @@ set_target_properties(glremote_lib PROPERTIES
 target_link_options(glremote_lib PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
 add_executable(glremote_launcher launcher/glremote.cpp)
-target_link_libraries(glremote_launcher PRIVATE preload_launcher)
+target_link_libraries(glremote_launcher PRIVATE preload_launcher X11::X11)
 set_target_properties(glremote_launcher PROPERTIES OUTPUT_NAME glremote)
 target_compile_options(glremote_launcher PRIVATE ${PROJECT_WARNINGS})
 add_dependencies(glremote_launcher glremote_lib)

@@ -17,6 +17,8 @@
 #include "launch_error.h"
 #include "preload.h"
 
+#include <X11/Xlib.h>  // last: its macros (Success, None) would break CLI11's names
+
 namespace {
 
 constexpr const char *kVersion = "glremote 0.1.0";
@@ -92,6 +94,9 @@ int main(int argc, char **argv) {
         const char *display = std::getenv("DISPLAY");
         if (display == nullptr || *display == '\0')
             fail("DISPLAY", "not set (glremote shows the program's windows on $DISPLAY)");
+        // The X server the frames go to must answer now, not only once PROGRAM has started.
+        if (Display *probe = XOpenDisplay(display)) XCloseDisplay(probe);
+        else fail("DISPLAY", std::string("cannot open the X server '") + display + "'");
         launcher::EnvVars environment = {
             {"GLREMOTE_BACKEND", opts->backend},
             {"GLREMOTE_STATS", opts->stats ? "1" : "0"},

@@ -2,6 +2,7 @@
 
 #include "drawables.h"
 #include "glx_errors.h"
+#include "log.h"
 
 #include <algorithm>
 #include <atomic>
@@ -50,6 +51,15 @@ void pick_codes(Display *display, DisplayRecord &record) {
     record.event_base = std::clamp(first_event + 16, LASTEvent, 127 - __GLX_NUMBER_EVENTS);
 }
 
+// A lost connection, the program's or glremote's: one line, and the process ends (it cannot
+// draw any more; waiting threads would otherwise wait for ever).
+[[noreturn]] void connection_lost(Display *display) {
+    fatal("%s: the connection to the X server was lost", DisplayString(display));
+}
+
+int lost_io_error(Display *display) { connection_lost(display); }
+void lost_io_exit(Display *display, void *) { connection_lost(display); }
+
 }  // namespace
 
 std::recursive_mutex &registry_lock() {
@@ -67,6 +77,14 @@ DisplayRecord &display_record(Display *display) {
     return it->second;
 }
 
+
+void take_over_default_io_errors() {
+    auto previous = XSetIOErrorHandler(nullptr);  // nullptr: Xlib's default, which it returns
+    auto xlib_default = XSetIOErrorHandler(previous);
+    // Only where the program keeps Xlib's default: a handler of its own stays its own.
+    if (previous == xlib_default) XSetIOErrorHandler(lost_io_error);
+}
+
 unsigned long dropped_errors() { return errors_dropped.load(); }
 
 std::shared_ptr<PresentationConnection> presentation_connection(Display *display) {
@@ -75,6 +93,7 @@ std::shared_ptr<PresentationConnection> presentation_connection(Display *display
         Display *opened = XOpenDisplay(DisplayString(display));
         if (!opened) return nullptr;
         for (int code = 1; code < 256; ++code) XESetWireToError(opened, code, drop_error);
+        XSetIOErrorExitHandler(opened, lost_io_exit, nullptr);
         record.presentation = std::make_shared<PresentationConnection>(opened);
     }
     return record.presentation;

@@ -41,6 +41,11 @@ DisplayRecord &display_record(Display *display);
 // Callers hold registry_lock().
 std::shared_ptr<PresentationConnection> presentation_connection(Display *display);
 
+// At start: a lost connection to the X server ends the process with one `glremote: error:`
+// line, where the program keeps Xlib's default I/O error handler (glremote's own
+// connections always do).
+void take_over_default_io_errors();
+
 // X errors dropped on glremote's connections so far: a request failed if it grew.
 unsigned long dropped_errors();
 

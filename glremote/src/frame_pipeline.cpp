@@ -91,6 +91,10 @@ class Pipeline : public FramePipeline {
             stopping_ = true;
             changed_.notify_all();
         }
+        if (thread_.get_id() == std::this_thread::get_id()) {
+            thread_.detach();  // exit() called on the frame thread itself (an X error handler's)
+            return;
+        }
         thread_.join();
     }
 

@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "backend.h"
+#include "displays.h"
 #include "log.h"
 #include "stats.h"
 
@@ -28,4 +29,7 @@ Backend &backend() {
 
 }  // namespace glr
 
-__attribute__((constructor)) static void glremote_start() { glr::install_stats_report(); }
+__attribute__((constructor)) static void glremote_start() {
+    glr::install_stats_report();
+    glr::take_over_default_io_errors();
+}

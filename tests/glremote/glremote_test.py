@@ -5,7 +5,7 @@ GLX, against glx.xml read here with xml.etree, and against the X server's own pi
     glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
                      --glewinfo PATH --glx-xml PATH [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, frames, errors, lifetime, entries, launcher_errors. Exit 0 on success, 1 with the
+Cases: glxinfo, glxgears, pixels, frames, errors, lifetime, server_lost, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
 import argparse
@@ -276,6 +276,26 @@ def case_frames(args, servers, _work):
     print(f"glxgears --no-spoil for 2 s: {delivered} frames shown, none dropped")
 
 
+def case_server_lost(args, _servers, work):
+    """The display server goes away mid-run: one `glremote: error:` line and a non-zero exit
+    within 10 s, never a hang (glremote's frame thread and its own connection included)."""
+    needs("glxgears")
+    server = PrivateXvfb(work, screen="640x480x24", extra_args=("-extension", "GLX"))
+    process = subprocess.Popen([args.launcher, "--", "glxgears"], env=environment(server.display),
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    server.stop()
+    try:
+        _out, err = process.communicate(timeout=10)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        raise Failure("glxgears under glremote did not end within 10 s of its X server going away")
+    lines = err.splitlines()
+    check(process.returncode != 0, "exit 0 after the X server went away")
+    check(len(lines) == 1 and lines[0].startswith("glremote: error:"), f"not one error line:\n{err}")
+    print(f"X server gone: exit {process.returncode}, {lines[0]}")
+
+
 def glx_commands(glx_xml):
     root = ET.parse(glx_xml).getroot()
     return sorted(c.find("proto/name").text for c in root.find("commands").findall("command"))
@@ -331,6 +351,7 @@ def case_launcher_errors(args, servers, _work):
         (["--fps", "-3", "--", "true"], servers.without_glx.display, "--fps"),
         (["--"], servers.without_glx.display, "PROGRAM"),
         (["--", "true"], "", "DISPLAY"),
+        (["--", "true"], ":-1", "DISPLAY"),  # a display number no server can have
         (["--", "/nonexistent/program"], servers.without_glx.display, "/nonexistent/program"),
     ]
     for options, display, where in cases:
@@ -346,7 +367,7 @@ def case_launcher_errors(args, servers, _work):
 
 
 CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels, "errors": case_errors,
-         "lifetime": case_lifetime, "frames": case_frames,
+         "lifetime": case_lifetime, "frames": case_frames, "server_lost": case_server_lost,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 
