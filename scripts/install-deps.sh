@@ -27,6 +27,8 @@ packages=(
   # peers measured by the benchmarks and used as oracles by the tests (never
   # linked into the product): glxinfo, glxgears and eglinfo are mesa-utils'
   libglew-dev apitrace apitrace-tracers python3-vtk9 mesa-utils
+  # glremote: MIT-SHM's header, and TigerVNC's Xvnc, an X server without GLX for its tests
+  libxext-dev tigervnc-standalone-server
   # programs linked against Debian's libglew2.2 that the binary drop-in tests
   # run on our libGLEW.so.2.2: glewinfo and visualinfo (glew-utils), OpenSCAD
   glew-utils openscad

@@ -5,7 +5,8 @@ GLX, against glx.xml read here with xml.etree, and against the X server's own pi
     glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
                      --glewinfo PATH --glx-xml PATH [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, frames, errors, lifetime, server_lost, entries, launcher_errors. Exit 0 on success, 1 with the
+Cases: glxinfo, glxgears, pixels, tigervnc, frames, errors, lifetime, server_lost, entries,
+launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
 import argparse
@@ -21,7 +22,7 @@ import time
 import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracle"))
-from xserver import PrivateXvfb  # noqa: E402
+from xserver import PrivateXvfb, PrivateXvnc, XvfbError  # noqa: E402
 
 SCREEN = "1920x1200x24"
 SKIP = 77
@@ -188,6 +189,30 @@ def case_pixels(args, servers, work):
         different, worst = compare(reference, size_seen[2])
         check(worst <= 1, f"{mode} {size}: {different} of {w * h} pixels differ, by up to {worst} LSB")
         print(f"{mode} {w}x{h}: {different} of {w * h} pixels differ, by at most {worst} LSB ({colors} colors)")
+
+
+def case_tigervnc(args, servers, work):
+    """The scene on TigerVNC's Xvnc started without GLX (its VNC side on a unix socket, no
+    security, no TCP port): the pixels read with XGetImage on Xvnc's X side against the direct
+    GLX run on Xvfb."""
+    try:
+        vnc = PrivateXvnc(work, extra_args=("-extension", "GLX"))
+    except XvfbError as e:
+        print(f"SKIP: {e}")
+        sys.exit(SKIP)
+    try:
+        direct_ppm, remote_ppm = os.path.join(work, "direct.ppm"), os.path.join(work, "vnc.ppm")
+        for mode in ("double", "front"):
+            direct = run([args.scene, "--mode", mode, direct_ppm], servers.with_glx.display, reference=True)
+            remote = run([args.launcher, "--", args.scene, "--mode", mode, remote_ppm], vnc.display)
+            check(direct.returncode == 0 and remote.returncode == 0,
+                  f"{mode}: exit {direct.returncode} directly, {remote.returncode} on Xvnc\n{remote.stderr}")
+            w, h, reference = read_ppm(direct_ppm)
+            different, worst = compare(reference, read_ppm(remote_ppm)[2])
+            check(worst <= 1, f"{mode} on Xvnc: {different} of {w * h} pixels differ, by up to {worst} LSB")
+            print(f"{mode} on Xvnc without GLX: {different} of {w * h} pixels differ, by at most {worst} LSB")
+    finally:
+        vnc.stop()
 
 
 def case_errors(args, servers, _work):
@@ -368,6 +393,7 @@ def case_launcher_errors(args, servers, _work):
 
 CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels, "errors": case_errors,
          "lifetime": case_lifetime, "frames": case_frames, "server_lost": case_server_lost,
+         "tigervnc": case_tigervnc,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 
