@@ -18,7 +18,7 @@ add_library(spyglass_shim SHARED ${SPYGLASS_CORE_SOURCES} shim/init.cpp shim/exe
 add_dependencies(spyglass_shim spyglass_generate)
 preloaded_library_sanitizers(spyglass_shim)
 target_include_directories(spyglass_shim PRIVATE shim "${gen}")
-target_link_libraries(spyglass_shim PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+target_link_libraries(spyglass_shim PRIVATE gl_dlsym ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_options(spyglass_shim PRIVATE ${PROJECT_WARNINGS})
 # The generated wrappers use every registry signature as written.
 set_source_files_properties("${gen}/spy_wrappers.c" PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")

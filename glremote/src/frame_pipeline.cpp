@@ -82,8 +82,8 @@ class Pipeline : public FramePipeline {
         });
     }
 
-    // At exit, before the GL libraries' own handlers: the frame being shown is finished, the
-    // waiting ones are dropped, and the thread ends.
+    // At exit, before the GL libraries' own handlers: the waiting frames are shown (the last
+    // frame of a program is always shown), and the thread ends.
     void stop() {
         {
             std::unique_lock lock(lock_);
@@ -128,7 +128,7 @@ class Pipeline : public FramePipeline {
         wake_at = 0;
         for (auto it = queue_.begin(); it != queue_.end(); ++it) {
             const double due = last_shown_[it->presenter.get()] + period_ms_;
-            if (period_ms_ == 0 || due <= now) return it;
+            if (period_ms_ == 0 || stopping_ || due <= now) return it;
             if (wake_at == 0 || due < wake_at) wake_at = due;
         }
         return queue_.end();
@@ -140,7 +140,7 @@ class Pipeline : public FramePipeline {
         for (;;) {
             double wake_at = 0;
             auto it = next_due(now_ms(), wake_at);
-            if (stopping_) break;
+            if (stopping_ && queue_.empty()) break;
             if (it == queue_.end()) {
                 if (queue_.empty() && current_group) {  // idle: let the helper go
                     lock.unlock();
@@ -173,9 +173,6 @@ class Pipeline : public FramePipeline {
             frame = Frame{};  // the presenter may go here, with the lock held
             changed_.notify_all();
         }
-        for (Frame &frame : queue_)
-            if (frame.ring) frame.ring->release(frame.slot);  // fences die with the process
-        queue_.clear();
         lock.unlock();
         if (current_group) backend().make_current(nullptr);
     }

@@ -8,6 +8,7 @@
 #include "displays.h"
 #include "gl_overrides.h"
 #include "glr_enums.h"
+#include "gl_dlsym.h"
 #include "glr_runtime.h"
 #include "log.h"
 
@@ -50,6 +51,16 @@ __GLXextFuncPtr proc_address(const GLubyte *procName) {
 }
 
 }  // namespace
+
+// A program that loads GL itself and looks a GLX function (or one of glremote's GL ones) up
+// on libGL's handle gets glremote's, as one linked against libGL does (common/gl_dlsym).
+extern "C" void *gl_dlsym_answer(const char *name, void *) {
+    if (std::strncmp(name, "glX", 3) == 0) {
+        const glr_command *command = find_command(name);
+        return command ? reinterpret_cast<void *>(command->entry) : nullptr;
+    }
+    return reinterpret_cast<void *>(gl_override(name));
+}
 
 extern "C" void glr_unimplemented(unsigned index) {
     static std::atomic<bool> warned[1024];

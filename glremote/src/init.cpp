@@ -33,3 +33,8 @@ __attribute__((constructor)) static void glremote_start() {
     glr::install_stats_report();
     glr::take_over_default_io_errors();
 }
+
+// spyglass treats an object that exports this as a GL interposer: the GL calls it makes are
+// not the program's (glremote's readbacks, its frame thread), and its GLX functions stand in
+// for the GL library's, also on a handle from dlopen.
+extern "C" __attribute__((visibility("default"))) const int spyglass_gl_interposer = 1;

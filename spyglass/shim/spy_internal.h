@@ -89,6 +89,10 @@ void finish_trace();
 // resolve.cpp
 void *real_getter(unsigned ns);   // the real OSMesa/EGL/GLX getter, or null
 int find_command(const char *name);  // index in spy_commands, or -1
+// Whether `address` lies in a GL interposer preloaded with the shim: an object that exports
+// spyglass_gl_interposer (glremote). Its calls are not the program's; its GL functions stand
+// in for the GL library's.
+bool in_gl_interposer(const void *address);
 void note_untraced(const char *name);
 
 // clock for --stats

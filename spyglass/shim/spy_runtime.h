@@ -85,6 +85,9 @@ extern const unsigned spy_gl_enum_count;
 /* SPY_S_DEPTH: neither printed nor counted, but seen, so that the calls a
    library makes inside it are known as the library's (with --filter). */
 enum spy_state_bit { SPY_S_PRINT = 1, SPY_S_STATS = 2, SPY_S_ERRORS = 4, SPY_S_BREAK = 8, SPY_S_DEPTH = 16 };
+/* A call's state when an object that exports spyglass_gl_interposer made it (glremote):
+ * not the program's call at all, not even seen (the thread is not counted as the program's). */
+#define SPY_S_UNTRACED 32
 
 /* What spy_begin leaves for spy_end. */
 struct spy_call {

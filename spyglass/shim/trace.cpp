@@ -2,6 +2,7 @@
 // breakpoints before it, frame markers, and the statistics.
 #include <dlfcn.h>
 #include <execinfo.h>
+#include <link.h>
 #include <signal.h>
 #include <time.h>
 #include <x86intrin.h>
@@ -54,6 +55,53 @@ const void *object_of(const void *address) {
   Dl_info info;
   return address && dladdr(address, &info) ? info.dli_fbase : nullptr;
 }
+
+// The address ranges of loaded objects that export `spyglass_gl_interposer`: libraries that
+// interpose GL themselves (glremote), whose own GL calls are their business wherever they are
+// made (its frame thread and its readbacks are not the program's calls). Found once.
+struct AddressRange {
+  uintptr_t begin, end;
+};
+
+std::vector<AddressRange> find_untraced_objects() {
+  std::vector<AddressRange> ranges;
+  const void *marker = dlsym(RTLD_DEFAULT, "spyglass_gl_interposer");
+  const void *object = object_of(marker);
+  if (!object)
+    return ranges;
+  struct Search {
+    const void *object;
+    std::vector<AddressRange> *ranges;
+  } search{object, &ranges};
+  dl_iterate_phdr(
+      [](struct dl_phdr_info *info, size_t, void *data) {
+        auto *s = static_cast<Search *>(data);
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          const ElfW(Phdr) &segment = info->dlpi_phdr[i];
+          if (segment.p_type != PT_LOAD)
+            continue;
+          const uintptr_t begin = info->dlpi_addr + segment.p_vaddr;
+          if (object_of(reinterpret_cast<const void *>(begin)) == s->object)
+            s->ranges->push_back({begin, begin + segment.p_memsz});
+        }
+        return 0;
+      },
+      &search);
+  return ranges;
+}
+
+}  // namespace
+
+bool in_gl_interposer(const void *address) {
+  static const std::vector<AddressRange> ranges = find_untraced_objects();
+  const auto at = reinterpret_cast<uintptr_t>(address);
+  for (const AddressRange &r : ranges)
+    if (at >= r.begin && at < r.end)
+      return true;
+  return false;
+}
+
+namespace {
 
 // A call made while another traced call is in progress on the thread, by
 // another object than the one that made the outer call: the GL library's own
@@ -357,6 +405,10 @@ extern "C" {
 
 void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, const void *caller) {
   using namespace spy;
+  if (spy::in_gl_interposer(caller)) {
+    call->state = SPY_S_UNTRACED;
+    return;
+  }
   ThreadState &t = current();
   unsigned char state = spy_state[command];
   call->nested = state != SPY_S_DEPTH && made_by_library(t, caller);
@@ -387,6 +439,8 @@ void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, con
 void spy_end(struct spy_call *call, const spy_arg *result) {
   using namespace spy;
   unsigned char state = call->state;
+  if (state == SPY_S_UNTRACED)
+    return;
   if (state == SPY_S_DEPTH) {  // left out by a filter, but frames still end
     ThreadState &t = thread_state;
     if (t.depth > 0)

@@ -3,10 +3,10 @@
 GLX, against glx.xml read here with xml.etree, and against the X server's own pixels.
 
     glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
-                     --glewinfo PATH --glx-xml PATH [--runs N] CASE
+                     --glewinfo PATH --glx-xml PATH --spyglass PATH --spy-programs DIR [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, tigervnc, frames, errors, lifetime, server_lost, entries,
-launcher_errors. Exit 0 on success, 1 with the
+Cases: glxinfo, glxgears, pixels, tigervnc, frames, errors, lifetime, server_lost, spyglass,
+dlopen, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
 import argparse
@@ -321,6 +321,39 @@ def case_server_lost(args, _servers, work):
     print(f"X server gone: exit {process.returncode}, {lines[0]}")
 
 
+def case_spyglass(args, servers, work):
+    """Composes with spyglass: `glremote -- spyglass --deterministic -- PROGRAM` on the server
+    without GLX traces what `spyglass --deterministic -- PROGRAM` traces directly on GLX, line
+    for line (none of glremote's own GL calls, its frame thread's included), for a program
+    linked against libGL and for one that loads GL with dlopen and dlsym on the handle."""
+    for program in (["spy_glx_frames", "3"], ["spy_dlopen_gl", "glx"]):
+        command = [os.path.join(args.spy_programs, program[0])] + program[1:]
+        traces = []
+        for display, prefix in ((servers.with_glx.display, []), (servers.without_glx.display, [args.launcher, "--"])):
+            trace = os.path.join(work, f"trace-{len(traces)}.txt")
+            result = run(prefix + [args.spyglass, "--deterministic", "-o", trace, "--"] + command, display,
+                         reference=not prefix)
+            check(result.returncode == 0, f"{' '.join(prefix + command)}: exit {result.returncode}\n{result.stderr}")
+            with open(trace) as f:
+                traces.append(f.read().splitlines())
+        check(len(traces[0]) > 10, f"{program[0]}: the direct trace has {len(traces[0])} lines only")
+        differing = [(a, b) for a, b in zip(traces[0], traces[1]) if a != b]
+        check(traces[0] == traces[1], f"{program[0]}: traces differ ({len(traces[0])} and {len(traces[1])} lines), "
+                                      f"first: {differing[:2]}")
+        print(f"{program[0]}: the {len(traces[0])}-line trace under glremote equals the direct one")
+
+
+def case_dlopen(args, servers, _work):
+    """A program that loads libGL with dlopen (RTLD_LOCAL) and takes every GLX function from
+    dlsym on the handle draws its frames under glremote on the server without GLX."""
+    result = run([args.launcher, "--stats", "--", os.path.join(args.spy_programs, "spy_dlopen_gl"), "glx"],
+                 servers.without_glx.display)
+    check(result.returncode == 0, f"spy_dlopen_gl glx under glremote: exit {result.returncode}\n{result.stderr}")
+    delivered, dropped, _ = stats_numbers(stats_line(result.stderr))
+    check(delivered + dropped >= 3, f"spy_dlopen_gl glx: {delivered} frames shown, {dropped} dropped, not 3")
+    print(f"spy_dlopen_gl glx under glremote: exit 0, {delivered} frames shown")
+
+
 def glx_commands(glx_xml):
     root = ET.parse(glx_xml).getroot()
     return sorted(c.find("proto/name").text for c in root.find("commands").findall("command"))
@@ -393,7 +426,7 @@ def case_launcher_errors(args, servers, _work):
 
 CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels, "errors": case_errors,
          "lifetime": case_lifetime, "frames": case_frames, "server_lost": case_server_lost,
-         "tigervnc": case_tigervnc,
+         "tigervnc": case_tigervnc, "spyglass": case_spyglass, "dlopen": case_dlopen,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 
@@ -405,6 +438,8 @@ def main():
     parser.add_argument("--errors", required=True)
     parser.add_argument("--lifetime", required=True)
     parser.add_argument("--runs", type=int, default=3, help="lifetime: runs of the 30 threads")
+    parser.add_argument("--spyglass", required=True, help="the spyglass launcher")
+    parser.add_argument("--spy-programs", required=True, help="the folder of spyglass's test programs")
     parser.add_argument("--glewinfo", required=True)
     parser.add_argument("--glx-xml", required=True)
     parser.add_argument("case", choices=sorted(CASES))
