@@ -8,7 +8,7 @@ glgen_generate(glremote EMIT glremote OUT_DIR "${gen}"
 find_package(X11 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 add_library(glremote_lib SHARED
-  src/backend_egl.cpp src/displays.cpp src/drawables.cpp src/fbconfigs.cpp src/frame_pipeline.cpp src/framebuffers.cpp src/gl_default_framebuffer.cpp
+  src/backend_egl.cpp src/backend_glx.cpp src/displays.cpp src/drawables.cpp src/fbconfigs.cpp src/frame_pipeline.cpp src/framebuffers.cpp src/gl_default_framebuffer.cpp
   src/gl_real.cpp src/glx_configs.cpp src/glx_contexts.cpp src/glx_drawables.cpp src/glx_errors.cpp src/glx_queries.cpp
   src/init.cpp src/log.cpp src/presenter.cpp src/readback.cpp src/stats.cpp
   "${gen}/glr_entries.c")

@@ -36,9 +36,9 @@ struct Options {
 
 const CLI::Validator kBackend(
     [](std::string &name) -> std::string {
-        if (name == "egl") return {};
-        if (name == "osmesa" || name == "glx") return "'" + name + "' is not built yet (this build has: egl)";
-        return "unknown back end '" + name + "' (egl, osmesa or glx)";
+        if (name == "egl" || name == "glx") return {};
+        if (name == "osmesa") return "'osmesa' is not built yet (this build has: egl, glx)";
+        return "unknown back end '" + name + "' (egl, glx or osmesa)";
     },
     "");
 
@@ -61,7 +61,7 @@ std::optional<Options> parse_options(int argc, char **argv) {
     app.footer("Example:\n  glremote --stats -- glxgears");
     launcher::add_value(app, "--backend", opts.backend,
                         "Where GL runs: egl (a GPU through EGL_EXT_platform_device, else the surfaceless "
-                        "platform; the default)",
+                        "platform; the default), or glx (a GLX display of this machine, --render-display)",
                         "NAME", kBackend);
     launcher::add_value(app, "--render-display", opts.render_display,
                         "The GLX display the glx back end renders on", "DISPLAY", launcher::kNonEmptyPath);
@@ -82,7 +82,19 @@ std::optional<Options> parse_options(int argc, char **argv) {
     opts.command = std::move(*command);
     if (!opts.render_display.empty() && opts.backend != "glx")
         fail("--render-display", "only the glx back end renders on a display");
+    if (opts.backend == "glx" && opts.render_display.empty())
+        fail("--backend", "glx needs --render-display DISPLAY, a GLX display of this machine");
     return opts;
+}
+
+// The glx back end's display must answer and have GLX.
+void check_render_display(const std::string &name) {
+    Display *probe = XOpenDisplay(name.c_str());
+    if (!probe) fail("--render-display", "cannot open the X server '" + name + "'");
+    int opcode = 0, event = 0, error = 0;
+    const bool glx = XQueryExtension(probe, "GLX", &opcode, &event, &error);
+    XCloseDisplay(probe);
+    if (!glx) fail("--render-display", "'" + name + "' has no GLX");
 }
 
 }  // namespace
@@ -97,8 +109,10 @@ int main(int argc, char **argv) {
         // The X server the frames go to must answer now, not only once PROGRAM has started.
         if (Display *probe = XOpenDisplay(display)) XCloseDisplay(probe);
         else fail("DISPLAY", std::string("cannot open the X server '") + display + "'");
+        if (opts->backend == "glx") check_render_display(opts->render_display);
         launcher::EnvVars environment = {
             {"GLREMOTE_BACKEND", opts->backend},
+            {"GLREMOTE_RENDER_DISPLAY", opts->render_display},
             {"GLREMOTE_STATS", opts->stats ? "1" : "0"},
             {"GLREMOTE_SPOIL", opts->no_spoil ? "0" : "1"},
             {"GLREMOTE_FPS", std::to_string(opts->fps)},

@@ -44,5 +44,7 @@ Backend &backend();
 
 // Each back end's constructor; nullptr and `error` set where it cannot start.
 std::unique_ptr<Backend> make_egl_backend(std::string &error);
+// GLX on GLREMOTE_RENDER_DISPLAY, an X display of this machine with GLX.
+std::unique_ptr<Backend> make_glx_backend(std::string &error);
 
 }  // namespace glr

@@ -19,7 +19,8 @@ Backend &backend() {
         std::string error;
         std::unique_ptr<Backend> made;
         if (std::strcmp(name, "egl") == 0) made = make_egl_backend(error);
-        else fatal("GLREMOTE_BACKEND: unknown back end '%s' (this build has: egl)", name);
+        else if (std::strcmp(name, "glx") == 0) made = make_glx_backend(error);
+        else fatal("GLREMOTE_BACKEND: unknown back end '%s' (this build has: egl, glx)", name);
         if (!made) fatal("back end %s: %s", name, error.c_str());
         stats().set_backend(made->description().c_str());
         chosen = made.release();  // never destroyed: exit handlers may still draw

@@ -5,8 +5,8 @@ GLX, against glx.xml read here with xml.etree, and against the X server's own pi
     glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
                      --glewinfo PATH --glx-xml PATH --spyglass PATH --spy-programs DIR [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, tigervnc, frames, errors, lifetime, server_lost, spyglass,
-dlopen, entries, launcher_errors. Exit 0 on success, 1 with the
+Cases: glxinfo, glxgears, pixels, tigervnc, glx_backend, frames, errors, lifetime, server_lost,
+spyglass, dlopen, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
 import argparse
@@ -215,6 +215,34 @@ def case_tigervnc(args, servers, work):
         vnc.stop()
 
 
+def case_glx_backend(args, servers, work):
+    """The glx back end (the thesis's render server): GL on the Xvfb with GLX, frames on the
+    one without. glxinfo -B names the render display's renderer (glxinfo run there directly
+    is the oracle), and the scene's pixels equal the direct run's."""
+    needs("glxinfo")
+    backend = ["--backend", "glx", "--render-display", servers.with_glx.display]
+    direct_info = run(["glxinfo", "-B"], servers.with_glx.display, reference=True)
+    remote_info = run([args.launcher, "--stats"] + backend + ["--", "glxinfo", "-B"], servers.without_glx.display)
+    check(remote_info.returncode == 0, f"glxinfo -B on the glx back end: exit {remote_info.returncode}\n"
+                                       f"{remote_info.stderr}")
+    renderer = re.compile(r"^OpenGL renderer string: (.*)$", re.MULTILINE)
+    want, got = renderer.search(direct_info.stdout), renderer.search(remote_info.stdout)
+    check(want and got and want.group(1) == got.group(1), f"renderer {got and got.group(1)!r}, "
+                                                          f"not the render display's {want and want.group(1)!r}")
+    check("back end GLX on " + servers.with_glx.display in remote_info.stderr, f"not GLX: {remote_info.stderr}")
+    direct_ppm, remote_ppm = os.path.join(work, "direct.ppm"), os.path.join(work, "glx.ppm")
+    for mode in ("double", "single", "two-threads"):
+        direct = run([args.scene, "--mode", mode, direct_ppm], servers.with_glx.display, reference=True)
+        remote = run([args.launcher] + backend + ["--", args.scene, "--mode", mode, remote_ppm],
+                     servers.without_glx.display)
+        check(direct.returncode == 0 and remote.returncode == 0,
+              f"{mode}: exit {direct.returncode} directly, {remote.returncode} on the glx back end\n{remote.stderr}")
+        w, h, reference = read_ppm(direct_ppm)
+        different, worst = compare(reference, read_ppm(remote_ppm)[2])
+        check(worst <= 1, f"{mode}, glx back end: {different} of {w * h} pixels differ, by up to {worst} LSB")
+        print(f"{mode} on the glx back end: {different} of {w * h} pixels differ, by at most {worst} LSB")
+
+
 def case_errors(args, servers, _work):
     """GLXBadDrawable, GLXBadProfileARB, GLXBadFBConfig, BadMatch and BadValue reach the
     program's X error handler under glremote, with no GLX on the server, with the same codes
@@ -405,6 +433,10 @@ def case_launcher_errors(args, servers, _work):
         (["--backend", "vulkan", "--", "true"], servers.without_glx.display, "--backend"),
         (["--bogus", "--", "true"], servers.without_glx.display, "--bogus"),
         (["--render-display", ":1", "--", "true"], servers.without_glx.display, "--render-display"),
+        (["--backend", "glx", "--", "true"], servers.without_glx.display, "--backend"),
+        (["--backend", "glx", "--render-display", servers.without_glx.display, "--", "true"],
+         servers.without_glx.display, "--render-display"),  # a display without GLX
+        (["--backend", "osmesa", "--", "true"], servers.without_glx.display, "--backend"),
         (["--fps", "fast", "--", "true"], servers.without_glx.display, "--fps"),
         (["--fps", "-3", "--", "true"], servers.without_glx.display, "--fps"),
         (["--"], servers.without_glx.display, "PROGRAM"),
@@ -427,6 +459,7 @@ def case_launcher_errors(args, servers, _work):
 CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels, "errors": case_errors,
          "lifetime": case_lifetime, "frames": case_frames, "server_lost": case_server_lost,
          "tigervnc": case_tigervnc, "spyglass": case_spyglass, "dlopen": case_dlopen,
+         "glx_backend": case_glx_backend,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 
