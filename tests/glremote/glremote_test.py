@@ -147,6 +147,28 @@ def compare(a, b):
     return len(different), worst
 
 
+def scene_against_direct(args, work, mode, size, direct_display, glremote, remote_display, direct_mode=None):
+    """glx_scene in `mode` directly on GLX (in `direct_mode`, by default the same) and under
+    `glremote` (the launcher and its options) on `remote_display`; both images compared.
+    Returns (pixels that differ, the worst channel difference, pixels, the direct image's
+    colors, glremote's stderr)."""
+    direct_ppm, remote_ppm = os.path.join(work, "direct.ppm"), os.path.join(work, "glremote.ppm")
+    scene = ["--mode", mode, "--size", size]
+    direct = run([args.scene, "--mode", direct_mode or mode, "--size", size, direct_ppm], direct_display,
+                 reference=True)
+    check(direct.returncode == 0, f"{mode}, direct: exit {direct.returncode}\n{direct.stderr}")
+    remote = run(glremote + ["--", args.scene] + scene + [remote_ppm], remote_display)
+    check(remote.returncode == 0, f"{mode}, under glremote: exit {remote.returncode}\n{remote.stderr}")
+    w, h, reference = read_ppm(direct_ppm)
+    seen = read_ppm(remote_ppm)
+    check(seen[:2] == (w, h), f"{mode}: {seen[:2]} under glremote, {(w, h)} directly")
+    colors = len({reference[i:i + 3] for i in range(0, len(reference), 3)})
+    check(colors > 1000, f"{mode}: the direct image has only {colors} colors: not the scene")
+    different, worst = compare(reference, seen[2])
+    check(worst <= 1, f"{mode} {size}: {different} of {w * h} pixels differ, by up to {worst} LSB")
+    return different, worst, w * h, colors, remote.stderr
+
+
 # (mode, window size, the direct run's mode): glx_scene's drawing modes, each compared with the
 # direct run of the same mode, but the pbuffer's: Mesa's software GLX fails its own pbuffers on
 # Xvfb (an X_ShmPutImage BadMatch), so the pbuffer, drawn into the window with glDrawPixels,
@@ -165,30 +187,18 @@ def case_pixels(args, servers, work):
     the direct run into the window's BGRA8 buffer, and llvmpipe rounds a rare blended pixel
     differently between the two (the direct program drawn through an RGBA8 framebuffer
     object gives glremote's pixels exactly)."""
-    direct_ppm = os.path.join(work, "direct.ppm")
-    remote_ppm = os.path.join(work, "glremote.ppm")
     for mode, size, direct_mode in SCENES:
-        scene = [args.scene, "--mode", mode, "--size", size]
-        direct = run([args.scene, "--mode", direct_mode, "--size", size, direct_ppm], servers.with_glx.display,
-                     reference=True)
-        check(direct.returncode == 0, f"{mode}, direct: exit {direct.returncode}\n{direct.stderr}")
-        remote = run([args.launcher, "--stats", "--"] + scene + [remote_ppm], servers.without_glx.display)
-        check(remote.returncode == 0, f"{mode}, under glremote: exit {remote.returncode}\n{remote.stderr}")
-        stats = stats_line(remote.stderr)
-        check(remote.stderr.count("\n") == 1, f"{mode}, under glremote, messages:\n{remote.stderr}")
+        different, worst, pixels, colors, stderr = scene_against_direct(
+            args, work, mode, size, servers.with_glx.display, [args.launcher, "--stats"], servers.without_glx.display,
+            direct_mode)
+        stats = stats_line(stderr)
+        check(stderr.count("\n") == 1, f"{mode}, under glremote, messages:\n{stderr}")
         if mode in ("single", "front"):
             # Each of the 3 frames' glFlush shows one (or drops it for a newer one), besides
             # the final glXWaitGL's and the release's: not only those two.
-            shown = sum(int(n) for n in re.search(r"(\d+) frames delivered, (\d+) dropped", stats).groups())
-            check(shown >= 4, f"{mode}: glFlush showed no frame ({stats})")
-        w, h, reference = read_ppm(direct_ppm)
-        size_seen = read_ppm(remote_ppm)
-        check(size_seen[:2] == (w, h), f"{mode}: {size_seen[:2]} under glremote, {(w, h)} directly")
-        colors = len({reference[i:i + 3] for i in range(0, len(reference), 3)})
-        check(colors > 1000, f"{mode}: the direct image has only {colors} colors: not the scene")
-        different, worst = compare(reference, size_seen[2])
-        check(worst <= 1, f"{mode} {size}: {different} of {w * h} pixels differ, by up to {worst} LSB")
-        print(f"{mode} {w}x{h}: {different} of {w * h} pixels differ, by at most {worst} LSB ({colors} colors)")
+            delivered, dropped, _ = stats_numbers(stats)
+            check(delivered + dropped >= 4, f"{mode}: glFlush showed no frame ({stats})")
+        print(f"{mode} {size}: {different} of {pixels} pixels differ, by at most {worst} LSB ({colors} colors)")
 
 
 def case_tigervnc(args, servers, work):
@@ -201,16 +211,10 @@ def case_tigervnc(args, servers, work):
         print(f"SKIP: {e}")
         sys.exit(SKIP)
     try:
-        direct_ppm, remote_ppm = os.path.join(work, "direct.ppm"), os.path.join(work, "vnc.ppm")
         for mode in ("double", "front"):
-            direct = run([args.scene, "--mode", mode, direct_ppm], servers.with_glx.display, reference=True)
-            remote = run([args.launcher, "--", args.scene, "--mode", mode, remote_ppm], vnc.display)
-            check(direct.returncode == 0 and remote.returncode == 0,
-                  f"{mode}: exit {direct.returncode} directly, {remote.returncode} on Xvnc\n{remote.stderr}")
-            w, h, reference = read_ppm(direct_ppm)
-            different, worst = compare(reference, read_ppm(remote_ppm)[2])
-            check(worst <= 1, f"{mode} on Xvnc: {different} of {w * h} pixels differ, by up to {worst} LSB")
-            print(f"{mode} on Xvnc without GLX: {different} of {w * h} pixels differ, by at most {worst} LSB")
+            different, worst, pixels, _colors, _err = scene_against_direct(
+                args, work, mode, "256x192", servers.with_glx.display, [args.launcher], vnc.display)
+            print(f"{mode} on Xvnc without GLX: {different} of {pixels} pixels differ, by at most {worst} LSB")
     finally:
         vnc.stop()
 
@@ -230,17 +234,11 @@ def case_glx_backend(args, servers, work):
     check(want and got and want.group(1) == got.group(1), f"renderer {got and got.group(1)!r}, "
                                                           f"not the render display's {want and want.group(1)!r}")
     check("back end GLX on " + servers.with_glx.display in remote_info.stderr, f"not GLX: {remote_info.stderr}")
-    direct_ppm, remote_ppm = os.path.join(work, "direct.ppm"), os.path.join(work, "glx.ppm")
     for mode in ("double", "single", "two-threads"):
-        direct = run([args.scene, "--mode", mode, direct_ppm], servers.with_glx.display, reference=True)
-        remote = run([args.launcher] + backend + ["--", args.scene, "--mode", mode, remote_ppm],
-                     servers.without_glx.display)
-        check(direct.returncode == 0 and remote.returncode == 0,
-              f"{mode}: exit {direct.returncode} directly, {remote.returncode} on the glx back end\n{remote.stderr}")
-        w, h, reference = read_ppm(direct_ppm)
-        different, worst = compare(reference, read_ppm(remote_ppm)[2])
-        check(worst <= 1, f"{mode}, glx back end: {different} of {w * h} pixels differ, by up to {worst} LSB")
-        print(f"{mode} on the glx back end: {different} of {w * h} pixels differ, by at most {worst} LSB")
+        different, worst, pixels, _colors, _err = scene_against_direct(
+            args, work, mode, "256x192", servers.with_glx.display, [args.launcher] + backend,
+            servers.without_glx.display)
+        print(f"{mode} on the glx back end: {different} of {pixels} pixels differ, by at most {worst} LSB")
 
 
 def case_errors(args, servers, _work):
