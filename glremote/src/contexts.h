@@ -19,7 +19,7 @@ struct Context {
     ContextRequest request;
     std::shared_ptr<ShareGroup> group;  // with glremote's helper context, made at the first frame
     Display *display = nullptr;
-    const FBConfig *config = nullptr;  // nullptr: a context without a config
+    FBConfig config;  // a copy: the display's table goes when the program closes the display
     // The drawables this context has been current on, as its framebuffer objects.
     std::map<XID, std::unique_ptr<Framebuffer>> framebuffers;
     // The application's framebuffer bindings; 0 is the drawable's (glremote's object).

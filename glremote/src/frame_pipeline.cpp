@@ -2,6 +2,8 @@
 // arrival, at most one waiting per drawable, each shown within its drawable's --fps period.
 #include "frame_pipeline.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <cstdlib>
@@ -39,6 +41,11 @@ class Pipeline : public FramePipeline {
 
     void submit(Frame frame) override {
         std::unique_lock lock(lock_);
+        if (stopping_ || getpid() != owner_) {  // after the exit's stop, or in a forked child
+            gl().DeleteSync(frame.pixels.fence);
+            if (frame.ring) frame.ring->release(frame.slot);
+            return;
+        }
         start_thread();
         const Presenter *presenter = frame.presenter.get();
         if (spoil_) {
@@ -57,6 +64,7 @@ class Pipeline : public FramePipeline {
 
     void drain(const Presenter *presenter) override {
         std::unique_lock lock(lock_);
+        if (getpid() != owner_) return;  // a forked child: the thread is the parent's
         changed_.wait(lock, [&] { return !waiting(presenter) && showing_ != presenter; });
     }
 
@@ -85,6 +93,7 @@ class Pipeline : public FramePipeline {
     // At exit, before the GL libraries' own handlers: the waiting frames are shown (the last
     // frame of a program is always shown), and the thread ends.
     void stop() {
+        if (getpid() != owner_) return;  // a forked child's exit: the thread (and its lock) are the parent's
         {
             std::unique_lock lock(lock_);
             if (!thread_.joinable()) return;
@@ -118,6 +127,7 @@ class Pipeline : public FramePipeline {
 
     void start_thread() {
         if (thread_.joinable()) return;
+        owner_ = getpid();
         thread_ = std::thread([this] { run(); });
         static Pipeline *self = this;
         std::atexit([] { self->stop(); });
@@ -204,7 +214,14 @@ class Pipeline : public FramePipeline {
         frame.ring->release(frame.slot);
     }
 
-    static void show(Frame &frame) {
+    // The frame being shown no longer needs its buffer.
+    void read_done() {
+        std::lock_guard lock(lock_);
+        showing_frame_ = nullptr;
+        changed_.notify_all();
+    }
+
+    void show(Frame &frame) {
         const double start = now_ms();
         // Bounded, so that a frame whose context died can never hang the thread (or the exit).
         GLenum state = GL_TIMEOUT_EXPIRED;
@@ -220,6 +237,7 @@ class Pipeline : public FramePipeline {
         with_pixels(frame, [&](const unsigned char *rows) {
             frame.presenter->load(rows, frame.pixels.width, frame.pixels.height);
         });
+        read_done();  // its renderbuffer is free for the program before the X transfer
         const double read = now_ms();
         const std::size_t sent = frame.presenter->send();
         const double done = now_ms();
@@ -235,6 +253,7 @@ class Pipeline : public FramePipeline {
     const Presenter *showing_ = nullptr;
     const Frame *showing_frame_ = nullptr;  // the frame thread's, while it is read and sent
     bool stopping_ = false;
+    pid_t owner_ = getpid();  // the process whose thread this is
     std::thread thread_;
 };
 

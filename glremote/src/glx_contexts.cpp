@@ -49,7 +49,7 @@ GLXContext create_context(Display *display, const FBConfig *config, GLXContext s
         return nullptr;
     }
     context->display = display;
-    context->config = config;
+    context->config = *config;
     context->request = request;
     context->group = share ? share->group : std::make_shared<ShareGroup>();
     contexts().push_back(std::move(context));
@@ -59,7 +59,7 @@ GLXContext create_context(Display *display, const FBConfig *config, GLXContext s
 // The framebuffer of `id` in `context`, made or resized to the window's size now.
 Framebuffer *framebuffer_for(Context &context, Display *display, XID id) {
     DrawableRecord *drawable = find_drawable(display, id);
-    if (!drawable && context.config) drawable = window_drawable(display, id, *context.config);
+    if (!drawable) drawable = window_drawable(display, id, context.config);
     int width = 0, height = 0;
     if (!drawable || !drawable->size(width, height)) return nullptr;
     auto &slot = context.framebuffers[id];
@@ -261,9 +261,9 @@ GLR_IMPL int glr_glXQueryContext(Display *, GLXContext ctx, int attribute, int *
     Context *context = find_context(ctx);
     if (!context) return GLX_BAD_CONTEXT;
     switch (attribute) {
-    case GLX_FBCONFIG_ID: *value = context->config->id; return Success;
+    case GLX_FBCONFIG_ID: *value = context->config.id; return Success;
     case GLX_RENDER_TYPE: *value = GLX_RGBA_TYPE; return Success;
-    case GLX_SCREEN: *value = context->config->screen; return Success;
+    case GLX_SCREEN: *value = context->config.screen; return Success;
     default: return GLX_BAD_ATTRIBUTE;
     }
 }

@@ -136,8 +136,7 @@ GLR_IMPL void glr_glXSwapBuffers(Display *dpy, GLXDrawable drawable) {
     const double started = now_ms();
     std::lock_guard lock(registry_lock());
     DrawableRecord *record = find_drawable(dpy, drawable);
-    if (!record && current().context && current().context->config)
-        record = window_drawable(dpy, drawable, *current().context->config);
+    if (!record && current().context) record = window_drawable(dpy, drawable, current().context->config);
     if (!record) {
         raise_glx_error(dpy, GLXBadDrawable, drawable, X_GLXSwapBuffers);
         return;

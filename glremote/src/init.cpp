@@ -3,6 +3,8 @@
 #include <cstring>
 #include <mutex>
 
+#include <X11/Xlib.h>
+
 #include "backend.h"
 #include "displays.h"
 #include "log.h"
@@ -31,6 +33,10 @@ Backend &backend() {
 }  // namespace glr
 
 __attribute__((constructor)) static void glremote_start() {
+    // The frame thread and the program's threads share displays (the glx back end's, glremote's
+    // own connections): Xlib must lock them. libX11 1.8 does so by itself; older ones need this
+    // before any other Xlib call, which a preloaded constructor comes before.
+    XInitThreads();
     glr::install_stats_report();
     glr::take_over_default_io_errors();
 }

@@ -34,7 +34,13 @@ Presenter::Presenter(std::shared_ptr<PresentationConnection> connection, Drawabl
     }
     if (visual_->red_mask == 0xff0000 && visual_->blue_mask == 0xff) format_ = GL_BGRA;
     if (visual_->red_mask == 0xff && visual_->blue_mask == 0xff0000) format_ = GL_RGBA;
-    if (format_ == 0) warn("a drawable's visual is not 8-bit RGB; its frames are not shown");
+    // Rows are copied 4 bytes a pixel: a server that packs depth 24 in 24 bits gets none.
+    int formats = 0;
+    XPixmapFormatValues *pixmap_formats = XListPixmapFormats(display_, &formats);
+    for (int i = 0; i < formats; ++i)
+        if (pixmap_formats[i].depth == depth_ && pixmap_formats[i].bits_per_pixel != 32) format_ = 0;
+    if (pixmap_formats) XFree(pixmap_formats);
+    if (format_ == 0) warn("a drawable's pixels are not 8-bit RGB in 32 bits; its frames are not shown");
     gc_ = XCreateGC(display_, target_, 0, nullptr);
 }
 

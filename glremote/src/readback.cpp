@@ -73,10 +73,10 @@ int PboRing::acquire() {
 }
 
 void PboRing::release(int slot) {
-    {
-        std::lock_guard lock(lock_);
-        busy_[slot] = false;
-    }
+    // Notified with the lock held: the ring's destructor may free it the moment it sees
+    // every slot free.
+    std::lock_guard lock(lock_);
+    busy_[slot] = false;
     freed_.notify_all();
 }
 
