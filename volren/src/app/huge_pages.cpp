@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/sanitizers.h"
 #include "core/timing.h"
 
 namespace volren {
@@ -18,17 +19,7 @@ constexpr const char* kTunable = "glibc.malloc.hugetlb";
 
 // Under AddressSanitizer malloc is the sanitizer's, which glibc's tunable
 // does not reach.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kGlibcMalloc = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kGlibcMalloc = false;
-#else
-constexpr bool kGlibcMalloc = true;
-#endif
-#else
-constexpr bool kGlibcMalloc = true;
-#endif
+constexpr bool kGlibcMalloc = !kAddressSanitizer;
 
 // The bracketed word of /sys/kernel/mm/transparent_hugepage/enabled:
 // "always", "madvise" or "never"; "" where the kernel has no THP.

@@ -6,23 +6,15 @@
 #include <mutex>
 #include <new>
 
+#include "core/sanitizers.h"
+
 namespace volren {
 
 namespace {
 
 // Under AddressSanitizer every buffer is the system's, so that a use after
 // free is still caught.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kPooling = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kPooling = false;
-#else
-constexpr bool kPooling = true;
-#endif
-#else
-constexpr bool kPooling = true;
-#endif
+constexpr bool kPooling = !kAddressSanitizer;
 
 struct Pool {
   struct Buffer {
