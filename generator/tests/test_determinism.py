@@ -107,7 +107,7 @@ class DeterminismTest(unittest.TestCase):
                 env={"PYTHONHASHSEED": seed})
             self.assertEqual((rc, err), (0, ""))
             outputs.append({rel: self.read(out, rel) for rel in all_files(out)})
-        self.assertEqual(sorted(outputs[0]), ["glr_entries.c", "glr_enums.h", "glr_types.h", "spy_enums.c",
+        self.assertEqual(sorted(outputs[0]), ["glr_entries.c", "glr_enums.h", "glr_gl_entries.c", "glr_types.h", "spy_enums.c",
                                               "spy_types.h", "spy_wrappers.c"])
         for rel in outputs[0]:
             with self.subTest(file=rel):

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "command_line.h"
 #include "launch_error.h"
 #include "preload.h"
@@ -36,8 +38,7 @@ struct Options {
 
 const CLI::Validator kBackend(
     [](std::string &name) -> std::string {
-        if (name == "egl" || name == "glx") return {};
-        if (name == "osmesa") return "'osmesa' is not built yet (this build has: egl, glx)";
+        if (name == "egl" || name == "glx" || name == "osmesa") return {};
         return "unknown back end '" + name + "' (egl, glx or osmesa)";
     },
     "");
@@ -61,7 +62,8 @@ std::optional<Options> parse_options(int argc, char **argv) {
     app.footer("Example:\n  glremote --stats -- glxgears");
     launcher::add_value(app, "--backend", opts.backend,
                         "Where GL runs: egl (a GPU through EGL_EXT_platform_device, else the surfaceless "
-                        "platform; the default), or glx (a GLX display of this machine, --render-display)",
+                        "platform; the default), osmesa (Mesa's off-screen library), or glx (a GLX display of this machine, "
+                        "--render-display)",
                         "NAME", kBackend);
     launcher::add_value(app, "--render-display", opts.render_display,
                         "The GLX display the glx back end renders on", "DISPLAY", launcher::kNonEmptyPath);
@@ -97,6 +99,15 @@ void check_render_display(const std::string &name) {
     if (!glx) fail("--render-display", "'" + name + "' has no GLX");
 }
 
+// libglremote_gl.so (GL's entries, which OSMesa's contexts need) in `lib`'s folder.
+std::string gl_entries_beside(const std::string &lib) {
+    const std::string folder = lib.substr(0, lib.find_last_of('/') + 1);
+    const std::string entries = folder + "libglremote_gl.so";
+    if (access(entries.c_str(), R_OK) != 0)
+        fail("--backend", "osmesa needs " + entries + " beside " + lib + ", which is missing");
+    return entries;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -120,7 +131,11 @@ int main(int argc, char **argv) {
         const std::string lib = launcher::find_library(
             "--lib", opts->lib, "GLREMOTE_LIB", argv[0],
             {"libglremote.so", "../lib/libglremote.so", "../lib/x86_64-linux-gnu/libglremote.so"});
-        environment.emplace_back("LD_PRELOAD", launcher::preload_list(lib, std::getenv("LD_PRELOAD")));
+        const char *existing = std::getenv("LD_PRELOAD");
+        // libglremote.so first; OSMesa's GL entries right after it, before the rest.
+        const std::string rest =
+            opts->backend == "osmesa" ? launcher::preload_list(gl_entries_beside(lib), existing) : (existing ? existing : "");
+        environment.emplace_back("LD_PRELOAD", launcher::preload_list(lib, rest.c_str()));
         launcher::exec_program(opts->command, environment);
     } catch (const LauncherError &e) {
         std::cerr << "glremote: error: " << e.what() << '\n';

@@ -27,7 +27,7 @@ class BackendContext {
 class Backend {
   public:
     virtual ~Backend() = default;
-    // What the back end runs on, for --stats and errors: "EGL device 0", "EGL surfaceless".
+    // What the back end runs on, for --stats and errors: "EGL device 0", "EGL surfaceless", "OSMesa".
     virtual std::string description() const = 0;
     // nullptr and `error` set when the back end cannot make such a context.
     virtual std::unique_ptr<BackendContext> create_context(const ContextRequest &request, BackendContext *share,
@@ -38,13 +38,22 @@ class Backend {
     virtual void *proc_address(const char *name) = 0;
 };
 
+// Whether the back end GLREMOTE_BACKEND names needs libglremote_gl.so's GL entries
+// (gl_entries.h); known before the back end starts.
+bool backend_needs_gl_entries();
+
 // The process's back end, chosen by GLREMOTE_BACKEND and made on first use. A back end
 // that cannot start is fatal: one `glremote: error:` line and exit 1.
 Backend &backend();
+
+// The calling thread is glremote's own (spyglass traces nothing on it); first thing on it.
+void mark_own_thread();
 
 // Each back end's constructor; nullptr and `error` set where it cannot start.
 std::unique_ptr<Backend> make_egl_backend(std::string &error);
 // GLX on GLREMOTE_RENDER_DISPLAY, an X display of this machine with GLX.
 std::unique_ptr<Backend> make_glx_backend(std::string &error);
+// Mesa's off-screen library; needs libglremote_gl.so preloaded.
+std::unique_ptr<Backend> make_osmesa_backend(std::string &error);
 
 }  // namespace glr

@@ -4,17 +4,14 @@
 // here, through glibc's dlsym, so neither glremote's own GLX entries nor a tracer answer.
 #include "backend.h"
 
-#include <dlfcn.h>
-
 #include "xlib_internal.h"  // before glx.h: the wire-to-error hook of Xlib's internals
 
 #include <GL/glx.h>
 
 #include <cstdlib>
-#include <type_traits>
 #include <vector>
 
-#include "gl_dlsym.h"
+#include "backend_library.h"
 
 namespace glr {
 namespace {
@@ -31,20 +28,14 @@ struct RealGlx {
     PFNGLXCREATECONTEXTATTRIBSARBPROC CreateContextAttribsARB = nullptr;
 
     bool load(std::string &error) {
-        void *library = dlopen("libGL.so.1", RTLD_NOW | RTLD_LOCAL);
-        if (!library) {
-            error = std::string("GLX: cannot load libGL.so.1: ") + dlerror();
-            return false;
-        }
-        auto find = [&](auto &slot, const char *name) {
-            slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(gl_dlsym::glibc_dlsym()(library, name));
-            if (!slot) error = std::string("GLX: libGL.so.1 has no ") + name;
-            return slot != nullptr;
-        };
-        return find(QueryVersion, "glXQueryVersion") && find(ChooseFBConfig, "glXChooseFBConfig") &&
-               find(CreatePbuffer, "glXCreatePbuffer") && find(CreateNewContext, "glXCreateNewContext") &&
-               find(DestroyContext, "glXDestroyContext") && find(MakeContextCurrent, "glXMakeContextCurrent") &&
-               find(GetProcAddressARB, "glXGetProcAddressARB");
+        BackendLibrary library("GLX", "libGL.so.1", "libgl1");
+        return library.open(error) && library.find(QueryVersion, "glXQueryVersion", error) &&
+               library.find(ChooseFBConfig, "glXChooseFBConfig", error) &&
+               library.find(CreatePbuffer, "glXCreatePbuffer", error) &&
+               library.find(CreateNewContext, "glXCreateNewContext", error) &&
+               library.find(DestroyContext, "glXDestroyContext", error) &&
+               library.find(MakeContextCurrent, "glXMakeContextCurrent", error) &&
+               library.find(GetProcAddressARB, "glXGetProcAddressARB", error);
     }
 };
 

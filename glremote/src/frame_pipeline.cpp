@@ -145,6 +145,7 @@ class Pipeline : public FramePipeline {
     }
 
     void run() {
+        mark_own_thread();
         std::shared_ptr<ShareGroup> current_group;
         std::unique_lock lock(lock_);
         for (;;) {

@@ -54,12 +54,20 @@ __GLXextFuncPtr proc_address(const GLubyte *procName) {
 
 // A program that loads GL itself and looks a GLX function (or one of glremote's GL ones) up
 // on libGL's handle gets glremote's, as one linked against libGL does (common/gl_dlsym).
+// With a back end outside libglvnd's dispatch (OSMesa), every GL function is the back end's.
 extern "C" void *gl_dlsym_answer(const char *name, void *) {
     if (std::strncmp(name, "glX", 3) == 0) {
         const glr_command *command = find_command(name);
         return command ? reinterpret_cast<void *>(command->entry) : nullptr;
     }
+    if (backend_needs_gl_entries() && std::strncmp(name, "gl", 2) == 0)
+        return reinterpret_cast<void *>(proc_address(reinterpret_cast<const GLubyte *>(name)));
     return reinterpret_cast<void *>(gl_override(name));
+}
+
+// What libglremote_gl.so's entries call (gl_entries.h).
+extern "C" GLR_EXPORT glr_proc glremote_gl_proc_address(const char *name) {
+    return proc_address(reinterpret_cast<const GLubyte *>(name));
 }
 
 extern "C" void glr_unimplemented(unsigned index) {

@@ -12,18 +12,43 @@
 
 namespace glr {
 
+namespace {
+
+struct BackendKind {
+    const char *name;
+    std::unique_ptr<Backend> (*make)(std::string &error);
+    bool needs_gl_entries;
+};
+
+constexpr BackendKind kBackends[] = {
+    {"egl", make_egl_backend, false},
+    {"glx", make_glx_backend, false},
+    {"osmesa", make_osmesa_backend, true},
+};
+
+const BackendKind &chosen_kind() {
+    const char *name = std::getenv("GLREMOTE_BACKEND");
+    if (name == nullptr || *name == '\0') name = "egl";
+    for (const BackendKind &kind : kBackends)
+        if (std::strcmp(kind.name, name) == 0) return kind;
+    fatal("GLREMOTE_BACKEND: unknown back end '%s' (this build has: egl, glx, osmesa)", name);
+}
+
+}  // namespace
+
+bool backend_needs_gl_entries() {
+    static const bool needs = chosen_kind().needs_gl_entries;
+    return needs;
+}
+
 Backend &backend() {
     static Backend *chosen = nullptr;
     static std::once_flag once;
     std::call_once(once, [] {
-        const char *name = std::getenv("GLREMOTE_BACKEND");
-        if (name == nullptr || *name == '\0') name = "egl";
+        const BackendKind &kind = chosen_kind();
         std::string error;
-        std::unique_ptr<Backend> made;
-        if (std::strcmp(name, "egl") == 0) made = make_egl_backend(error);
-        else if (std::strcmp(name, "glx") == 0) made = make_glx_backend(error);
-        else fatal("GLREMOTE_BACKEND: unknown back end '%s' (this build has: egl, glx)", name);
-        if (!made) fatal("back end %s: %s", name, error.c_str());
+        std::unique_ptr<Backend> made = kind.make(error);
+        if (!made) fatal("back end %s: %s", kind.name, error.c_str());
         stats().set_backend(made->description().c_str());
         chosen = made.release();  // never destroyed: exit handlers may still draw
     });
@@ -45,3 +70,12 @@ __attribute__((constructor)) static void glremote_start() {
 // not the program's (glremote's readbacks, its frame thread), and its GLX functions stand in
 // for the GL library's, also on a handle from dlopen.
 extern "C" __attribute__((visibility("default"))) const int spyglass_gl_interposer = 1;
+
+// And a thread of glremote's (the frame thread) is glremote's altogether: even the calls a
+// GL library makes of its own exported functions on it (OSMesa's OSMesaGetCurrentContext
+// inside OSMesaMakeCurrent) are not the program's. spyglass asks once per thread.
+namespace glr {
+thread_local bool g_own_thread = false;
+void mark_own_thread() { g_own_thread = true; }
+}  // namespace glr
+extern "C" __attribute__((visibility("default"))) bool spyglass_gl_interposer_thread() { return glr::g_own_thread; }

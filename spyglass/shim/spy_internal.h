@@ -93,6 +93,9 @@ int find_command(const char *name);  // index in spy_commands, or -1
 // spyglass_gl_interposer (glremote). Its calls are not the program's; its GL functions stand
 // in for the GL library's.
 bool in_gl_interposer(const void *address);
+// Whether the calling thread is the interposer's own (its `spyglass_gl_interposer_thread`
+// says so): every call on it is untraced, whoever makes it.
+bool interposer_owns_thread();
 void note_untraced(const char *name);
 
 // clock for --stats

@@ -27,6 +27,8 @@ constexpr int kMaxPending = 8;
 // until the outermost call returns, so the lines come out in the order the calls
 // began and none overwrites another's.
 struct ThreadState {
+  enum class Owner : unsigned char { kUnknown, kProgram, kInterposer };
+  Owner owner = Owner::kUnknown;  // a GL interposer's own thread: nothing traced on it
   int id = 0;
   bool in_begin_end = false;
   unsigned pending[kMaxPending];
@@ -91,6 +93,12 @@ std::vector<AddressRange> find_untraced_objects() {
 }
 
 }  // namespace
+
+bool interposer_owns_thread() {
+  using Answer = bool (*)();
+  static const auto answer = reinterpret_cast<Answer>(dlsym(RTLD_DEFAULT, "spyglass_gl_interposer_thread"));
+  return answer && answer();
+}
 
 bool in_gl_interposer(const void *address) {
   static const std::vector<AddressRange> ranges = find_untraced_objects();
@@ -405,7 +413,10 @@ extern "C" {
 
 void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, const void *caller) {
   using namespace spy;
-  if (spy::in_gl_interposer(caller)) {
+  ThreadState::Owner &owner = thread_state.owner;
+  if (owner == ThreadState::Owner::kUnknown)
+    owner = interposer_owns_thread() ? ThreadState::Owner::kInterposer : ThreadState::Owner::kProgram;
+  if (owner == ThreadState::Owner::kInterposer || spy::in_gl_interposer(caller)) {
     call->state = SPY_S_UNTRACED;
     return;
   }

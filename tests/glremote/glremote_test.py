@@ -5,7 +5,7 @@ GLX, against glx.xml read here with xml.etree, and against the X server's own pi
     glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
                      --glewinfo PATH --glx-xml PATH --spyglass PATH --spy-programs DIR [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, tigervnc, glx_backend, frames, errors, lifetime, server_lost,
+Cases: glxinfo, glxgears, pixels, tigervnc, glx_backend, osmesa_backend, frames, errors, lifetime, server_lost,
 spyglass, dlopen, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
@@ -57,6 +57,10 @@ def environment(display, reference=False):
         # GLX leaves a few allocations in a module it has unloaded, which LeakSanitizer can
         # name no suppression for.
         env["ASAN_OPTIONS"] += ":detect_leaks=0"
+    if "LSAN_OPTIONS" in env:
+        # The tests count the lines a program prints; the list of suppressions used (OSMesa's
+        # own leaks, tests/sanitizers/lsan.supp) is not one of them.
+        env["LSAN_OPTIONS"] += ":print_suppressions=0"
     for name in ("LD_PRELOAD", "GLREMOTE_BACKEND", "GLREMOTE_STATS", "GLREMOTE_LIB", "GLREMOTE_FPS",
                  "GLREMOTE_SPOIL"):
         env.pop(name, None)
@@ -179,6 +183,24 @@ SCENES = [("double", "256x192", "double"), ("double", "301x77", "double"), ("sin
           ("pixmap", "256x192", "pixmap")]
 
 
+def scenes_against_direct(args, servers, work, options):
+    """Every mode of SCENES under glremote with `options` on the server without GLX against
+    the direct run on GLX; one line of figures each."""
+    for mode, size, direct_mode in SCENES:
+        different, worst, pixels, colors, stderr = scene_against_direct(
+            args, work, mode, size, servers.with_glx.display, [args.launcher, "--stats"] + options,
+            servers.without_glx.display, direct_mode)
+        stats = stats_line(stderr)
+        check(stderr.count("\n") == 1, f"{mode}, under glremote, messages:\n{stderr}")
+        if mode in ("single", "front"):
+            # Each of the 3 frames' glFlush shows one (or drops it for a newer one), besides
+            # the final glXWaitGL's and the release's: not only those two.
+            delivered, dropped, _ = stats_numbers(stats)
+            check(delivered + dropped >= 4, f"{mode}: glFlush showed no frame ({stats})")
+        print(f"{' '.join(options) or 'egl'}: {mode} {size}: {different} of {pixels} pixels differ, "
+              f"by at most {worst} LSB ({colors} colors)")
+
+
 def case_pixels(args, servers, work):
     """The test scene in every mode (double- and single-buffered, front-buffer drawing, a
     resize sequence, two windows, two threads, a pbuffer, a pixmap): the windows' pixels under glremote on the
@@ -187,18 +209,7 @@ def case_pixels(args, servers, work):
     the direct run into the window's BGRA8 buffer, and llvmpipe rounds a rare blended pixel
     differently between the two (the direct program drawn through an RGBA8 framebuffer
     object gives glremote's pixels exactly)."""
-    for mode, size, direct_mode in SCENES:
-        different, worst, pixels, colors, stderr = scene_against_direct(
-            args, work, mode, size, servers.with_glx.display, [args.launcher, "--stats"], servers.without_glx.display,
-            direct_mode)
-        stats = stats_line(stderr)
-        check(stderr.count("\n") == 1, f"{mode}, under glremote, messages:\n{stderr}")
-        if mode in ("single", "front"):
-            # Each of the 3 frames' glFlush shows one (or drops it for a newer one), besides
-            # the final glXWaitGL's and the release's: not only those two.
-            delivered, dropped, _ = stats_numbers(stats)
-            check(delivered + dropped >= 4, f"{mode}: glFlush showed no frame ({stats})")
-        print(f"{mode} {size}: {different} of {pixels} pixels differ, by at most {worst} LSB ({colors} colors)")
+    scenes_against_direct(args, servers, work, [])
 
 
 def case_tigervnc(args, servers, work):
@@ -239,6 +250,41 @@ def case_glx_backend(args, servers, work):
             args, work, mode, "256x192", servers.with_glx.display, [args.launcher] + backend,
             servers.without_glx.display)
         print(f"{mode} on the glx back end: {different} of {pixels} pixels differ, by at most {worst} LSB")
+
+
+def case_osmesa_backend(args, servers, work):
+    """The OSMesa back end: glxinfo -B names the renderer our glewinfo finds on OSMesa (a
+    context glremote did not make) and glremote's record says OSMesa ran; every scene's pixels
+    equal the direct run's; a program that loads libGL with dlopen draws its frames, and one
+    traced by spyglass traces as it does directly (their GL calls reach OSMesa through
+    libglremote_gl.so, not libglvnd); 30 threads with a context each run."""
+    needs("glxinfo")
+    backend = ["--backend", "osmesa"]
+    info = run([args.launcher, "--stats"] + backend + ["--", "glxinfo", "-B"], servers.without_glx.display)
+    check(info.returncode == 0, f"glxinfo -B on OSMesa: exit {info.returncode}\n{info.stderr}")
+    check("back end OSMesa;" in info.stderr, f"not OSMesa: {info.stderr}")
+    oracle = subprocess.run([args.glewinfo, "-platform", "osmesa"], capture_output=True, text=True, timeout=60)
+    want = re.search(r"^Running on a (.*) from (.*)$", oracle.stdout, re.MULTILINE)
+    got = re.search(r"^OpenGL renderer string: (.*)$", info.stdout, re.MULTILINE)
+    check(want and got and want.group(1) == got.group(1),
+          f"renderer {got and got.group(1)!r}, not OSMesa's {want and want.group(1)!r}")
+    for profile in ("core profile version string", "version string"):
+        check(re.search(rf"^OpenGL {profile}: \d\.\d", info.stdout, re.MULTILINE),
+              f"no 'OpenGL {profile}' line:\n{info.stdout}")
+    print(f"glxinfo -B on OSMesa: renderer {got.group(1)}")
+    scenes_against_direct(args, servers, work, backend)
+    dlopen = run([args.launcher, "--stats"] + backend + ["--", os.path.join(args.spy_programs, "spy_dlopen_gl"), "glx"],
+                 servers.without_glx.display)
+    check(dlopen.returncode == 0, f"spy_dlopen_gl glx on OSMesa: exit {dlopen.returncode}\n{dlopen.stderr}")
+    delivered, dropped, _ = stats_numbers(stats_line(dlopen.stderr))
+    check(delivered + dropped >= 3, f"spy_dlopen_gl glx on OSMesa: {delivered} frames shown, {dropped} dropped")
+    print(f"spy_dlopen_gl glx on OSMesa: {delivered} frames shown")
+    traces_against_direct(args, servers, work, backend, [["spy_glx_frames", "3"]])
+    threads = run([args.launcher] + backend + ["--", args.lifetime, "--threads", "30"], servers.without_glx.display,
+                  timeout=60)
+    check(threads.returncode == 0 and "threads 30 ok" in threads.stdout,
+          f"30 threads on OSMesa: exit {threads.returncode}\n{threads.stdout}{threads.stderr}")
+    print("30 threads with a window and context each on OSMesa: ok")
 
 
 def case_errors(args, servers, _work):
@@ -347,15 +393,15 @@ def case_server_lost(args, _servers, work):
     print(f"X server gone: exit {process.returncode}, {lines[0]}")
 
 
-def case_spyglass(args, servers, work):
-    """Composes with spyglass: `glremote -- spyglass --deterministic -- PROGRAM` on the server
-    without GLX traces what `spyglass --deterministic -- PROGRAM` traces directly on GLX, line
-    for line (none of glremote's own GL calls, its frame thread's included), for a program
-    linked against libGL and for one that loads GL with dlopen and dlsym on the handle."""
-    for program in (["spy_glx_frames", "3"], ["spy_dlopen_gl", "glx"]):
+def traces_against_direct(args, servers, work, options, programs):
+    """Each of `programs` (a spy program and its arguments) traced by `spyglass --deterministic`
+    under glremote with `options` on the server without GLX, and directly on GLX: the same
+    trace, line for line."""
+    for program in programs:
         command = [os.path.join(args.spy_programs, program[0])] + program[1:]
         traces = []
-        for display, prefix in ((servers.with_glx.display, []), (servers.without_glx.display, [args.launcher, "--"])):
+        for display, prefix in ((servers.with_glx.display, []),
+                                (servers.without_glx.display, [args.launcher] + options + ["--"])):
             trace = os.path.join(work, f"trace-{len(traces)}.txt")
             result = run(prefix + [args.spyglass, "--deterministic", "-o", trace, "--"] + command, display,
                          reference=not prefix)
@@ -366,7 +412,16 @@ def case_spyglass(args, servers, work):
         differing = [(a, b) for a, b in zip(traces[0], traces[1]) if a != b]
         check(traces[0] == traces[1], f"{program[0]}: traces differ ({len(traces[0])} and {len(traces[1])} lines), "
                                       f"first: {differing[:2]}")
-        print(f"{program[0]}: the {len(traces[0])}-line trace under glremote equals the direct one")
+        print(f"{' '.join(options) or 'egl'}: the {len(traces[0])}-line trace of {program[0]} under glremote "
+              f"equals the direct one")
+
+
+def case_spyglass(args, servers, work):
+    """Composes with spyglass: `glremote -- spyglass --deterministic -- PROGRAM` on the server
+    without GLX traces what `spyglass --deterministic -- PROGRAM` traces directly on GLX, line
+    for line (none of glremote's own GL calls, its frame thread's included), for a program
+    linked against libGL and for one that loads GL with dlopen and dlsym on the handle."""
+    traces_against_direct(args, servers, work, [], [["spy_glx_frames", "3"], ["spy_dlopen_gl", "glx"]])
 
 
 def case_dlopen(args, servers, _work):
@@ -391,8 +446,25 @@ def glx_extension_commands(glx_xml):
             for e in root.iter("extension")}
 
 
+def gl_commands(gl_xml):
+    """The commands of gl.xml's desktop GL: its versions' and its extensions'."""
+    root = ET.parse(gl_xml).getroot()
+    units = [f for f in root.iter("feature") if f.get("api") == "gl"]
+    units += [e for e in root.iter("extension") if "gl" in e.get("supported", "").split("|")]
+    return {c.get("name") for unit in units for r in unit.findall("require") if r.get("api") in (None, "gl")
+            for c in r.findall("command")}
+
+
+def exported_functions(library):
+    needs("nm")
+    listing = subprocess.run(["nm", "-D", "--defined-only", library], capture_output=True, text=True, check=True)
+    return {fields[2] for fields in (line.split() for line in listing.stdout.splitlines())
+            if len(fields) == 3 and fields[1] == "T"}
+
+
 def case_entries(args, _servers, _work):
-    """Every GLX command of glx.xml is an exported entry of libglremote.so; every
+    """Every GLX command of glx.xml is an exported entry of libglremote.so, and every GL
+    command of gl.xml one of libglremote_gl.so; every
     extension glXQueryExtensionsString names has all its commands implemented (not NULL
     from glXGetProcAddress), and the core GLX 1.4 commands glxinfo and glxgears use are."""
     lib = ctypes.CDLL(args.lib)
@@ -423,18 +495,27 @@ def case_entries(args, _servers, _work):
           "glXGetProcAddress answers for commands glremote does not implement yet")
     print(f"{len(commands)} GLX commands exported; {len(commands) - len(unimplemented)} implemented; "
           f"advertised: {' '.join(advertised)}")
+    # libglremote_gl.so (the OSMesa back end's GL entries): one for every GL command.
+    gl = gl_commands(os.path.join(os.path.dirname(args.glx_xml), "gl.xml"))
+    exported = exported_functions(os.path.join(os.path.dirname(args.lib), "libglremote_gl.so"))
+    missing = sorted(gl - exported)
+    check(len(gl) > 2000 and not missing, f"{len(missing)} of gl.xml's {len(gl)} GL commands have no entry in "
+                                          f"libglremote_gl.so: {missing[:8]}")
+    print(f"all {len(gl)} GL commands of gl.xml exported by libglremote_gl.so ({len(exported)} functions)")
 
 
-def case_launcher_errors(args, servers, _work):
+def case_launcher_errors(args, servers, work):
     """Bad input: one `glremote: error:` line and a non-zero exit, never PROGRAM run."""
+    lone_lib = os.path.join(work, "libglremote.so")  # without libglremote_gl.so beside it
+    shutil.copy(args.lib, lone_lib)
     cases = [
+        (["--backend", "osmesa", "--lib", lone_lib, "--", "true"], servers.without_glx.display, "--backend"),
         (["--backend", "vulkan", "--", "true"], servers.without_glx.display, "--backend"),
         (["--bogus", "--", "true"], servers.without_glx.display, "--bogus"),
         (["--render-display", ":1", "--", "true"], servers.without_glx.display, "--render-display"),
         (["--backend", "glx", "--", "true"], servers.without_glx.display, "--backend"),
         (["--backend", "glx", "--render-display", servers.without_glx.display, "--", "true"],
          servers.without_glx.display, "--render-display"),  # a display without GLX
-        (["--backend", "osmesa", "--", "true"], servers.without_glx.display, "--backend"),
         (["--fps", "fast", "--", "true"], servers.without_glx.display, "--fps"),
         (["--fps", "-3", "--", "true"], servers.without_glx.display, "--fps"),
         (["--"], servers.without_glx.display, "PROGRAM"),
@@ -451,13 +532,19 @@ def case_launcher_errors(args, servers, _work):
     help_text = run([args.launcher, "--help"], servers.without_glx.display)
     check(help_text.returncode == 0 and "--backend" in help_text.stdout and "--stats" in help_text.stdout,
           "glremote --help does not show the options")
-    print(f"{len(cases)} bad command lines, one error line each")
+    # The library itself, preloaded by hand for OSMesa without libglremote_gl.so.
+    env = environment(servers.without_glx.display)
+    env.update(LD_PRELOAD=args.lib, GLREMOTE_BACKEND="osmesa")
+    alone = subprocess.run(["glxinfo", "-B"], env=env, capture_output=True, text=True, timeout=60)
+    check(alone.returncode != 0 and alone.stderr.startswith("glremote: error: back end osmesa: libglremote_gl.so")
+          and alone.stderr.count("\n") == 1, f"OSMesa without libglremote_gl.so: exit {alone.returncode}\n{alone.stderr}")
+    print(f"{len(cases) + 1} bad command lines, one error line each")
 
 
 CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixels, "errors": case_errors,
          "lifetime": case_lifetime, "frames": case_frames, "server_lost": case_server_lost,
          "tigervnc": case_tigervnc, "spyglass": case_spyglass, "dlopen": case_dlopen,
-         "glx_backend": case_glx_backend,
+         "glx_backend": case_glx_backend, "osmesa_backend": case_osmesa_backend,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 
