@@ -11,7 +11,7 @@ add_library(glremote_lib SHARED
   src/backend_egl.cpp src/backend_glx.cpp src/backend_osmesa.cpp
   src/displays.cpp src/drawables.cpp src/fbconfigs.cpp src/frame_pipeline.cpp src/framebuffers.cpp src/gl_default_framebuffer.cpp
   src/gl_real.cpp src/glx_configs.cpp src/glx_contexts.cpp src/glx_drawables.cpp src/glx_errors.cpp src/glx_queries.cpp
-  src/init.cpp src/log.cpp src/presenter.cpp src/readback.cpp src/stats.cpp
+  src/init.cpp src/log.cpp src/presenter.cpp src/readback.cpp src/stats.cpp src/swap_control.cpp
   "${gen}/glr_entries.c")
 add_dependencies(glremote_lib glremote_generate)
 preloaded_library_sanitizers(glremote_lib)

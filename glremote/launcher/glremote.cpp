@@ -32,6 +32,7 @@ struct Options {
     bool stats = false;
     bool no_spoil = false;
     double fps = 0;  // 0: no cap
+    double refresh_rate = 60;
     std::string lib;
     std::vector<std::string> command;
 };
@@ -43,15 +44,19 @@ const CLI::Validator kBackend(
     },
     "");
 
-const CLI::Validator kFps(
-    [](std::string &text) -> std::string {
-        char *end = nullptr;
-        const double value = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !(value >= 0 && value <= 1000))
-            return "'" + text + "' is not a number of frames a second from 0 to 1000";
-        return {};
-    },
-    "");
+// A number of frames a second, from `lowest` (excluded where `open`) to 1000.
+CLI::Validator frames_a_second(double lowest, bool open) {
+    return CLI::Validator(
+        [lowest, open](std::string &text) -> std::string {
+            char *end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            if (text.empty() || *end != '\0' || !(open ? value > lowest : value >= lowest) || !(value <= 1000))
+                return "'" + text + "' is not a number of frames a second " + (open ? "above " : "from ") +
+                       std::to_string(static_cast<int>(lowest)) + " to 1000";
+            return {};
+        },
+        "");
+}
 
 std::optional<Options> parse_options(int argc, char **argv) {
     Options opts;
@@ -73,7 +78,11 @@ std::optional<Options> parse_options(int argc, char **argv) {
     launcher::add_value(app, "--fps", opts.fps,
                         "Show at most N frames a second per window (0: no cap, the default); the newest frame is "
                         "always shown once it is due",
-                        "N", kFps);
+                        "N", frames_a_second(0, false));
+    launcher::add_value(app, "--refresh-rate", opts.refresh_rate,
+                        "The display's refresh rate that a swap interval counts in (glXSwapIntervalEXT, MESA, "
+                        "SGI): a window with interval N swaps at most HZ/N times a second (default 60)",
+                        "HZ", frames_a_second(0, true));
     launcher::add_flag(app, "--no-spoil", opts.no_spoil,
                        "Never drop a frame: the program waits for the display instead (by default a frame still "
                        "waiting when the next one comes is dropped)");
@@ -127,6 +136,7 @@ int main(int argc, char **argv) {
             {"GLREMOTE_STATS", opts->stats ? "1" : "0"},
             {"GLREMOTE_SPOIL", opts->no_spoil ? "0" : "1"},
             {"GLREMOTE_FPS", std::to_string(opts->fps)},
+            {"GLREMOTE_REFRESH_RATE", std::to_string(opts->refresh_rate)},
         };
         const std::string lib = launcher::find_library(
             "--lib", opts->lib, "GLREMOTE_LIB", argv[0],

@@ -20,6 +20,8 @@ struct DrawableRecord {
     int width = 0, height = 0;  // a pbuffer's
     bool preserved = false, largest = false;  // a pbuffer's attributes, as asked
     std::shared_ptr<Presenter> presenter;  // windows and pixmaps (frames in flight share it)
+    int swap_interval = 0;     // swap_control.h
+    double next_swap_ms = 0;   // when its next swap is due by that interval (now_ms's clock)
 
     // The size now: a window's or pixmap's from the server, a pbuffer's own.
     bool size(int &out_width, int &out_height) const;

@@ -10,6 +10,7 @@
 #include "glx_errors.h"
 #include "log.h"
 #include "stats.h"
+#include "swap_control.h"
 
 namespace glr {
 namespace {
@@ -134,6 +135,7 @@ void destroy_drawable(Display *dpy, XID id, DrawableRecord::Kind kind, int error
 
 GLR_IMPL void glr_glXSwapBuffers(Display *dpy, GLXDrawable drawable) {
     const double started = now_ms();
+    pace_swap(dpy, drawable);
     std::lock_guard lock(registry_lock());
     DrawableRecord *record = find_drawable(dpy, drawable);
     if (!record && current().context) record = window_drawable(dpy, drawable, current().context->config);
@@ -243,6 +245,8 @@ GLR_IMPL void glr_glXQueryDrawable(Display *dpy, GLXDrawable draw, int attribute
     case GLX_FBCONFIG_ID: *value = static_cast<unsigned>(record->config.id); break;
     case GLX_PRESERVED_CONTENTS: *value = record->preserved; break;
     case GLX_LARGEST_PBUFFER: *value = record->largest; break;
+    case GLX_SWAP_INTERVAL_EXT: *value = static_cast<unsigned>(record->swap_interval); break;
+    case GLX_MAX_SWAP_INTERVAL_EXT: *value = kMaxSwapInterval; break;
     default: break;
     }
 }

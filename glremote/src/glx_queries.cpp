@@ -21,7 +21,8 @@ constexpr const char *kVersion = "1.4";
 // Exactly the GLX extensions glremote implements (the glremote.glx test holds each one's
 // commands against glx.xml).
 constexpr const char *kExtensions =
-    "GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_EXT_visual_info";
+    "GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_EXT_swap_control "
+    "GLX_EXT_visual_info GLX_MESA_swap_control GLX_SGI_swap_control";
 
 const char *glx_string(int name) {
     switch (name) {

@@ -5,7 +5,7 @@ GLX, against glx.xml read here with xml.etree, and against the X server's own pi
     glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
                      --glewinfo PATH --glx-xml PATH --spyglass PATH --spy-programs DIR [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, tigervnc, glx_backend, osmesa_backend, frames, errors, lifetime, server_lost,
+Cases: glxinfo, glxgears, pixels, tigervnc, glx_backend, osmesa_backend, frames, errors, swap_control, lifetime, server_lost,
 spyglass, dlopen, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
@@ -306,6 +306,44 @@ def case_errors(args, servers, _work):
     print(remote.stdout, end="")
 
 
+# What glx_errors --swap-control must print, from GLX_EXT_swap_control (BadValue for a negative
+# interval, BadWindow for a drawable that is none, clamping to GLX_MAX_SWAP_INTERVAL_EXT),
+# GLX_MESA_swap_control (0 for success) and GLX_SGI_swap_control (GLX_BAD_VALUE, 6, for 0);
+# the interval glremote starts with is 0 (glremote/src/swap_control.cpp says why).
+SWAP_CONTROL = """make current on the window: no error, returned 1
+the swap interval at first (EXT): no error, returned 0
+the largest swap interval is at least 2 (EXT): no error, returned 1
+swap interval 2 (EXT): no error, returned 2
+swap interval 2, as MESA reads it: no error, returned 2
+swap interval -1 (EXT): error 2 returned 0
+swap interval of a bogus drawable (EXT): error 3 returned 0
+swap interval 3 (MESA): no error, returned 0
+swap interval 3, as EXT reads it: no error, returned 3
+swap interval 0 (SGI): no error, returned 6
+swap interval 1 (SGI): no error, returned 0
+swap interval 1, as MESA reads it: no error, returned 1
+swap interval 0 (EXT): no error, returned 0
+swap interval 100 is clamped to the largest (EXT): no error, returned 1""".splitlines()
+
+
+def case_swap_control(args, servers, _work):
+    """GLX_EXT, MESA and SGI_swap_control as their specifications say, and the emulated
+    refresh: 13 swaps at interval N take at least 12 N refresh periods (60 Hz, or
+    --refresh-rate), the first swap being due at once; not more than a second longer."""
+    for interval, options, hz in ((0, [], 60), (1, [], 60), (2, [], 60), (1, ["--refresh-rate", "120"], 120)):
+        result = run([args.launcher] + options + ["--", args.errors, "--swap-control", str(interval)],
+                     servers.without_glx.display)
+        check(result.returncode == 0, f"--swap-control {interval}: exit {result.returncode}\n{result.stderr}")
+        lines = [re.sub(r" request \d+", "", line) for line in result.stdout.splitlines()]
+        check(lines[:-1] == SWAP_CONTROL, "swap control:\n" + "\n".join(
+            f"{'  ' if a == b else '! '}{a} (want: {b})" for a, b in zip(lines, SWAP_CONTROL)))
+        seconds = float(re.match(r"13 swaps at interval \d+: ([\d.]+) s", lines[-1]).group(1))
+        least = 12 * interval / hz
+        check(least * 0.99 <= seconds <= least + 1.0 if interval else True,
+              f"13 swaps at interval {interval}, {hz} Hz: {seconds:.3f} s, not {least:.3f} s or a little more")
+        print(f"13 swaps at interval {interval}, {hz} Hz: {seconds:.3f} s (at least {least:.3f} s)")
+
+
 def case_lifetime(args, servers, _work):
     """A program that exits with its window and context alive ends within 5 s; 300 windows
     opened and closed in turn leave at most one extra X connection (glremote's own, counted
@@ -518,6 +556,7 @@ def case_launcher_errors(args, servers, work):
          servers.without_glx.display, "--render-display"),  # a display without GLX
         (["--fps", "fast", "--", "true"], servers.without_glx.display, "--fps"),
         (["--fps", "-3", "--", "true"], servers.without_glx.display, "--fps"),
+        (["--refresh-rate", "0", "--", "true"], servers.without_glx.display, "--refresh-rate"),
         (["--"], servers.without_glx.display, "PROGRAM"),
         (["--", "true"], "", "DISPLAY"),
         (["--", "true"], ":-1", "DISPLAY"),  # a display number no server can have
@@ -545,6 +584,7 @@ CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixe
          "lifetime": case_lifetime, "frames": case_frames, "server_lost": case_server_lost,
          "tigervnc": case_tigervnc, "spyglass": case_spyglass, "dlopen": case_dlopen,
          "glx_backend": case_glx_backend, "osmesa_backend": case_osmesa_backend,
+         "swap_control": case_swap_control,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 

@@ -4,13 +4,16 @@
  * request <GLX minor opcode> returned <what the call returned>`, or `<case>: no error,
  * returned <value>`. The glremote test runs it directly on GLX and under glremote on a
  * server without GLX and compares the error codes, so the program's own record of its
- * errors is the oracle. (A bogus drawable in glXMakeCurrent is left out: Mesa's direct
+ * errors is the oracle. `glx_errors --swap-control N` checks the swap control extensions
+ * instead (swap_control below). (A bogus drawable in glXMakeCurrent is left out: Mesa's direct
  * GLX answers it with the core BadDrawable of an XGetGeometry of its own and True.) */
 #include <GL/glx.h>
 #include <X11/Xlib.h>
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 static int error_base, last_error, last_minor, errors;
 
@@ -34,7 +37,62 @@ static void report(Display *display, const char *name, long returned) {
   errors = 0;
 }
 
-int main(void) {
+/* --swap-control: GLX_EXT_swap_control, GLX_MESA_swap_control and GLX_SGI_swap_control on the
+ * current window, then the time of 13 swaps at interval `pace` (EXT). Not compared with Mesa's
+ * GLX, whose glXSwapIntervalEXT crashes on its software rasterizer: the test holds the lines
+ * against the extensions' specifications. */
+static void swap_control(Display *display, Window window, GLXDrawable bogus, int pace) {
+  typedef void (*SwapIntervalEXT)(Display *, GLXDrawable, int);
+  typedef int (*SwapIntervalMESA)(unsigned);
+  typedef int (*GetSwapIntervalMESA)(void);
+  typedef int (*SwapIntervalSGI)(int);
+  SwapIntervalEXT ext = (SwapIntervalEXT)glXGetProcAddressARB((const GLubyte *)"glXSwapIntervalEXT");
+  SwapIntervalMESA mesa = (SwapIntervalMESA)glXGetProcAddressARB((const GLubyte *)"glXSwapIntervalMESA");
+  GetSwapIntervalMESA get_mesa = (GetSwapIntervalMESA)glXGetProcAddressARB((const GLubyte *)"glXGetSwapIntervalMESA");
+  SwapIntervalSGI sgi = (SwapIntervalSGI)glXGetProcAddressARB((const GLubyte *)"glXSwapIntervalSGI");
+  if (!ext || !mesa || !get_mesa || !sgi) {
+    printf("swap control: not every function is there\n");
+    return;
+  }
+  unsigned value = 0, most = 0;
+  glXQueryDrawable(display, window, GLX_SWAP_INTERVAL_EXT, &value);
+  report(display, "the swap interval at first (EXT)", value);
+  glXQueryDrawable(display, window, GLX_MAX_SWAP_INTERVAL_EXT, &most);
+  report(display, "the largest swap interval is at least 2 (EXT)", most >= 2);
+  ext(display, window, 2);
+  glXQueryDrawable(display, window, GLX_SWAP_INTERVAL_EXT, &value);
+  report(display, "swap interval 2 (EXT)", value);
+  report(display, "swap interval 2, as MESA reads it", get_mesa());
+  ext(display, window, -1);
+  report(display, "swap interval -1 (EXT)", 0);
+  ext(display, bogus, 1);
+  report(display, "swap interval of a bogus drawable (EXT)", 0);
+  report(display, "swap interval 3 (MESA)", mesa(3));
+  glXQueryDrawable(display, window, GLX_SWAP_INTERVAL_EXT, &value);
+  report(display, "swap interval 3, as EXT reads it", value);
+  report(display, "swap interval 0 (SGI)", sgi(0));
+  report(display, "swap interval 1 (SGI)", sgi(1));
+  report(display, "swap interval 1, as MESA reads it", get_mesa());
+  ext(display, window, 0);
+  report(display, "swap interval 0 (EXT)", get_mesa());
+  ext(display, window, 100);
+  glXQueryDrawable(display, window, GLX_SWAP_INTERVAL_EXT, &value);
+  report(display, "swap interval 100 is clamped to the largest (EXT)", value == most);
+
+  ext(display, window, pace);
+  struct timespec start, end;
+  clock_gettime(CLOCK_MONOTONIC, &start);
+  for (int i = 0; i < 13; ++i) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glXSwapBuffers(display, window);
+  }
+  clock_gettime(CLOCK_MONOTONIC, &end);
+  printf("13 swaps at interval %d: %.3f s\n", pace,
+         (double)(end.tv_sec - start.tv_sec) + (double)(end.tv_nsec - start.tv_nsec) * 1e-9);
+}
+
+int main(int argc, char **argv) {
+  const int swap_control_pace = argc == 3 && strcmp(argv[1], "--swap-control") == 0 ? atoi(argv[2]) : -1;
   Display *display = XOpenDisplay(NULL);
   if (!display) {
     fprintf(stderr, "glx_errors: error: cannot open the display\n");
@@ -57,6 +115,10 @@ int main(void) {
   const GLXDrawable bogus = window + 0x1000;  /* an XID of this client's that names nothing */
 
   report(display, "make current on the window", glXMakeCurrent(display, window, context));
+  if (swap_control_pace >= 0) {
+    swap_control(display, window, bogus, swap_control_pace);
+    return 0;
+  }
   glXSwapBuffers(display, bogus);
   report(display, "swap a bogus drawable", 0);
 
