@@ -240,9 +240,10 @@ class Pipeline : public FramePipeline {
         });
         read_done();  // its renderbuffer is free for the program before the X transfer
         const double read = now_ms();
-        const std::size_t sent = frame.presenter->send();
+        const Presenter::Sent sent = frame.presenter->send();
         const double done = now_ms();
-        stats().record_frame(rendered - start, read - rendered, done - read, done - frame.swapped_ms, sent);
+        stats().record_frame(rendered - start, read - rendered, done - read, done - frame.swapped_ms, sent.bytes,
+                             sent.shared_memory);
     }
 
     const bool spoil_;

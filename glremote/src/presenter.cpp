@@ -3,6 +3,7 @@
 #include <sys/ipc.h>
 #include <sys/shm.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "displays.h"
@@ -73,6 +74,8 @@ void Presenter::free_image() {
     XDestroyImage(image_);
     image_ = nullptr;
     shm_image_ = false;
+    if (staging_ != None) XFreePixmap(display_, staging_);
+    staging_ = None;
 }
 
 bool Presenter::make_shm_image(int width, int height) {
@@ -111,6 +114,8 @@ bool Presenter::ensure_image(int width, int height) {
     if (!make_shm_image(width, height)) {
         image_ = XCreateImage(display_, visual_, depth_, ZPixmap, 0, nullptr, width, height, 32, 0);
         if (!image_) return false;
+        staging_ = XCreatePixmap(display_, target_, static_cast<unsigned>(width), static_cast<unsigned>(height),
+                                 static_cast<unsigned>(depth_));
         own_pixels_.assign(static_cast<std::size_t>(image_->bytes_per_line) * height, 0);
         image_->data = reinterpret_cast<char *>(own_pixels_.data());
     }
@@ -133,10 +138,12 @@ void Presenter::load(const unsigned char *rows, int width, int height) {
     }
 }
 
-std::size_t Presenter::send() {
+Presenter::Sent Presenter::send() {
     std::lock_guard lock(connection_->lock);
-    if (!image_) return 0;
-    std::size_t bytes = 0;
+    Sent sent;
+    if (!image_) return sent;
+    sent.shared_memory = shm_image_;
+    int first = image_->height, last = 0;  // the rows sent: [first, last)
     for (int y = 0; y < image_->height;) {
         if (!changed_[y]) {
             ++y;
@@ -148,13 +155,18 @@ std::size_t Presenter::send() {
         if (shm_image_)
             XShmPutImage(display_, target_, gc_, image_, 0, y, 0, y, image_->width, rows, False);
         else
-            XPutImage(display_, target_, gc_, image_, 0, y, 0, y, image_->width, rows);
-        bytes += static_cast<std::size_t>(image_->bytes_per_line) * rows;
+            XPutImage(display_, staging_, gc_, image_, 0, y, 0, y, image_->width, rows);
+        sent.bytes += static_cast<std::size_t>(image_->bytes_per_line) * rows;
+        first = std::min(first, y);
+        last = end;
         y = end;
     }
+    if (!shm_image_ && sent.bytes > 0)
+        XCopyArea(display_, staging_, target_, gc_, 0, first, static_cast<unsigned>(image_->width),
+                  static_cast<unsigned>(last - first), 0, first);
     // The server has the rows (and is done with the shared segment) once this returns.
-    if (bytes > 0) XSync(display_, False);
-    return bytes;
+    if (sent.bytes > 0) XSync(display_, False);
+    return sent;
 }
 
 }  // namespace glr

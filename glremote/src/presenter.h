@@ -2,7 +2,8 @@
 // own connection to the program's X server (displays.h), whose errors (a window already
 // destroyed) never reach the program. Only the rows that changed since the frame shown last
 // are sent, with XShmPutImage where the server shares memory with us (MIT-SHM on this
-// machine), else XPutImage.
+// machine), else with XPutImage into a pixmap of the server's and one XCopyArea from it, so
+// that a window never shows half a frame while the rows travel (across a network).
 #pragma once
 
 #include <X11/Xlib.h>
@@ -43,9 +44,13 @@ class Presenter {
 
     // The frame thread's two steps: copy GL's rows (bottom up, `format()`) into the image,
     // noting the rows that differ from the frame shown last; then send those rows and wait
-    // until the server has them. send() returns the image bytes passed to X.
+    // until the server has them.
     void load(const unsigned char *rows, int width, int height);
-    std::size_t send();
+    struct Sent {
+        std::size_t bytes = 0;       // the image bytes passed to X
+        bool shared_memory = false;  // with XShmPutImage (else XPutImage)
+    };
+    Sent send();
 
   private:
     bool ensure_image(int width, int height);
@@ -62,6 +67,7 @@ class Presenter {
     XImage *image_ = nullptr;
     XShmSegmentInfo shm_{};
     bool shm_image_ = false;
+    Pixmap staging_ = None;  // without MIT-SHM: where XPutImage puts the rows
     std::vector<unsigned char> own_pixels_;  // the image's data without MIT-SHM
     std::vector<bool> changed_;              // per row of the image, since the last send
 };

@@ -38,6 +38,7 @@ struct Record {
     std::mutex lock;
     unsigned long frames = 0, dropped = 0;
     unsigned long long bytes = 0;
+    unsigned long long put_image_bytes = 0;  // of them, with XPutImage (no MIT-SHM)
     Series render_wait, readback, transfer, latency, swap;
     float scratch[kSamples];
     std::atomic<bool> printed{false};
@@ -75,7 +76,7 @@ void Stats::set_backend(const char *description) {
 }
 
 void Stats::record_frame(double render_wait_ms, double readback_ms, double transfer_ms, double latency_ms,
-                         std::size_t image_bytes) {
+                         std::size_t image_bytes, bool shared_memory) {
     Record &r = record();
     std::lock_guard lock(r.lock);
     r.render_wait.add(render_wait_ms);
@@ -84,6 +85,7 @@ void Stats::record_frame(double render_wait_ms, double readback_ms, double trans
     r.latency.add(latency_ms);
     ++r.frames;
     r.bytes += image_bytes;
+    if (!shared_memory) r.put_image_bytes += image_bytes;
 }
 
 void Stats::record_dropped() {
@@ -109,11 +111,12 @@ void Stats::print() {
         line, sizeof line,
         "glremote: stats: back end %s; %lu frames delivered, %lu dropped; p50/p99 ms: render wait %.2f/%.2f, "
         "readback %.2f/%.2f, transfer to the X server %.2f/%.2f, swap to screen %.2f/%.2f, inside glXSwapBuffers "
-        "%.3f/%.3f; %llu image bytes to XPutImage/XShmPutImage (%llu per frame)\n",
+        "%.3f/%.3f; %llu image bytes to XPutImage/XShmPutImage (%llu per frame, %llu of them with XPutImage)\n",
         r.backend, r.frames, r.dropped, r.render_wait.percentile(s, 0.5), r.render_wait.percentile(s, 0.99),
         r.readback.percentile(s, 0.5), r.readback.percentile(s, 0.99), r.transfer.percentile(s, 0.5),
         r.transfer.percentile(s, 0.99), r.latency.percentile(s, 0.5), r.latency.percentile(s, 0.99),
-        r.swap.percentile(s, 0.5), r.swap.percentile(s, 0.99), r.bytes, r.frames ? r.bytes / r.frames : 0ULL);
+        r.swap.percentile(s, 0.5), r.swap.percentile(s, 0.99), r.bytes, r.frames ? r.bytes / r.frames : 0ULL,
+        r.put_image_bytes);
     if (locked) r.lock.unlock();
     ssize_t ignored = write(STDERR_FILENO, line, static_cast<std::size_t>(std::clamp(length, 0, 1023)));
     (void)ignored;

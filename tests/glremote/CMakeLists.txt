@@ -14,7 +14,7 @@ set(glremote_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/glremote_t
     --lifetime $<TARGET_FILE:glr_glx_lifetime> --glewinfo $<TARGET_FILE:glewinfo>
     --glx-xml ${KHRONOS_REGISTRY_DIR}/glx.xml --spyglass $<TARGET_FILE:spyglass_launcher>
     --spy-programs $<TARGET_FILE_DIR:spy_glx_frames>)
-foreach(case glxinfo glxgears pixels tigervnc glx_backend osmesa_backend frames errors swap_control lifetime server_lost spyglass dlopen entries
+foreach(case glxinfo glxgears pixels no_shm tigervnc glx_backend osmesa_backend frames errors swap_control lifetime server_lost spyglass dlopen entries
              launcher_errors)
   add_test(NAME glremote.${case} COMMAND ${glremote_runner} ${case})
   set_tests_properties(glremote.${case} PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -5,7 +5,7 @@ GLX, against glx.xml read here with xml.etree, and against the X server's own pi
     glremote_test.py --launcher PATH --lib PATH --scene PATH --errors PATH --lifetime PATH
                      --glewinfo PATH --glx-xml PATH --spyglass PATH --spy-programs DIR [--runs N] CASE
 
-Cases: glxinfo, glxgears, pixels, tigervnc, glx_backend, osmesa_backend, frames, errors, swap_control, lifetime, server_lost,
+Cases: glxinfo, glxgears, pixels, no_shm, tigervnc, glx_backend, osmesa_backend, frames, errors, swap_control, lifetime, server_lost,
 spyglass, dlopen, entries, launcher_errors. Exit 0 on success, 1 with the
 reason on failure, 77 when a peer program (glxinfo, glxgears) is not installed.
 """
@@ -210,6 +210,33 @@ def case_pixels(args, servers, work):
     differently between the two (the direct program drawn through an RGBA8 framebuffer
     object gives glremote's pixels exactly)."""
     scenes_against_direct(args, servers, work, [])
+
+
+def put_image_bytes(stats):
+    return int(re.search(r"(\d+) of them with XPutImage", stats).group(1))
+
+
+def case_no_shm(args, servers, work):
+    """An X server without MIT-SHM (as across a network): frames go with XPutImage into a
+    pixmap and one XCopyArea; the scenes' pixels equal the direct run's and glremote's record
+    says every image byte went with XPutImage (and none on the server with MIT-SHM)."""
+    plain = PrivateXvfb(work, screen=SCREEN, extra_args=("-extension", "GLX", "-extension", "MIT-SHM"))
+    try:
+        for mode in ("double", "front", "resize", "two-windows"):
+            size = "160x120" if mode == "two-windows" else "256x192"
+            different, worst, pixels, _colors, stderr = scene_against_direct(
+                args, work, mode, size, servers.with_glx.display, [args.launcher, "--stats"], plain.display)
+            stats = stats_line(stderr)
+            total = stats_numbers(stats)[2]
+            check(total > 0 and put_image_bytes(stats) == total, f"{mode} without MIT-SHM: {stats}")
+            print(f"{mode} without MIT-SHM: {different} of {pixels} pixels differ, by at most {worst} LSB; "
+                  f"{total} image bytes, all with XPutImage")
+    finally:
+        plain.stop()
+    _d, _w, _p, _c, stderr = scene_against_direct(args, work, "double", "256x192", servers.with_glx.display,
+                                                  [args.launcher, "--stats"], servers.without_glx.display)
+    check(put_image_bytes(stats_line(stderr)) == 0, f"with MIT-SHM, still XPutImage: {stats_line(stderr)}")
+    print("with MIT-SHM: no image byte with XPutImage")
 
 
 def case_tigervnc(args, servers, work):
@@ -584,7 +611,7 @@ CASES = {"glxinfo": case_glxinfo, "glxgears": case_glxgears, "pixels": case_pixe
          "lifetime": case_lifetime, "frames": case_frames, "server_lost": case_server_lost,
          "tigervnc": case_tigervnc, "spyglass": case_spyglass, "dlopen": case_dlopen,
          "glx_backend": case_glx_backend, "osmesa_backend": case_osmesa_backend,
-         "swap_control": case_swap_control,
+         "swap_control": case_swap_control, "no_shm": case_no_shm,
          "entries": case_entries, "launcher_errors": case_launcher_errors}
 
 
