@@ -65,6 +65,7 @@ include(cmake/Glgen.cmake)
 include(cmake/MpiTests.cmake)
 
 add_subdirectory(registry)
+add_subdirectory(common/glcontext)
 add_subdirectory(glew)
 add_subdirectory(common/launcher)
 add_subdirectory(common/gl_dlsym)

@@ -16,7 +16,7 @@ add_library(glremote_lib SHARED
 add_dependencies(glremote_lib glremote_generate)
 preloaded_library_sanitizers(glremote_lib)
 target_include_directories(glremote_lib PRIVATE src "${gen}")
-target_link_libraries(glremote_lib PRIVATE gl_dlsym OpenGL::EGL X11::X11 X11::Xext Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(glremote_lib PRIVATE gl_dlsym context_request OpenGL::EGL X11::X11 X11::Xext Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(glremote_lib PRIVATE ${PROJECT_WARNINGS})
 set_source_files_properties("${gen}/glr_entries.c" PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 set_target_properties(glremote_lib PROPERTIES

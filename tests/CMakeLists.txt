@@ -17,6 +17,12 @@ target_compile_options(loader_context_test PRIVATE ${PROJECT_WARNINGS})
 set_target_properties(loader_context_test PROPERTIES CROSSCOMPILING_EMULATOR "${WITH_XVFB}")
 gtest_discover_tests(loader_context_test TEST_PREFIX "loader." NO_PRETTY_VALUES PROPERTIES LABELS unit)
 
+# The context attribute lists of common/glcontext against the specifications' token values.
+add_executable(context_request_test glcontext/context_request_test.cpp)
+target_link_libraries(context_request_test PRIVATE context_request GTest::gtest_main)
+target_compile_options(context_request_test PRIVATE ${PROJECT_WARNINGS})
+gtest_discover_tests(context_request_test TEST_PREFIX "glcontext." PROPERTIES LABELS unit)
+
 # The loader against an oracle it did not produce: gl.xml, glx.xml, egl.xml and
 # glew.xml read with xml.etree, and the context asked directly, in 18 cells (OSMesa, EGL,
 # GLX x compatibility, core 3.3, core 4.5 x glewExperimental off and on).

@@ -1,10 +1,4 @@
-# glcontext: creates a GLX, EGL or OSMesa context chosen at run time (dlopen,
-# no link to any GL library). Used by glewinfo, visualinfo, tests and benches.
-add_library(glcontext STATIC glcontext.c)
-target_include_directories(glcontext PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glcontext PRIVATE ${CMAKE_DL_LIBS})
-target_compile_options(glcontext PRIVATE ${PROJECT_WARNINGS})
-
+# The contexts come from common/glcontext.
 # glewinfo and visualinfo link the static loader: they read its internal
 # tables (entry point names, reported extensions) to print each one's status.
 add_library(tool_args STATIC tool_args.c)

@@ -8,15 +8,13 @@
 #include <memory>
 #include <string>
 
+#include "context_request.h"
+
 namespace glr {
 
-struct ContextRequest {
-    enum class Profile { kAny, kCore, kCompatibility };
-    int major = 0, minor = 0;  // 0.0: the back end's default (legacy) context
-    Profile profile = Profile::kAny;
-    bool debug = false;
-    bool forward_compatible = false;
-};
+// Version, profile and flags (0.0: the back end's default, legacy context); the attribute
+// lists each back end passes are built from it once, in common/glcontext.
+using ContextRequest = context_request;
 
 // One GL context of a back end; destroyed with its owner.
 class BackendContext {

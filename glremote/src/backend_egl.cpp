@@ -8,7 +8,6 @@
 
 #include <cstring>
 #include <string>
-#include <vector>
 
 namespace glr {
 namespace {
@@ -74,24 +73,11 @@ class EglBackend : public Backend {
 
     std::unique_ptr<BackendContext> create_context(const ContextRequest &request, BackendContext *share,
                                                    std::string &error) override {
-        std::vector<EGLint> attributes;
-        if (request.major > 0) {
-            attributes.insert(attributes.end(), {EGL_CONTEXT_MAJOR_VERSION, request.major,
-                                                 EGL_CONTEXT_MINOR_VERSION, request.minor});
-        }
-        if (request.profile != ContextRequest::Profile::kAny) {
-            attributes.insert(attributes.end(), {EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                                 request.profile == ContextRequest::Profile::kCore
-                                                     ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
-                                                     : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT});
-        }
-        if (request.debug) attributes.insert(attributes.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
-        if (request.forward_compatible)
-            attributes.insert(attributes.end(), {EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE, EGL_TRUE});
-        attributes.push_back(EGL_NONE);
+        EGLint attributes[CONTEXT_ATTRIBUTES_MAX];
+        context_request_egl_attributes(&request, 1, attributes);  // EGL_KHR_create_context: start() checked it
         eglBindAPI(EGL_OPENGL_API);  // per thread
         EGLContext share_handle = share ? static_cast<EglContext *>(share)->handle() : EGL_NO_CONTEXT;
-        EGLContext context = eglCreateContext(display_, EGL_NO_CONFIG_KHR, share_handle, attributes.data());
+        EGLContext context = eglCreateContext(display_, EGL_NO_CONFIG_KHR, share_handle, attributes);
         if (context == EGL_NO_CONTEXT) {
             char code[32];
             std::snprintf(code, sizeof code, "0x%04x", eglGetError());

@@ -9,7 +9,6 @@
 #include <GL/glx.h>
 
 #include <cstdlib>
-#include <vector>
 
 #include "backend_library.h"
 
@@ -98,24 +97,12 @@ class GlxBackend : public Backend {
                                                    std::string &error) override {
         GLXContext share_handle = share ? static_cast<GlxContext *>(share)->handle() : nullptr;
         GLXContext context = nullptr;
-        if (request.major == 0 && request.profile == ContextRequest::Profile::kAny && !request.debug &&
-            !request.forward_compatible) {
+        if (context_request_is_default(&request)) {
             context = glx_.CreateNewContext(display_, config_, GLX_RGBA_TYPE, share_handle, True);
         } else if (glx_.CreateContextAttribsARB) {
-            std::vector<int> attributes;
-            if (request.major > 0)
-                attributes.insert(attributes.end(), {GLX_CONTEXT_MAJOR_VERSION_ARB, request.major,
-                                                     GLX_CONTEXT_MINOR_VERSION_ARB, request.minor});
-            if (request.profile != ContextRequest::Profile::kAny)
-                attributes.insert(attributes.end(), {GLX_CONTEXT_PROFILE_MASK_ARB,
-                                                     request.profile == ContextRequest::Profile::kCore
-                                                         ? GLX_CONTEXT_CORE_PROFILE_BIT_ARB
-                                                         : GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB});
-            const int flags = (request.debug ? GLX_CONTEXT_DEBUG_BIT_ARB : 0) |
-                              (request.forward_compatible ? GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB : 0);
-            if (flags) attributes.insert(attributes.end(), {GLX_CONTEXT_FLAGS_ARB, flags});
-            attributes.push_back(None);
-            context = glx_.CreateContextAttribsARB(display_, config_, share_handle, True, attributes.data());
+            int attributes[CONTEXT_ATTRIBUTES_MAX];
+            context_request_glx_attributes(&request, attributes);
+            context = glx_.CreateContextAttribsARB(display_, config_, share_handle, True, attributes);
         }
         XSync(display_, False);  // its errors, if any, arrive (and are dropped) now
         if (!context) {

@@ -9,7 +9,6 @@
 #include <GL/osmesa.h>
 
 #include <atomic>
-#include <vector>
 
 #include "backend_library.h"
 #include "gl_dlsym.h"
@@ -64,24 +63,16 @@ class OsmesaBackend : public Backend {
 
     std::unique_ptr<BackendContext> create_context(const ContextRequest &request, BackendContext *share,
                                                    std::string &error) override {
-        // No depth, stencil or accumulation buffer of its own: the drawables have theirs.
-        std::vector<int> attributes = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                                       OSMESA_ACCUM_BITS, 0};
-        if (request.major > 0)
-            attributes.insert(attributes.end(), {OSMESA_CONTEXT_MAJOR_VERSION, request.major,
-                                                 OSMESA_CONTEXT_MINOR_VERSION, request.minor});
-        if (request.profile != ContextRequest::Profile::kAny)
-            attributes.insert(attributes.end(), {OSMESA_PROFILE, request.profile == ContextRequest::Profile::kCore
-                                                                     ? OSMESA_CORE_PROFILE
-                                                                     : OSMESA_COMPAT_PROFILE});
-        attributes.push_back(0);
+        // No depth or stencil buffer of its own: the drawables have theirs.
+        int attributes[CONTEXT_ATTRIBUTES_MAX];
+        context_request_osmesa_attributes(&request, 0, 0, attributes);
         // OSMesa has no debug or forward-compatible flag; Mesa's debug output still works
         // once the program enables GL_DEBUG_OUTPUT.
         if ((request.debug || request.forward_compatible) && !warned_flags_.exchange(true)) {
             warn("OSMesa makes no debug or forward-compatible contexts; such flags are left out");
         }
         OSMesaContext share_handle = share ? static_cast<OsmesaContext *>(share)->handle() : nullptr;
-        OSMesaContext context = osmesa_.CreateContextAttribs(attributes.data(), share_handle);
+        OSMesaContext context = osmesa_.CreateContextAttribs(attributes, share_handle);
         if (!context) {
             error = "OSMesa: no such context";
             return nullptr;

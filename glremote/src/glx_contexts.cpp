@@ -209,9 +209,9 @@ GLR_IMPL GLXContext glr_glXCreateContextAttribsARB(Display *dpy, GLXFBConfig con
             request.forward_compatible = p[1] & GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB;
             break;
         case GLX_CONTEXT_PROFILE_MASK_ARB:
-            if (p[1] == GLX_CONTEXT_CORE_PROFILE_BIT_ARB) request.profile = ContextRequest::Profile::kCore;
+            if (p[1] == GLX_CONTEXT_CORE_PROFILE_BIT_ARB) request.profile = CONTEXT_PROFILE_CORE;
             else if (p[1] == GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB)
-                request.profile = ContextRequest::Profile::kCompatibility;
+                request.profile = CONTEXT_PROFILE_COMPAT;
             else {
                 raise_glx_error(dpy, GLXBadProfileARB, 0, X_GLXCreateContextAttribsARB);
                 return nullptr;
@@ -225,8 +225,8 @@ GLR_IMPL GLXContext glr_glXCreateContextAttribsARB(Display *dpy, GLXFBConfig con
     }
     // GLX_ARB_create_context: a version below 3.2 has no profile; the default is 1.0.
     if (request.major > 0 && request.major * 10 + request.minor < 32 &&
-        request.profile != ContextRequest::Profile::kAny)
-        request.profile = ContextRequest::Profile::kAny;
+        request.profile != CONTEXT_PROFILE_ANY)
+        request.profile = CONTEXT_PROFILE_ANY;
     return create_context(dpy, found, share_context, request, X_GLXCreateContextAttribsARB);
 }
 
