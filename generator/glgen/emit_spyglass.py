@@ -25,19 +25,13 @@ COMMAND_FLAGS = {"glBegin": FLAG_BEGIN, "glEnd": FLAG_END,
 
 NAMESPACES = {"GL": 0, "GLX": 1, "EGL": 2, "OSMesa": 3}
 
-FLOATS = {"GLfloat", "GLclampf", "float"}
-DOUBLES = {"GLdouble", "GLclampd", "double"}
-BOOLEANS = {"GLboolean", "EGLBoolean", "Bool"}
-ENUMS = {"GLenum", "EGLenum"}
-BITFIELDS = {"GLbitfield"}
-SIGNED = {"GLint", "GLsizei", "GLshort", "GLbyte", "GLint64", "GLint64EXT", "GLintptr",
-          "GLintptrARB", "GLsizeiptr", "GLsizeiptrARB", "GLfixed", "GLclampx", "EGLint",
-          "EGLAttrib", "EGLAttribKHR", "int", "int32_t", "int64_t", "long", "Status",
-          "GLvdpauSurfaceNV", "short", "signed char"}
-UNSIGNED = {"GLuint", "GLubyte", "GLushort", "GLuint64", "GLuint64EXT", "GLhalfNV",
-            "GLhandleARB", "EGLTime", "unsigned int", "unsigned long", "unsigned",
-            "uint32_t", "uint64_t", "unsigned char", "unsigned short"}
-CHARS = {"GLchar", "GLcharARB", "char", "GLubyte"}
+# The runtime's argument kind for each kind of value (value_types.py).
+SPY_KINDS = {"void": "SPY_K_VOID", "bitmask": "SPY_K_BITMASK", "enum": "SPY_K_ENUM", "bool": "SPY_K_BOOL",
+             "float": "SPY_K_FLOAT", "double": "SPY_K_DOUBLE", "enum_int": "SPY_K_ENUM_SOFT",
+             "int": "SPY_K_INT", "uint": "SPY_K_UINT", "pointer": "SPY_K_POINTER", "opaque": "SPY_K_HEX",
+             "string": "SPY_K_STRING", "strings": "SPY_K_STRINGS"}
+# The kinds whose runtime formatting names enums of the value's group.
+GROUPED = {"bitmask", "enum", "enum_int"}
 
 
 def types_header(selection, apis, guard, title):
@@ -69,11 +63,6 @@ class SpyglassEmitter:
 
     # --- argument classification -------------------------------------------
 
-    def _is_pointer_type(self, ptype):
-        t = self.reg.type_named(ptype)
-        return t is not None and ("*" in t.text or "(" in t.text or t.placeholder
-                                  and ptype.startswith("EGLNative"))
-
     def _group_id(self, namespace, group):
         key = (namespace, group)
         if key not in self.group_ids:
@@ -81,41 +70,12 @@ class SpyglassEmitter:
             self.groups.append(key)
         return self.group_ids[key]
 
-    def classify(self, cmd, text, ptype, group, length=None, params=()):
+    def classify(self, cmd, value):
         """(kind, aux, group id) of a parameter or return value, for the runtime."""
-        base = re.sub(r"\bconst\b", "", text).replace("struct", "")
-        depth = text.count("*")
-        plain = ptype or " ".join(w for w in base.replace("*", " ").split())
-        ns = cmd.namespace
-        gid = self._group_id(ns, group) if group else 0xFFFF
-        if depth == 0:
-            if ptype in BITFIELDS or (group and self.reg.groups.get(group) and
-                                      self.reg.groups[group].bitmask and ptype in ENUMS | SIGNED | UNSIGNED):
-                return "SPY_K_BITMASK", 0, gid
-            if ptype in ENUMS:
-                return "SPY_K_ENUM", 0, gid
-            if ptype in BOOLEANS:
-                return "SPY_K_BOOL", 0, 0xFFFF
-            if ptype in FLOATS or plain in FLOATS:
-                return "SPY_K_FLOAT", 0, 0xFFFF
-            if ptype in DOUBLES or plain in DOUBLES:
-                return "SPY_K_DOUBLE", 0, 0xFFFF
-            if group and (ptype in SIGNED or ptype in UNSIGNED):
-                return "SPY_K_ENUM_SOFT", 0, gid
-            if ptype in SIGNED or plain in SIGNED:
-                return "SPY_K_INT", 0, 0xFFFF
-            if ptype in UNSIGNED or plain in UNSIGNED:
-                return "SPY_K_UINT", 0, 0xFFFF
-            if ptype and self._is_pointer_type(ptype):
-                return "SPY_K_POINTER", 0, 0xFFFF
-            return "SPY_K_HEX", 0, 0xFFFF
-        if depth == 1 and "const" in text and (ptype in CHARS or plain in CHARS):
-            return "SPY_K_STRING", 0, 0xFFFF
-        if depth == 2 and text.count("const") >= 1 and (ptype in CHARS or plain in CHARS) and length:
-            names = [p.name for p in params]
-            if length in names:
-                return "SPY_K_STRINGS", names.index(length), 0xFFFF
-        return "SPY_K_POINTER", 0, 0xFFFF
+        # Every group gets its id in the order met, used or not: the ids are the table's.
+        gid = self._group_id(cmd.namespace, value.group) if value.group else 0xFFFF
+        return (SPY_KINDS[value.kind], value.count_index or 0,
+                gid if value.kind in GROUPED else 0xFFFF)
 
     @staticmethod
     def arg_field(kind):
@@ -146,10 +106,8 @@ class SpyglassEmitter:
             cmd = self.reg.commands[name]
             params = []
             for p in cmd.params:
-                params.append((p, *self.classify(cmd, p.text[: p.text.rfind(p.name)], p.ptype,
-                                                 p.group, p.length, cmd.params)))
-            rkind, _aux, rgroup = ("SPY_K_VOID", 0, 0xFFFF) if cmd.return_type == "void" else \
-                self.classify(cmd, cmd.return_type, cmd.return_ptype, cmd.return_group)
+                params.append((p, *self.classify(cmd, p.value)))
+            rkind, _aux, rgroup = self.classify(cmd, cmd.return_value)
             if params:
                 descriptors.append(f"static const struct spy_param P{index}[] = {{ " + ", ".join(
                     f"{{{k}, {a}, {g}}}" for _p, k, a, g in params) + " };")

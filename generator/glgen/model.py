@@ -63,6 +63,7 @@ class Param:
     group: str | None
     length: str | None        # the registry's len attribute
     cls: str | None           # the registry's class attribute (object kind)
+    value: object = None      # what it holds: a value_types.ValueType, set after parsing
 
     @property
     def base_type(self):
@@ -84,6 +85,7 @@ class Command:
     namespace: str            # "GL", "GLX", "EGL", "OSMesa"
     alias: str | None
     loc: Location
+    return_value: object = None  # a value_types.ValueType, set after parsing
 
 
 @dataclass

@@ -10,6 +10,7 @@ import re
 
 from . import model as m
 from .errors import GenError
+from .value_types import attach_value_types
 from .xmltree import parse_file
 
 # A <require> with such a comment only applies when another extension is
@@ -229,6 +230,7 @@ def parse(paths, display_names=None):
         reg.files.append(name)
         _FileParser(reg, path, name).run()
     _check_references(reg)
+    attach_value_types(reg)
     return reg
 
 
