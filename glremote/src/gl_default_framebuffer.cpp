@@ -2,9 +2,11 @@
 //
 // The drawable is a framebuffer object of glremote's, so the few GL calls that name the
 // default framebuffer or its buffers are answered here: binding 0 binds glremote's object,
-// GL_BACK and GL_FRONT name its attachments, and queries give back what the application
-// set. Everything else goes straight to the back end's GL.
+// GL_BACK and GL_FRONT name its attachments, deleting the bound framebuffer binds the
+// drawable's again (and never deletes it), and queries give back what the application set. Everything else goes straight to the back end's GL.
+#include <algorithm>
 #include <cstring>
+#include <vector>
 
 #include "contexts.h"
 #include "displays.h"
@@ -83,6 +85,35 @@ void bind_framebuffer(GLenum target, GLuint framebuffer) {
         gl().BindFramebuffer(target, 0);  // GL's own error
 }
 
+// Whether `name` is one of glremote's framebuffer objects in the current context (a
+// drawable's), which the program never made and must not delete.
+bool is_drawable_framebuffer(const Context &context, GLuint name) {
+    for (const auto &[drawable, framebuffer] : context.framebuffers)
+        if (framebuffer->name() == name) return true;
+    return false;
+}
+
+// GL 4.6, 9.2: deleting the bound framebuffer binds 0 in its place, which here is the drawable's.
+void delete_framebuffers(GLsizei n, const GLuint *names) {
+    Current &now = current();
+    if (!now.context || n <= 0 || names == nullptr) {
+        gl().DeleteFramebuffers(n, names);  // GL's own error, or nothing to do
+        return;
+    }
+    std::vector<GLuint> theirs;
+    {
+        std::lock_guard lock(registry_lock());
+        for (GLsizei i = 0; i < n; ++i)
+            if (!is_drawable_framebuffer(*now.context, names[i])) theirs.push_back(names[i]);
+    }
+    gl().DeleteFramebuffers(static_cast<GLsizei>(theirs.size()), theirs.data());
+    auto deleted = [&](GLuint bound) {
+        return bound != 0 && std::find(theirs.begin(), theirs.end(), bound) != theirs.end();
+    };
+    if (deleted(now.context->app_draw_binding)) bind_framebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    if (deleted(now.context->app_read_binding)) bind_framebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
 }  // namespace
 }  // namespace glr
 
@@ -92,6 +123,13 @@ using namespace glr;
 
 GLR_GL_EXPORT void glBindFramebuffer(GLenum target, GLuint framebuffer) { bind_framebuffer(target, framebuffer); }
 GLR_GL_EXPORT void glBindFramebufferEXT(GLenum target, GLuint framebuffer) { bind_framebuffer(target, framebuffer); }
+
+GLR_GL_EXPORT void glDeleteFramebuffers(GLsizei n, const GLuint *framebuffers) {
+    delete_framebuffers(n, framebuffers);
+}
+GLR_GL_EXPORT void glDeleteFramebuffersEXT(GLsizei n, const GLuint *framebuffers) {
+    delete_framebuffers(n, framebuffers);
+}
 
 GLR_GL_EXPORT void glDrawBuffer(GLenum buf) {
     Framebuffer *framebuffer = default_framebuffer(GL_DRAW_FRAMEBUFFER);
@@ -183,6 +221,8 @@ glr_proc gl_override(const char *name) {
     } kOverrides[] = {
         {"glBindFramebuffer", reinterpret_cast<glr_proc>(glBindFramebuffer)},
         {"glBindFramebufferEXT", reinterpret_cast<glr_proc>(glBindFramebufferEXT)},
+        {"glDeleteFramebuffers", reinterpret_cast<glr_proc>(glDeleteFramebuffers)},
+        {"glDeleteFramebuffersEXT", reinterpret_cast<glr_proc>(glDeleteFramebuffersEXT)},
         {"glDrawBuffer", reinterpret_cast<glr_proc>(glDrawBuffer)},
         {"glDrawBuffers", reinterpret_cast<glr_proc>(glDrawBuffers)},
         {"glDrawBuffersARB", reinterpret_cast<glr_proc>(glDrawBuffers)},

@@ -109,6 +109,17 @@ Bool make_current(Display *display, GLXDrawable draw, GLXDrawable read, GLXConte
         raise_x_error(display, BadAccess, 0, request);
         return False;
     }
+    // Checked before anything changes: a failed call leaves the current context current.
+    auto drawable_exists = [&](XID id) {
+        DrawableRecord *drawable = id ? find_drawable(display, id) : nullptr;
+        if (id && !drawable) drawable = window_drawable(display, id, context->config);
+        int width = 0, height = 0;
+        return id == None || (drawable && drawable->size(width, height));
+    };
+    if (!drawable_exists(draw) || !drawable_exists(read)) {
+        raise_glx_error(display, GLXBadDrawable, drawable_exists(draw) ? read : draw, request);
+        return False;
+    }
     if (now.context != context) {
         release_current();
         if (!backend().make_current(context->backend.get())) return False;

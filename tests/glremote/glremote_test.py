@@ -178,7 +178,8 @@ def scene_against_direct(args, work, mode, size, direct_display, glremote, remot
 # Xvfb (an X_ShmPutImage BadMatch), so the pbuffer, drawn into the window with glDrawPixels,
 # is held against the direct double-buffered window of the same scene.
 SCENES = [("double", "256x192", "double"), ("double", "301x77", "double"), ("single", "256x192", "single"),
-          ("front", "256x192", "front"), ("resize", "256x192", "resize"), ("two-windows", "160x120", "two-windows"),
+          ("front", "256x192", "front"), ("delete-bound", "256x192", "delete-bound"),
+          ("resize", "256x192", "resize"), ("two-windows", "160x120", "two-windows"),
           ("two-threads", "160x120", "two-threads"), ("pbuffer", "256x192", "double"),
           ("pixmap", "256x192", "pixmap")]
 
@@ -202,8 +203,8 @@ def scenes_against_direct(args, servers, work, options):
 
 
 def case_pixels(args, servers, work):
-    """The test scene in every mode (double- and single-buffered, front-buffer drawing, a
-    resize sequence, two windows, two threads, a pbuffer, a pixmap): the windows' pixels under glremote on the
+    """The test scene in every mode (double- and single-buffered, front-buffer drawing, the
+    bound framebuffer object deleted before each frame, a resize sequence, two windows, two threads, a pbuffer, a pixmap): the windows' pixels under glremote on the
     server without GLX against the windows' pixels of the direct run on GLX, both read with
     XGetImage. Never more than 1 LSB apart: glremote renders into RGBA8 framebuffer objects,
     the direct run into the window's BGRA8 buffer, and llvmpipe rounds a rare blended pixel

@@ -5,8 +5,9 @@
  * returned <value>`. The glremote test runs it directly on GLX and under glremote on a
  * server without GLX and compares the error codes, so the program's own record of its
  * errors is the oracle. `glx_errors --swap-control N` checks the swap control extensions
- * instead (swap_control below). (A bogus drawable in glXMakeCurrent is left out: Mesa's direct
- * GLX answers it with the core BadDrawable of an XGetGeometry of its own and True.) */
+ * instead (swap_control below). A bogus drawable in glXMakeCurrent: Mesa's direct GLX answers
+ * it with the core BadDrawable of an XGetGeometry of its own and True, so only what stays
+ * current after it is compared. */
 #include <GL/glx.h>
 #include <X11/Xlib.h>
 
@@ -136,6 +137,14 @@ int main(int argc, char **argv) {
   report(display, "make current with draw but no read", glXMakeContextCurrent(display, window, None, context));
   glXDestroyContext(display, (GLXContext)0);
   report(display, "destroy a null context", 0);
+  glXMakeCurrent(display, window, context);
+  /* Its error differs (Mesa's is the core BadDrawable of a GetGeometry of its own, and it
+   * returns True), so only what stays current is compared. */
+  glXMakeCurrent(display, bogus, context);
+  XSync(display, False);
+  errors = 0;
+  printf("current after making it current on a bogus drawable: %s\n",
+         glXGetCurrentContext() == context ? "the context" : "another or none");
 
   glXMakeCurrent(display, None, NULL);
   glXDestroyContext(display, context);

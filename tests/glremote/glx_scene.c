@@ -13,6 +13,9 @@
  *                (What the front holds after a swap is left out: GLX says the shown
  *                frame, Mesa's software GLX keeps a front of its own that a swap does
  *                not touch.)
+ *   delete-bound double-buffered; before each frame a framebuffer object is made, bound
+ *                and deleted with every name from 1 to 16 (which also names the
+ *                implementation's own objects under glremote), so that 0 is bound again
  *   resize       double-buffered, the window resized before each frame (WxH, then
  *                smaller and larger), glViewport to the new size
  *   two-windows  one context drawing two windows in turn
@@ -243,6 +246,21 @@ static void *draw_in_thread(void *argument) {
   return NULL;
 }
 
+/* delete-bound: GL 4.6, 9.2: deleting the bound framebuffer object binds 0. */
+static void bind_and_delete_a_framebuffer(void) {
+  typedef void (*GenOrDelete)(GLsizei, GLuint *);
+  typedef void (*Bind)(GLenum, GLuint);
+  GenOrDelete gen = (GenOrDelete)glXGetProcAddressARB((const GLubyte *)"glGenFramebuffers");
+  GenOrDelete del = (GenOrDelete)glXGetProcAddressARB((const GLubyte *)"glDeleteFramebuffers");
+  Bind bind = (Bind)glXGetProcAddressARB((const GLubyte *)"glBindFramebuffer");
+  if (!gen || !del || !bind) fail("no framebuffer objects");
+  GLuint object = 0, every[16];
+  gen(1, &object);
+  bind(0x8D40 /* GL_FRAMEBUFFER */, object);
+  for (GLuint i = 0; i < 16; ++i) every[i] = i + 1;
+  del(16, every);
+}
+
 int main(int argc, char **argv) {
   int frames = 3, width = 256, height = 192;
   const char *out = NULL, *mode = "double";
@@ -272,7 +290,9 @@ int main(int argc, char **argv) {
   windows[0] = open_window(display, visual, 0, width, height);
 
   const int still = strcmp(mode, "static") == 0;
-  if (strcmp(mode, "double") == 0 || still || single || strcmp(mode, "front") == 0 || strcmp(mode, "resize") == 0) {
+  const int delete_bound = strcmp(mode, "delete-bound") == 0;
+  if (strcmp(mode, "double") == 0 || still || single || strcmp(mode, "front") == 0 || strcmp(mode, "resize") == 0 ||
+      delete_bound) {
     if (!glXMakeCurrent(display, windows[0].id, windows[0].context)) fail("cannot make the context current");
     const int front = strcmp(mode, "front") == 0;
     if (front) glDrawBuffer(GL_FRONT);
@@ -281,6 +301,7 @@ int main(int argc, char **argv) {
         static const int scale[] = {60, 130, 85};
         resize_window(&windows[0], width * scale[frame % 3] / 100, height * scale[(frame + 1) % 3] / 100);
       }
+      if (delete_bound) bind_and_delete_a_framebuffer();
       draw_frame(still ? 0 : frame);
       if (front) draw_mark(frame);
       if (single || front) glFlush();
@@ -314,7 +335,8 @@ int main(int argc, char **argv) {
     }
     for (int i = 0; i < 2; ++i) pthread_join(thread[i], NULL);
   } else {
-    fail("--mode: not double, static, single, front, resize, two-windows, two-threads, pbuffer or pixmap");
+    fail("--mode: not double, static, single, front, delete-bound, resize, two-windows, two-threads, pbuffer or "
+         "pixmap");
   }
   XSync(display, False);
   write_windows(windows, count, out);
