@@ -96,11 +96,10 @@ add_custom_command(OUTPUT ${viewer_page_cpp}
 add_library(volren_serve STATIC
   src/serve/protocol.cpp
   src/serve/steering.cpp
-  src/serve/web_server.cpp
   ${viewer_page_cpp}
 )
 target_include_directories(volren_serve PUBLIC src)
-target_link_libraries(volren_serve PUBLIC volren_core Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(volren_serve PUBLIC volren_core web_server nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(volren_serve PRIVATE ${PROJECT_WARNINGS})
 
 add_library(volren_app STATIC

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,7 +19,7 @@
 #include "serve/page.h"
 #include "serve/protocol.h"
 #include "serve/steering.h"
-#include "serve/web_server.h"
+#include "web_server.h"
 
 namespace volren {
 
@@ -150,18 +151,28 @@ std::string viewer_url(const ServeOptions& s, uint16_t port, const std::string& 
   return "http://" + host + ":" + std::to_string(port) + "/" + (token.empty() ? "" : "?token=" + token);
 }
 
+// The viewer's web server; an address it cannot use is a bad --bind or --port.
+std::unique_ptr<web::WebServer> start_server(const web::WebServerConfig& config, const web::WebServerHandlers& handlers) {
+  try {
+    return std::make_unique<web::WebServer>(config, std::string(viewer_page()), handlers);
+  } catch (const web::AddressError& e) {
+    throw InputError(e.where(), e.what());
+  }
+}
+
 // Rank 0: the web server, the steering client's requests, the frames.
 int lead(const Options& o, FramePipeline& pipeline, MpiSession* mpi, const PresetList& presets,
          const InterruptGuard& interrupt) {
   const ViewState initial{o.view.azimuth_deg, o.view.elevation_deg, o.view.zoom, presets.initial,
                           o.render.slices_per_voxel, o.render.target};
   SteeringInbox inbox(initial);
-  WebServerHandlers handlers;
+  web::WebServerHandlers handlers;
   handlers.hello = [&](bool steering) {
     return hello_message(steering, presets.names, inbox.snapshot().state, o.serve.format, o.view.width,
                          o.view.height);
   };
   handlers.role = [](bool steering) { return role_message(steering); };
+  using web::ClientReply;
   handlers.message = [&](const std::string& text, bool steering) -> ClientReply {
     ClientMessage m;
     try {
@@ -173,15 +184,16 @@ int lead(const Options& o, FramePipeline& pipeline, MpiSession* mpi, const Prese
     inbox.post(m);
     return {};
   };
-  WebServerConfig config;
+  web::WebServerConfig config;
+  config.name = "volren";
   config.bind = o.serve.bind;
   config.port = static_cast<uint16_t>(o.serve.port);
   config.token = serve_token(o.serve);
   config.max_message_bytes = ViewerLimits::max_message_bytes;
-  WebServer server(config, std::string(viewer_page()), handlers);
+  const std::unique_ptr<web::WebServer> server = start_server(config, handlers);
   const RankVolume& rv = pipeline.volume();
   std::printf("volren: serving %s on %d rank%s at %s%s (SIGINT or SIGTERM stops)\n", rv.scene.description.c_str(),
-              pipeline.ranks(), pipeline.ranks() > 1 ? "s" : "", viewer_url(o.serve, server.port(), config.token).c_str(),
+              pipeline.ranks(), pipeline.ranks() > 1 ? "s" : "", viewer_url(o.serve, server->port(), config.token).c_str(),
               o.serve.bind == "0.0.0.0" || o.serve.bind == "::" ? ", every interface" : "");
   std::fflush(stdout);
 
@@ -221,7 +233,7 @@ int lead(const Options& o, FramePipeline& pipeline, MpiSession* mpi, const Prese
     report.setup_ms = r.setup_ms;
     report.encode_ms = ms_since(encode_start);
     report.frame_ms = ms_since(start);
-    server.publish(frame_message(report, presets.names), std::string(bytes.begin(), bytes.end()));
+    server->publish(frame_message(report, presets.names), std::string(bytes.begin(), bytes.end()));
     rendered_version = snap.version;
     shown_refined = refined;
   }

@@ -1,4 +1,4 @@
-#include "serve/web_server.h"
+#include "web_server.h"
 
 // Boost 1.74's Asio uses std::exchange without including <utility>.
 #include <utility>
@@ -16,9 +16,8 @@
 #include <string_view>
 #include <thread>
 
-#include "core/error.h"
 
-namespace volren {
+namespace web {
 
 namespace beast = boost::beast;
 namespace http = beast::http;
@@ -28,7 +27,6 @@ using tcp = net::ip::tcp;
 
 namespace {
 
-constexpr const char* kServerName = "volren";
 constexpr auto kRequestTimeout = std::chrono::seconds(10);  // a client that stops mid-request
 constexpr size_t kMaxRequestHeader = 8192;
 
@@ -67,9 +65,10 @@ bool same_secret(std::string_view a, std::string_view b) {
 
 using Request = http::request<http::string_body>;
 
-http::response<http::string_body> plain_response(const Request& req, http::status status, const std::string& text) {
+http::response<http::string_body> plain_response(const std::string& server, const Request& req, http::status status,
+                                                 const std::string& text) {
   http::response<http::string_body> res{status, req.version()};
-  res.set(http::field::server, kServerName);
+  res.set(http::field::server, server);
   res.set(http::field::content_type, "text/plain; charset=utf-8");
   res.set(http::field::cache_control, "no-store");
   res.keep_alive(false);
@@ -91,14 +90,14 @@ class WebServer::Impl {
     beast::error_code ec;
     tcp::resolver resolver(ioc_);
     const auto endpoints = resolver.resolve(config.bind, std::to_string(config.port), tcp::resolver::passive, ec);
-    if (ec || endpoints.empty()) throw InputError("--bind", "cannot resolve '" + config.bind + "': " + ec.message());
+    if (ec || endpoints.empty()) throw AddressError("--bind", "cannot resolve '" + config.bind + "': " + ec.message());
     const tcp::endpoint endpoint = endpoints.begin()->endpoint();
     acceptor_.open(endpoint.protocol(), ec);
     if (!ec) acceptor_.set_option(net::socket_base::reuse_address(true), ec);
     if (!ec) acceptor_.bind(endpoint, ec);
     if (!ec) acceptor_.listen(net::socket_base::max_listen_connections, ec);
     if (ec)
-      throw InputError("--port", "cannot listen on " + config.bind + ":" + std::to_string(config.port) + ": " +
+      throw AddressError("--port", "cannot listen on " + config.bind + ":" + std::to_string(config.port) + ": " +
                                      ec.message());
     port_ = acceptor_.local_endpoint().port();
   }
@@ -170,7 +169,7 @@ class WebServer::Impl::StreamSession : public std::enable_shared_from_this<Strea
     beast::get_lowest_layer(ws_).expires_never();  // the WebSocket's own timeouts (pings) take over
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.set_option(websocket::stream_base::decorator(
-        [](websocket::response_type& res) { res.set(http::field::server, kServerName); }));
+        [name = server_.config_.name](websocket::response_type& res) { res.set(http::field::server, name); }));
     ws_.read_message_max(server_.config_.max_message_bytes);
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return;
@@ -298,17 +297,16 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
   void on_read(beast::error_code ec) {
     if (ec) return;  // closed, timed out or malformed: the connection ends
     Request req = parser_->release();
-    if (req.method() != http::verb::get)
-      return respond(plain_response(req, http::status::method_not_allowed, "volren serves GET only"));
-    if (!server_.token_ok(req)) return respond(plain_response(req, http::status::forbidden, "missing or wrong token"));
+    const std::string& name = server_.config_.name;
+    if (req.method() != http::verb::get) return refuse(req, http::status::method_not_allowed, name + " serves GET only");
+    if (!server_.token_ok(req)) return refuse(req, http::status::forbidden, "missing or wrong token");
     if (websocket::is_upgrade(req)) return upgrade(std::move(req));
     const std::string_view path = path_of(req.target());
-    if (path == "/stream")
-      return respond(plain_response(req, http::status::upgrade_required, "/stream is a WebSocket"));
+    if (path == "/stream") return refuse(req, http::status::upgrade_required, "/stream is a WebSocket");
     if (path != "/" && path != "/index.html")
-      return respond(plain_response(req, http::status::not_found, "volren serves / and /stream only"));
+      return refuse(req, http::status::not_found, name + " serves / and /stream only");
     http::response<http::string_body> res{http::status::ok, req.version()};
-    res.set(http::field::server, kServerName);
+    res.set(http::field::server, server_.config_.name);
     res.set(http::field::content_type, "text/html; charset=utf-8");
     res.set(http::field::cache_control, "no-store");
     // The page runs only its own inline script and talks only to this server.
@@ -323,14 +321,17 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
     respond(std::move(res));
   }
 
+  void refuse(const Request& req, http::status status, const std::string& why) {
+    respond(plain_response(server_.config_.name, req, status, why));
+  }
+
   void upgrade(Request req) {
-    auto refuse = [&](http::status status, const std::string& why) { respond(plain_response(req, status, why)); };
-    if (path_of(req.target()) != "/stream") return refuse(http::status::not_found, "the frame stream is /stream");
+    if (path_of(req.target()) != "/stream") return refuse(req, http::status::not_found, "the frame stream is /stream");
     const std::string origin(req[http::field::origin]), host(req[http::field::host]);
     if (!origin.empty() && origin != "http://" + host && origin != "https://" + host)
-      return refuse(http::status::forbidden, "a page of another origin may not connect");
+      return refuse(req, http::status::forbidden, "a page of another origin may not connect");
     if (server_.stream_sessions_ >= server_.config_.max_clients)
-      return refuse(http::status::service_unavailable, "too many clients");
+      return refuse(req, http::status::service_unavailable, "too many clients");
     std::make_shared<StreamSession>(server_, std::move(stream_), std::move(connection_))->accept(std::move(req));
   }
 
@@ -404,4 +405,4 @@ void WebServer::publish(std::string description, std::string image) {
   impl_->publish(std::make_shared<const Frame>(Frame{std::move(description), std::move(image)}));
 }
 
-}  // namespace volren
+}  // namespace web

@@ -1,4 +1,5 @@
-// web_server.h - the viewer's HTTP and WebSocket server (Boost.Beast).
+// web_server.h - the project's HTTP and WebSocket server (Boost.Beast), for a browser
+// page that a tool serves itself (volren --serve's viewer).
 //
 // It serves exactly two things: the one embedded page at "/" and the frame
 // stream at "/stream" (a WebSocket). It never opens a file. Every request
@@ -19,11 +20,24 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
-namespace volren {
+namespace web {
+
+// The address cannot be used: where ("--bind" or "--port", the options that name it) and what.
+class AddressError : public std::runtime_error {
+ public:
+  AddressError(std::string where, const std::string& what) : std::runtime_error(what), where_(std::move(where)) {}
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+};
 
 struct WebServerConfig {
+  std::string name = "web_server";  // the Server header of its responses
   std::string bind = "127.0.0.1";
   uint16_t port = 8080;  // 0: any free port (see WebServer::port)
   std::string token;     // empty: none required
@@ -55,7 +69,7 @@ struct WebServerHandlers {
 
 class WebServer {
  public:
-  // Binds and starts listening; throws InputError("--bind"/"--port", ...)
+  // Binds and starts listening; throws AddressError("--bind"/"--port", ...)
   // when the address cannot be used.
   WebServer(const WebServerConfig& config, std::string page, WebServerHandlers handlers);
   ~WebServer();  // closes every connection and stops the thread
@@ -72,4 +86,4 @@ class WebServer {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace volren
+}  // namespace web
