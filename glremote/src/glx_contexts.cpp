@@ -56,15 +56,27 @@ GLXContext create_context(Display *display, const FBConfig *config, GLXContext s
     return reinterpret_cast<GLXContext>(contexts().back().get());
 }
 
-// The framebuffer of `id` in `context`, made or resized to the window's size now.
-Framebuffer *framebuffer_for(Context &context, Display *display, XID id) {
-    DrawableRecord *drawable = find_drawable(display, id);
-    if (!drawable) drawable = window_drawable(display, id, context.config);
+// The drawable `id` names and its size now; `record` nullptr where it names none (or one gone).
+struct SizedDrawable {
+    DrawableRecord *record = nullptr;
     int width = 0, height = 0;
-    if (!drawable || !drawable->size(width, height)) return nullptr;
+};
+
+SizedDrawable sized_drawable(Context &context, Display *display, XID id) {
+    SizedDrawable drawable;
+    drawable.record = find_drawable(display, id);
+    if (!drawable.record) drawable.record = window_drawable(display, id, context.config);
+    if (drawable.record && !drawable.record->size(drawable.width, drawable.height)) drawable.record = nullptr;
+    return drawable;
+}
+
+// The framebuffer of `id` in `context`, made or resized to the drawable's size.
+Framebuffer *framebuffer_for(Context &context, XID id, const SizedDrawable &drawable) {
     auto &slot = context.framebuffers[id];
-    if (!slot) slot = std::make_unique<Framebuffer>(drawable->config, width, height, context.group.get());
-    slot->resize(width, height);
+    if (!slot)
+        slot = std::make_unique<Framebuffer>(drawable.record->config, drawable.width, drawable.height,
+                                             context.group.get());
+    slot->resize(drawable.width, drawable.height);
     return slot.get();
 }
 
@@ -109,15 +121,13 @@ Bool make_current(Display *display, GLXDrawable draw, GLXDrawable read, GLXConte
         raise_x_error(display, BadAccess, 0, request);
         return False;
     }
-    // Checked before anything changes: a failed call leaves the current context current.
-    auto drawable_exists = [&](XID id) {
-        DrawableRecord *drawable = id ? find_drawable(display, id) : nullptr;
-        if (id && !drawable) drawable = window_drawable(display, id, context->config);
-        int width = 0, height = 0;
-        return id == None || (drawable && drawable->size(width, height));
-    };
-    if (!drawable_exists(draw) || !drawable_exists(read)) {
-        raise_glx_error(display, GLXBadDrawable, drawable_exists(draw) ? read : draw, request);
+    // Looked up (one size query each) before anything changes: a failed call leaves the
+    // current context current.
+    const SizedDrawable draw_drawable = draw ? sized_drawable(*context, display, draw) : SizedDrawable{};
+    const SizedDrawable read_drawable =
+        read == draw ? draw_drawable : read ? sized_drawable(*context, display, read) : SizedDrawable{};
+    if ((draw && !draw_drawable.record) || (read && !read_drawable.record)) {
+        raise_glx_error(display, GLXBadDrawable, draw && !draw_drawable.record ? draw : read, request);
         return False;
     }
     if (now.context != context) {
@@ -131,14 +141,9 @@ Bool make_current(Display *display, GLXDrawable draw, GLXDrawable read, GLXConte
     now.display = display;
     now.draw = draw;
     now.read = read;
-    now.draw_framebuffer = draw ? framebuffer_for(*context, display, draw) : nullptr;
-    now.read_framebuffer = read ? framebuffer_for(*context, display, read) : nullptr;
+    now.draw_framebuffer = draw ? framebuffer_for(*context, draw, draw_drawable) : nullptr;
+    now.read_framebuffer = read ? framebuffer_for(*context, read, read_drawable) : nullptr;
     drop_forgotten_framebuffers_of(*context);
-    if (draw && (!now.draw_framebuffer || !now.read_framebuffer)) {
-        release_current();
-        raise_glx_error(display, GLXBadDrawable, now.draw_framebuffer ? read : draw, request);
-        return False;
-    }
     if (context->app_draw_binding == 0)
         gl().BindFramebuffer(GL_DRAW_FRAMEBUFFER, now.draw_framebuffer ? now.draw_framebuffer->name() : 0);
     if (context->app_read_binding == 0)
