@@ -69,25 +69,11 @@ class Pipeline : public FramePipeline {
     }
 
     void release_renderbuffers(const ShareGroup *group, const GLuint *renderbuffers, int count) override {
-        auto uses = [&](const Frame &f) {
-            return f.renderbuffer != 0 && f.group.get() == group &&
-                   std::find(renderbuffers, renderbuffers + count, f.renderbuffer) != renderbuffers + count;
-        };
-        std::unique_lock lock(lock_);
-        if (spoil_) {
-            for (auto it = queue_.begin(); it != queue_.end();) {
-                if (!uses(*it)) {
-                    ++it;
-                    continue;
-                }
-                gl().DeleteSync(it->pixels.fence);
-                it = queue_.erase(it);
-                stats().record_dropped();
-            }
-        }
-        changed_.wait(lock, [&] {
-            return std::none_of(queue_.begin(), queue_.end(), uses) && !(showing_frame_ && uses(*showing_frame_));
-        });
+        wait_for_renderbuffers(group, renderbuffers, count, spoil_);
+    }
+
+    void finish_renderbuffers(const ShareGroup *group, const GLuint *renderbuffers, int count) override {
+        wait_for_renderbuffers(group, renderbuffers, count, false);
     }
 
     // At exit, before the GL libraries' own handlers: the waiting frames are shown (the last
@@ -108,6 +94,30 @@ class Pipeline : public FramePipeline {
     }
 
   private:
+    // Waits until no frame reads `renderbuffers` of `group`, the waiting ones dropped first
+    // if `drop_waiting`.
+    void wait_for_renderbuffers(const ShareGroup *group, const GLuint *renderbuffers, int count, bool drop_waiting) {
+        auto uses = [&](const Frame &f) {
+            return f.renderbuffer != 0 && f.group.get() == group &&
+                   std::find(renderbuffers, renderbuffers + count, f.renderbuffer) != renderbuffers + count;
+        };
+        std::unique_lock lock(lock_);
+        if (drop_waiting) {
+            for (auto it = queue_.begin(); it != queue_.end();) {
+                if (!uses(*it)) {
+                    ++it;
+                    continue;
+                }
+                gl().DeleteSync(it->pixels.fence);
+                it = queue_.erase(it);
+                stats().record_dropped();
+            }
+        }
+        changed_.wait(lock, [&] {
+            return std::none_of(queue_.begin(), queue_.end(), uses) && !(showing_frame_ && uses(*showing_frame_));
+        });
+    }
+
     bool waiting(const Presenter *presenter) const {
         return std::any_of(queue_.begin(), queue_.end(), [&](const Frame &f) { return f.presenter.get() == presenter; });
     }

@@ -51,6 +51,9 @@ class FramePipeline {
     // (or, with --no-spoil, shown), the one being read is finished. Before the program
     // draws into them again or they are resized or deleted.
     virtual void release_renderbuffers(const ShareGroup *group, const GLuint *renderbuffers, int count) = 0;
+    // Returns once every frame that reads `renderbuffers` of `group` has been shown: before
+    // the context that drew them goes, whose driver state a read may still touch.
+    virtual void finish_renderbuffers(const ShareGroup *group, const GLuint *renderbuffers, int count) = 0;
 };
 
 // The process's pipeline; its thread starts with the first frame and stops at exit.

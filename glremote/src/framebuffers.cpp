@@ -37,6 +37,15 @@ Framebuffer::~Framebuffer() {
     gl().DeleteRenderbuffers(3, renderbuffers);  // the zeros are ignored
 }
 
+void Framebuffer::abandon() {
+    // A frame read after the context is gone can reach the context's freed driver state:
+    // llvmpipe's glReadPixels did, now and then, at the exit of programs that destroy their
+    // context after their last swap.
+    pipeline().finish_renderbuffers(group_, color_, 2);
+    fbo_ = color_[0] = color_[1] = depth_stencil_ = 0;
+    if (pbos_) pbos_->abandon();
+}
+
 void Framebuffer::resize(int width, int height) {
     if (width == width_ && height == height_) return;
     width_ = width;

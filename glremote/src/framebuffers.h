@@ -32,11 +32,9 @@ class Framebuffer {
     int width() const { return width_; }
     int height() const { return height_; }
     bool double_buffered() const { return double_buffered_; }
-    // The owning context is gone or not current: its objects go with it, not through GL.
-    void abandon() {
-        fbo_ = color_[0] = color_[1] = depth_stencil_ = 0;
-        if (pbos_) pbos_->abandon();
-    }
+    // The owning context, current nowhere, is about to go: its objects go with it, not
+    // through GL. Returns once the frames read from our renderbuffers have been shown.
+    void abandon();
     // The pixel buffer objects frames of this framebuffer are read into (made on first use).
     PboRing &pbos() {
         if (!pbos_) pbos_ = std::make_unique<PboRing>();

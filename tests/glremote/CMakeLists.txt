@@ -20,8 +20,9 @@ foreach(case glxinfo glxgears pixels no_shm tigervnc glx_backend osmesa_backend 
   set_tests_properties(glremote.${case} PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
 
-# Outside the default suite: the 30 threads 100 times in a row.
+# Outside the default suite: the 30 threads 100 times in a row, and a context destroyed
+# after its last swap 1000 times.
 add_custom_target(stress-glremote
   COMMAND ${glremote_runner} --runs 100 lifetime
-  DEPENDS glremote_launcher glremote_lib glr_glx_lifetime glr_glx_scene glr_glx_errors glewinfo
+  DEPENDS glremote_launcher glremote_lib glr_glx_lifetime glr_glx_scene glr_glx_errors glewinfo spyglass_launcher spy_glx_frames
   USES_TERMINAL)

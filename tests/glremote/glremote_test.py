@@ -376,7 +376,8 @@ def case_lifetime(args, servers, _work):
     """A program that exits with its window and context alive ends within 5 s; 300 windows
     opened and closed in turn leave at most one extra X connection (glremote's own, counted
     as sockets in /proc/PID/fd); 30 threads, each with its own window and context, run
-    without a failure --runs times in a row (the stress target runs it 100 times)."""
+    without a failure --runs times in a row (the stress target runs it 100 times); a program
+    that destroys its context after its last swap ends cleanly 10 x --runs times."""
     display = servers.without_glx.display
     started = time.monotonic()
     alive = run([args.launcher, "--", args.lifetime, "--exit-alive"], display, timeout=5)
@@ -394,6 +395,17 @@ def case_lifetime(args, servers, _work):
         check(threads.returncode == 0 and "threads 30 ok" in threads.stdout,
               f"30 threads, run {attempt + 1}: exit {threads.returncode}\n{threads.stdout}{threads.stderr}")
     print(f"30 threads with a window and context each: {args.runs} runs in a row without a failure")
+
+    # A context destroyed right after its last swap, while the frame thread may still read
+    # that frame, traced (spyglass slows the program to the frame thread's pace): once in a
+    # few hundred runs the read reached the destroyed context's driver state at exit.
+    frames = [args.launcher, "--", args.spyglass, "--deterministic", "-o", os.devnull, "--",
+              os.path.join(args.spy_programs, "spy_glx_frames"), "3"]
+    for attempt in range(10 * args.runs):
+        destroyed = run(frames, display, timeout=30)
+        check(destroyed.returncode == 0,
+              f"destroy after the last swap, run {attempt + 1}: exit {destroyed.returncode}\n{destroyed.stderr}")
+    print(f"a context destroyed after its last swap: {10 * args.runs} runs in a row without a failure")
 
 
 def stats_numbers(line):
