@@ -6,9 +6,8 @@ glgen_generate(glremote EMIT glremote OUT_DIR "${gen}"
   ARGS --api gl --api glx)
 
 find_package(X11 REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS EGL)
 add_library(glremote_lib SHARED
-  src/backend_egl.cpp src/backend_glx.cpp src/backend_osmesa.cpp
+  src/backend.cpp
   src/displays.cpp src/drawables.cpp src/fbconfigs.cpp src/frame_pipeline.cpp src/framebuffers.cpp src/gl_default_framebuffer.cpp
   src/gl_real.cpp src/glx_configs.cpp src/glx_contexts.cpp src/glx_drawables.cpp src/glx_errors.cpp src/glx_queries.cpp
   src/init.cpp src/log.cpp src/presenter.cpp src/readback.cpp src/stats.cpp src/swap_control.cpp
@@ -16,7 +15,7 @@ add_library(glremote_lib SHARED
 add_dependencies(glremote_lib glremote_generate)
 preloaded_library_sanitizers(glremote_lib)
 target_include_directories(glremote_lib PRIVATE src "${gen}")
-target_link_libraries(glremote_lib PRIVATE gl_dlsym context_request OpenGL::EGL X11::X11 X11::Xext Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(glremote_lib PRIVATE gl_dlsym glcontext_preloadable X11::X11 X11::Xext Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(glremote_lib PRIVATE ${PROJECT_WARNINGS})
 set_source_files_properties("${gen}/glr_entries.c" PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 set_target_properties(glremote_lib PROPERTIES

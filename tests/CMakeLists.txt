@@ -23,6 +23,15 @@ target_link_libraries(context_request_test PRIVATE context_request GTest::gtest_
 target_compile_options(context_request_test PRIVATE ${PROJECT_WARNINGS})
 gtest_discover_tests(context_request_test TEST_PREFIX "glcontext." PROPERTIES LABELS unit)
 
+# glcontext's bare contexts (glremote's back ends) asked of GL on OSMesa, EGL and GLX, each
+# test with an Xvfb of its own.
+find_package(X11 REQUIRED)
+add_executable(bare_context_test glcontext/bare_context_test.cpp)
+target_link_libraries(bare_context_test PRIVATE glcontext X11::X11 GTest::gtest_main)
+target_compile_options(bare_context_test PRIVATE ${PROJECT_WARNINGS})
+set_target_properties(bare_context_test PROPERTIES CROSSCOMPILING_EMULATOR "${WITH_XVFB}")
+gtest_discover_tests(bare_context_test TEST_PREFIX "glcontext." PROPERTIES LABELS unit)
+
 # The loader against an oracle it did not produce: gl.xml, glx.xml, egl.xml and
 # glew.xml read with xml.etree, and the context asked directly, in 18 cells (OSMesa, EGL,
 # GLX x compatibility, core 3.3, core 4.5 x glewExperimental off and on).

@@ -8,8 +8,17 @@ target_compile_options(context_request PRIVATE ${PROJECT_WARNINGS})
 preloaded_library_sanitizers(context_request)
 
 # glcontext: a GLX, EGL or OSMesa context chosen at run time (dlopen, no link to any GL
-# library), one file per platform. Used by glewinfo, visualinfo, volren, tests and benches.
-add_library(glcontext STATIC glcontext.c glcontext_util.c glcontext_osmesa.c glcontext_egl.c glcontext_glx.c)
-target_include_directories(glcontext PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glcontext PRIVATE context_request ${CMAKE_DL_LIBS})
-target_compile_options(glcontext PRIVATE ${PROJECT_WARNINGS})
+# library), one file per platform, and bare contexts on the same platform files
+# (glcontext_bare.h). Used by glewinfo, visualinfo, volren, tests and benches; the same
+# sources position independent, hidden and without ASan for libglremote.so's back end.
+set(glcontext_sources glcontext.c glcontext_bare.c glcontext_util.c glcontext_osmesa.c glcontext_egl.c
+    glcontext_glx.c)
+add_library(glcontext STATIC ${glcontext_sources})
+add_library(glcontext_preloadable STATIC ${glcontext_sources})
+set_target_properties(glcontext_preloadable PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+preloaded_library_sanitizers(glcontext_preloadable)
+foreach(target glcontext glcontext_preloadable)
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC context_request PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_options(${target} PRIVATE ${PROJECT_WARNINGS})
+endforeach()

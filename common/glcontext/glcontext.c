@@ -69,7 +69,7 @@ glctx_platform glctx_default_platform(const char *display)
   return GLCTX_PLATFORM_OSMESA;
 }
 
-static const glctx_platform_ops *ops_of(glctx_platform p)
+const glctx_platform_ops *glctx_platform_ops_of(glctx_platform p)
 {
   switch (p) {
   case GLCTX_PLATFORM_GLX: return &glctx_glx_ops;
@@ -101,7 +101,7 @@ glctx *glctx_create(const glctx_options *o, char *err, size_t errlen)
     glctx_default_options(&def);
     o = &def;
   }
-  ops = ops_of(resolve(o->platform, o->display, &egl_display));
+  ops = glctx_platform_ops_of(resolve(o->platform, o->display, &egl_display));
   if (!ops) {
     glctx_set_err(err, errlen, "glcontext: unknown platform %d", (int)o->platform);
     return NULL;
@@ -158,7 +158,7 @@ int glctx_enumerate_configs(glctx_platform p, const char *display,
   const char *egl_display;
   const glctx_platform_ops *ops;
   if (err && errlen) err[0] = '\0';
-  ops = ops_of(resolve(p, display, &egl_display));
+  ops = glctx_platform_ops_of(resolve(p, display, &egl_display));
   if (!ops) {
     glctx_set_err(err, errlen, "glcontext: unknown platform %d", (int)p);
     return -1;

@@ -9,8 +9,12 @@
  * This header includes no GL, EGL or X11 header (native handles are void*),
  * so it can be included next to the project's own GL/glew.h.
  *
- * Not thread-safe with respect to X error handling: glctx_create on GLX
- * temporarily replaces the process-wide Xlib error handler.
+ * X errors: glctx_create on GLX catches the errors of its own connection
+ * while it makes the context (XESetWireToError), and never replaces the
+ * process-wide Xlib error handler, which other threads may rely on.
+ *
+ * glcontext_bare.h makes bare contexts (many, shared, without drawables) on
+ * the same platform files.
  */
 #ifndef GLEW_TOOLS_GLCONTEXT_H
 #define GLEW_TOOLS_GLCONTEXT_H

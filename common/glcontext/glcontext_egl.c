@@ -11,6 +11,7 @@
 
 #include <sched.h>
 #include <stdatomic.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -43,6 +44,7 @@ typedef struct egl_api {
   PFNEGLGETPLATFORMDISPLAYPROC GetPlatformDisplay;       /* EGL 1.5, optional */
   PFNEGLGETPLATFORMDISPLAYEXTPROC GetPlatformDisplayEXT; /* optional */
   PFNEGLQUERYDEVICESEXTPROC QueryDevicesEXT;             /* optional */
+  PFNEGLQUERYDEVICESTRINGEXTPROC QueryDeviceStringEXT;   /* optional */
 } egl_api;
 
 static int egl_load(egl_api *a, char *err, size_t n)
@@ -71,6 +73,8 @@ static int egl_load(egl_api *a, char *err, size_t n)
     memcpy(&a->GetPlatformDisplayEXT, &p, sizeof p);
     p = a->GetProcAddress("eglQueryDevicesEXT");
     memcpy(&a->QueryDevicesEXT, &p, sizeof p);
+    p = a->GetProcAddress("eglQueryDeviceStringEXT");
+    memcpy(&a->QueryDeviceStringEXT, &p, sizeof p);
   }
   return 0;
 }
@@ -114,56 +118,16 @@ static const char *egl_error_name(EGLint e)
   }
 }
 
-/* Get and initialize the EGL display named by name (NULL/"surfaceless" or
- * "device").  On success *tracked says whether egl_close_display must
- * terminate it. */
-static int egl_open_display(egl_api *a, const char *name, EGLDisplay *out,
-                            int *egl_major, int *egl_minor, int *tracked,
-                            char *err, size_t n)
+/* Gets and initializes the display of `platform` for `native` (a device or
+ * EGL_DEFAULT_DISPLAY), `what` naming it in errors; counts it in egl_refs.
+ * On success *tracked says whether egl_close_display must count it down. */
+static int egl_platform_display(egl_api *a, const char *cext, EGLenum platform, void *native,
+                                const char *what, EGLDisplay *out, int *egl_major, int *egl_minor,
+                                int *tracked, char *err, size_t n)
 {
-  const char *cext;
-  int device, i, slot = -1;
-  EGLenum platform;
-  void *native = NULL;
-  EGLDeviceEXT dev = NULL;
+  int i, slot = -1;
   EGLDisplay dpy = EGL_NO_DISPLAY;
   EGLint maj = 0, min = 0;
-
-  *out = EGL_NO_DISPLAY;
-  *tracked = 0;
-  if (!name || !*name || strcmp(name, "surfaceless") == 0) {
-    device = 0;
-    platform = EGL_PLATFORM_SURFACELESS_MESA;
-  } else if (strcmp(name, "device") == 0) {
-    device = 1;
-    platform = EGL_PLATFORM_DEVICE_EXT;
-  } else {
-    glctx_set_err(err, n, "EGL: unknown display '%s' (expected \"surfaceless\" or \"device\")", name);
-    return -1;
-  }
-
-  cext = a->QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (!cext) {
-    a->GetError();
-    glctx_set_err(err, n, "EGL: %s has no client extensions (EGL_EXT_client_extensions)", a->libname);
-    return -1;
-  }
-  if (!device && !glctx_has_ext(cext, "EGL_MESA_platform_surfaceless")) {
-    glctx_set_err(err, n, "EGL: the surfaceless platform (EGL_MESA_platform_surfaceless) is not supported");
-    return -1;
-  }
-  if (device) {
-    EGLint ndev = 0;
-    if (!glctx_has_ext(cext, "EGL_EXT_platform_device") || !a->QueryDevicesEXT) {
-      glctx_set_err(err, n, "EGL: the device platform (EGL_EXT_platform_device, eglQueryDevicesEXT) is not supported");
-      return -1;
-    }
-    if (!a->QueryDevicesEXT(1, &dev, &ndev) || ndev < 1) {
-      glctx_set_err(err, n, "EGL: eglQueryDevicesEXT found no EGL device");
-      return -1;
-    }
-    native = dev;
-  }
 
   if (a->GetPlatformDisplayEXT && glctx_has_ext(cext, "EGL_EXT_platform_base"))
     dpy = a->GetPlatformDisplayEXT(platform, native, NULL);
@@ -175,8 +139,7 @@ static int egl_open_display(egl_api *a, const char *name, EGLDisplay *out,
   }
   if (dpy == EGL_NO_DISPLAY) {
     EGLint e = a->GetError();
-    glctx_set_err(err, n, "EGL: eglGetPlatformDisplay failed for the %s platform (%s)",
-            device ? "device" : "surfaceless", egl_error_name(e));
+    glctx_set_err(err, n, "EGL: eglGetPlatformDisplay failed for the %s (%s)", what, egl_error_name(e));
     return -1;
   }
 
@@ -184,8 +147,7 @@ static int egl_open_display(egl_api *a, const char *name, EGLDisplay *out,
   if (!a->Initialize(dpy, &maj, &min)) {
     EGLint e = a->GetError();
     egl_lock_release();
-    glctx_set_err(err, n, "EGL: eglInitialize failed on the %s platform (%s)",
-            device ? "device" : "surfaceless", egl_error_name(e));
+    glctx_set_err(err, n, "EGL: eglInitialize failed on the %s (%s)", what, egl_error_name(e));
     return -1;
   }
   for (i = 0; i < (int)(sizeof egl_refs / sizeof egl_refs[0]); ++i) {
@@ -203,6 +165,84 @@ static int egl_open_display(egl_api *a, const char *name, EGLDisplay *out,
   if (egl_major) *egl_major = maj;
   if (egl_minor) *egl_minor = min;
   return 0;
+}
+
+/* The client extensions, or NULL with a sentence in err. */
+static const char *egl_client_extensions(egl_api *a, char *err, size_t n)
+{
+  const char *cext = a->QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!cext) {
+    a->GetError();
+    glctx_set_err(err, n, "EGL: %s has no client extensions (EGL_EXT_client_extensions)", a->libname);
+  }
+  return cext;
+}
+
+/* Get and initialize the EGL display named by name (NULL/"surfaceless" or
+ * "device": the first device).  On success *tracked says whether
+ * egl_close_display must count it down. */
+static int egl_open_display(egl_api *a, const char *name, EGLDisplay *out,
+                            int *egl_major, int *egl_minor, int *tracked,
+                            char *err, size_t n)
+{
+  const char *cext;
+  int device;
+  EGLDeviceEXT dev = NULL;
+
+  *out = EGL_NO_DISPLAY;
+  *tracked = 0;
+  if (!name || !*name || strcmp(name, "surfaceless") == 0) {
+    device = 0;
+  } else if (strcmp(name, "device") == 0) {
+    device = 1;
+  } else {
+    glctx_set_err(err, n, "EGL: unknown display '%s' (expected \"surfaceless\" or \"device\")", name);
+    return -1;
+  }
+
+  cext = egl_client_extensions(a, err, n);
+  if (!cext) return -1;
+  if (!device && !glctx_has_ext(cext, "EGL_MESA_platform_surfaceless")) {
+    glctx_set_err(err, n, "EGL: the surfaceless platform (EGL_MESA_platform_surfaceless) is not supported");
+    return -1;
+  }
+  if (device) {
+    EGLint ndev = 0;
+    if (!glctx_has_ext(cext, "EGL_EXT_platform_device") || !a->QueryDevicesEXT) {
+      glctx_set_err(err, n, "EGL: the device platform (EGL_EXT_platform_device, eglQueryDevicesEXT) is not supported");
+      return -1;
+    }
+    if (!a->QueryDevicesEXT(1, &dev, &ndev) || ndev < 1) {
+      glctx_set_err(err, n, "EGL: eglQueryDevicesEXT found no EGL device");
+      return -1;
+    }
+    return egl_platform_display(a, cext, EGL_PLATFORM_DEVICE_EXT, dev, "device platform", out, egl_major,
+                                egl_minor, tracked, err, n);
+  }
+  return egl_platform_display(a, cext, EGL_PLATFORM_SURFACELESS_MESA, NULL,
+                              "surfaceless platform", out, egl_major, egl_minor, tracked, err, n);
+}
+
+/* The first EGL device that is not Mesa's software one (a GPU) that initializes: its
+ * index, or -1 where there is none. */
+static int egl_open_gpu(egl_api *a, EGLDisplay *out, int *egl_major, int *egl_minor, int *tracked)
+{
+  EGLDeviceEXT devices[16];
+  EGLint count = 0, i;
+  const char *cext = a->QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!cext || !glctx_has_ext(cext, "EGL_EXT_platform_device") || !a->QueryDevicesEXT ||
+      !a->QueryDeviceStringEXT || !a->QueryDevicesEXT(16, devices, &count)) {
+    a->GetError();
+    return -1;
+  }
+  for (i = 0; i < count; ++i) {
+    const char *ext = a->QueryDeviceStringEXT(devices[i], EGL_EXTENSIONS);
+    if (glctx_has_ext(ext, "EGL_MESA_device_software")) continue;
+    if (egl_platform_display(a, cext, EGL_PLATFORM_DEVICE_EXT, devices[i], "device platform", out, egl_major,
+                             egl_minor, tracked, NULL, 0) == 0)
+      return i;
+  }
+  return -1;
 }
 
 static void egl_close_display(EGLDisplay dpy, int tracked)
@@ -270,6 +310,36 @@ static int egl_choose(egl_api *a, EGLDisplay d, EGLConfig *out)
   return -1;
 }
 
+/* A desktop OpenGL context for `request` on `d` (a config or EGL_NO_CONFIG_KHR), sharing
+ * with `share`, on a display of EGL maj.min: the one place both kinds of context are made.
+ * `what` describes the request as it was asked. EGL_NO_CONTEXT and a sentence in err where it cannot. */
+static EGLContext egl_new_context(egl_api *a, EGLDisplay d, int maj, int min, EGLConfig cfg,
+                                  const context_request *request, EGLContext share, const char *what,
+                                  char *err, size_t n)
+{
+  EGLint ca[CONTEXT_ATTRIBUTES_MAX], e;
+  EGLContext context;
+  const int khr_cc = glctx_has_ext(a->QueryString(d, EGL_EXTENSIONS), "EGL_KHR_create_context");
+
+  if (!a->BindAPI(EGL_OPENGL_API)) { /* per thread */
+    e = a->GetError();
+    glctx_set_err(err, n, "EGL: eglBindAPI(EGL_OPENGL_API) failed (%s); desktop OpenGL is not supported",
+                  egl_error_name(e));
+    return EGL_NO_CONTEXT;
+  }
+  if (!context_request_is_default(request) && !(maj > 1 || (maj == 1 && min >= 5)) && !khr_cc) {
+    glctx_set_err(err, n, "EGL: EGL %d.%d without EGL_KHR_create_context cannot create %s", maj, min, what);
+    return EGL_NO_CONTEXT;
+  }
+  context_request_egl_attributes(request, khr_cc, ca);
+  context = a->CreateContext(d, cfg, share, ca);
+  if (context == EGL_NO_CONTEXT) {
+    e = a->GetError();
+    glctx_set_err(err, n, "EGL: eglCreateContext failed for %s (%s)", what, egl_error_name(e));
+  }
+  return context;
+}
+
 typedef struct egl_glctx {
   glctx base;
   egl_api egl;
@@ -285,8 +355,7 @@ static glctx *egl_create(const glctx_options *o, char *err, size_t n)
   char what[128];
   const char *dext;
   EGLConfig cfg = EGL_NO_CONFIG_KHR;
-  EGLint ca[CONTEXT_ATTRIBUTES_MAX], emaj = 0, emin = 0, e;
-  int egl15, khr_cc;
+  EGLint emaj = 0, emin = 0, e;
   const context_request asked = glctx_asked(o), request = glctx_effective(o);
 
   if (!c) {
@@ -305,15 +374,6 @@ static glctx *egl_create(const glctx_options *o, char *err, size_t n)
                        &c->egl_tracked, err, n))
     goto fail;
   dext = c->egl.QueryString(c->egl_dpy, EGL_EXTENSIONS);
-  egl15 = emaj > 1 || (emaj == 1 && emin >= 5);
-  khr_cc = glctx_has_ext(dext, "EGL_KHR_create_context");
-
-  if (!c->egl.BindAPI(EGL_OPENGL_API)) {
-    e = c->egl.GetError();
-    glctx_set_err(err, n, "EGL: eglBindAPI(EGL_OPENGL_API) failed (%s); desktop OpenGL is not supported",
-            egl_error_name(e));
-    goto fail;
-  }
 
   if (egl_choose(&c->egl, c->egl_dpy, &cfg)) {
     if (!glctx_has_ext(dext, "EGL_KHR_no_config_context") &&
@@ -323,20 +383,8 @@ static glctx *egl_create(const glctx_options *o, char *err, size_t n)
     }
     cfg = EGL_NO_CONFIG_KHR;
   }
-
-  if (!context_request_is_default(&request) && !egl15 && !khr_cc) {
-    glctx_set_err(err, n, "EGL: EGL %d.%d without EGL_KHR_create_context cannot create %s",
-            emaj, emin, what);
-    goto fail;
-  }
-  context_request_egl_attributes(&request, khr_cc, ca);
-
-  c->egl_ctx = c->egl.CreateContext(c->egl_dpy, cfg, EGL_NO_CONTEXT, ca);
-  if (c->egl_ctx == EGL_NO_CONTEXT) {
-    e = c->egl.GetError();
-    glctx_set_err(err, n, "EGL: eglCreateContext failed for %s (%s)", what, egl_error_name(e));
-    goto fail;
-  }
+  c->egl_ctx = egl_new_context(&c->egl, c->egl_dpy, emaj, emin, cfg, &request, EGL_NO_CONTEXT, what, err, n);
+  if (c->egl_ctx == EGL_NO_CONTEXT) goto fail;
 
   if (cfg != EGL_NO_CONFIG_KHR) {
     const EGLint sa[] = { EGL_WIDTH, c->base.width, EGL_HEIGHT, c->base.height, EGL_NONE };
@@ -478,13 +526,17 @@ static int egl_make_current(glctx *base)
   return c->egl.MakeCurrent(c->egl_dpy, c->egl_surf, c->egl_surf, c->egl_ctx) ? 0 : -1;
 }
 
-static void *egl_proc_address(const glctx *base, const char *name)
+static void *egl_function(const egl_api *a, const char *name)
 {
-  const egl_glctx *c = (const egl_glctx *)base;
-  __eglMustCastToProperFunctionPointerType f = c->egl.GetProcAddress(name);
+  __eglMustCastToProperFunctionPointerType f = a->GetProcAddress(name);
   void *r;
   memcpy(&r, &f, sizeof r);
   return r;
+}
+
+static void *egl_proc_address(const glctx *base, const char *name)
+{
+  return egl_function(&((const egl_glctx *)base)->egl, name);
 }
 
 static void *egl_native_display(const glctx *base)
@@ -498,7 +550,100 @@ static int egl_visual_id(const glctx *c)
   return -1;
 }
 
+/* Bare contexts: no config, no surface (EGL_KHR_no_config_context and
+ * EGL_KHR_surfaceless_context). */
+typedef struct egl_bare_display {
+  glctx_bare_display base;
+  egl_api egl;
+  EGLDisplay dpy;
+  int major, minor, tracked;
+} egl_bare_display;
+
+static glctx_bare_display *egl_bare_open(const char *display, char *err, size_t n)
+{
+  static const char *const needed[] = { "EGL_KHR_surfaceless_context", "EGL_KHR_create_context" };
+  egl_bare_display *d = calloc(1, sizeof *d);
+  const char *dext;
+  size_t i;
+  int device = -1;
+  if (!d) {
+    glctx_set_err(err, n, "EGL: out of memory");
+    return NULL;
+  }
+  if (egl_load(&d->egl, err, n)) {
+    free(d);
+    return NULL;
+  }
+  if (display && strcmp(display, "gpu") == 0) {
+    device = egl_open_gpu(&d->egl, &d->dpy, &d->major, &d->minor, &d->tracked);
+    display = NULL; /* none: the surfaceless platform */
+  }
+  if (device < 0 && egl_open_display(&d->egl, display, &d->dpy, &d->major, &d->minor, &d->tracked, err, n)) {
+    glctx_unload(&d->egl.lib);
+    free(d);
+    return NULL;
+  }
+  if (device >= 0)
+    snprintf(d->base.description, sizeof d->base.description, "EGL device %d", device);
+  else
+    snprintf(d->base.description, sizeof d->base.description, "EGL %s",
+             display && strcmp(display, "device") == 0 ? "device 0" : "surfaceless");
+  dext = d->egl.QueryString(d->dpy, EGL_EXTENSIONS);
+  for (i = 0; i < sizeof needed / sizeof needed[0]; ++i) {
+    if (!glctx_has_ext(dext, needed[i])) {
+      glctx_set_err(err, n, "%s: no %s", d->base.description, needed[i]);
+      goto fail;
+    }
+  }
+  if (!glctx_has_ext(dext, "EGL_KHR_no_config_context") && !glctx_has_ext(dext, "EGL_MESA_configless_context")) {
+    glctx_set_err(err, n, "%s: no EGL_KHR_no_config_context", d->base.description);
+    goto fail;
+  }
+  return &d->base;
+fail:
+  egl_close_display(d->dpy, d->tracked);
+  glctx_unload(&d->egl.lib);
+  free(d);
+  return NULL;
+}
+
+static void egl_bare_close(glctx_bare_display *base)
+{
+  egl_bare_display *d = (egl_bare_display *)base;
+  egl_close_display(d->dpy, d->tracked);
+  glctx_unload(&d->egl.lib);
+  free(d);
+}
+
+static glctx_bare_context *egl_bare_create(glctx_bare_display *base, const context_request *request,
+                                           const char *what, glctx_bare_context *share, char *err, size_t n)
+{
+  egl_bare_display *d = (egl_bare_display *)base;
+  return (glctx_bare_context *)egl_new_context(&d->egl, d->dpy, d->major, d->minor, EGL_NO_CONFIG_KHR, request,
+                                               (EGLContext)share, what, err, n);
+}
+
+static int egl_bare_make_current(glctx_bare_display *base, glctx_bare_context *c)
+{
+  egl_bare_display *d = (egl_bare_display *)base;
+  d->egl.BindAPI(EGL_OPENGL_API); /* per thread */
+  return d->egl.MakeCurrent(d->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, c ? (EGLContext)c : EGL_NO_CONTEXT) ? 0 : -1;
+}
+
+static void egl_bare_destroy(glctx_bare_display *base, glctx_bare_context *c)
+{
+  egl_bare_display *d = (egl_bare_display *)base;
+  d->egl.DestroyContext(d->dpy, (EGLContext)c);
+}
+
+static void *egl_bare_proc_address(glctx_bare_display *base, const char *name)
+{
+  return egl_function(&((egl_bare_display *)base)->egl, name);
+}
+
 const glctx_platform_ops glctx_egl_ops = {
   egl_available, egl_create, egl_make_current, egl_release, egl_destroy,
   egl_proc_address, egl_native_display, egl_visual_id, egl_enumerate,
+  egl_bare_open, egl_bare_close, egl_bare_create, egl_bare_make_current, egl_bare_destroy,
+  egl_bare_proc_address,
 };

@@ -9,6 +9,7 @@
 
 #include "glcontext_internal.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -21,11 +22,14 @@
 #define GLX_SAMPLES 100001
 #endif
 
+/* Xlib's hook for an error as it arrives on one connection (XESetWireToError, Xlibint.h);
+ * the wire format's pointer is not looked at. False: not handed to the process's handler. */
+typedef Bool (*x_wire_error_hook)(Display *, XErrorEvent *, void *);
+
 typedef struct x11_api {
   void *lib;
   Display *(*OpenDisplay)(const char *);
   int (*CloseDisplay)(Display *);
-  XErrorHandler (*SetErrorHandler)(XErrorHandler);
   int (*Sync)(Display *, Bool);
   int (*Free)(void *);
   Colormap (*CreateColormap)(Display *, Window, Visual *, int);
@@ -34,6 +38,7 @@ typedef struct x11_api {
                          unsigned int, int, unsigned int, Visual *, unsigned long,
                          XSetWindowAttributes *);
   int (*DestroyWindow)(Display *, Window);
+  x_wire_error_hook (*ESetWireToError)(Display *, int, x_wire_error_hook);
 } x11_api;
 
 typedef struct glx_api {
@@ -62,9 +67,10 @@ static int x11_load(x11_api *a, char *err, size_t n)
   static const glctx_required_sym req[] = {
 #define R(f, m) { f, offsetof(x11_api, m) }
     R("XOpenDisplay", OpenDisplay), R("XCloseDisplay", CloseDisplay),
-    R("XSetErrorHandler", SetErrorHandler), R("XSync", Sync), R("XFree", Free),
+    R("XSync", Sync), R("XFree", Free),
     R("XCreateColormap", CreateColormap), R("XFreeColormap", FreeColormap),
     R("XCreateWindow", CreateWindow), R("XDestroyWindow", DestroyWindow),
+    R("XESetWireToError", ESetWireToError),
 #undef R
   };
   const char *libname = NULL;
@@ -116,14 +122,41 @@ typedef struct glx_glctx {
   Colormap x_cmap;
 } glx_glctx;
 
-/* Xlib error handlers are process wide; this one only records the code. */
-static volatile int x_error_code;
+/* The X errors of glcontext's own connections, caught on each connection (not by swapping
+ * the process-wide handler, which would steal another thread's errors): an error arrives in
+ * the thread that waits for it (XSync), so its code is kept per thread. */
+static _Thread_local int x_error_code;
+static _Thread_local int x_recording; /* while a glctx is made: its errors are its own */
 
-static int x_error_handler(Display *d, XErrorEvent *e)
+static void x_record(const XErrorEvent *e)
+{
+  if (!x_error_code) x_error_code = e->error_code ? e->error_code : -1;
+}
+
+/* A glctx's connection: errors while it is made are recorded; later ones go to the
+ * process's handler, as on any connection. */
+static Bool x_record_while_making(Display *d, XErrorEvent *e, void *wire)
 {
   (void)d;
-  if (!x_error_code) x_error_code = e->error_code ? e->error_code : -1;
-  return 0;
+  (void)wire;
+  if (!x_recording) return True;
+  x_record(e);
+  return False;
+}
+
+/* A bare display's connection: every error is glcontext's own, and dropped. */
+static Bool x_record_always(Display *d, XErrorEvent *e, void *wire)
+{
+  (void)d;
+  (void)wire;
+  x_record(e);
+  return False;
+}
+
+static void x_catch_errors(x11_api *x, Display *d, x_wire_error_hook hook)
+{
+  int code;
+  for (code = 1; code < 256; ++code) x->ESetWireToError(d, code, hook);
 }
 
 static int x_open(x11_api *x, const char *name, Display **out, char *err, size_t n)
@@ -139,6 +172,7 @@ static int x_open(x11_api *x, const char *name, Display **out, char *err, size_t
     glctx_set_err(err, n, "GLX: cannot open display '%s'", shown);
     return -1;
   }
+  x_catch_errors(x, *out, x_record_while_making);
   return 0;
 }
 
@@ -247,13 +281,58 @@ static void glx_free_drawable(glx_glctx *c)
   }
 }
 
+/* A context for `request` on the config `cfg` of `d`, sharing with `share`: the one place
+ * both kinds of context are made. `what` describes the request as it was asked; the caller
+ * catches the connection's errors. NULL and a sentence in err where it cannot. */
+static GLXContext glx_new_context(glx_api *g, x11_api *x, Display *d, GLXFBConfig cfg,
+                                  const context_request *request, GLXContext share, const char *what,
+                                  char *err, size_t n)
+{
+  GLXContext context;
+  x_error_code = 0;
+  if (!context_request_is_default(request)) {
+    const char *ext = g->QueryExtensionsString(d, DefaultScreen(d));
+    PFNGLXCREATECONTEXTATTRIBSARBPROC create = NULL;
+    int ca[CONTEXT_ATTRIBUTES_MAX];
+    glctx_voidfn p;
+    if (!glctx_has_ext(ext, "GLX_ARB_create_context")) {
+      glctx_set_err(err, n, "GLX: GLX_ARB_create_context is not supported, cannot create %s", what);
+      return NULL;
+    }
+    if (request->profile != CONTEXT_PROFILE_ANY && !glctx_has_ext(ext, "GLX_ARB_create_context_profile")) {
+      glctx_set_err(err, n, "GLX: GLX_ARB_create_context_profile is not supported, cannot create %s", what);
+      return NULL;
+    }
+    p = g->GetProcAddressARB((const GLubyte *)"glXCreateContextAttribsARB");
+    memcpy(&create, &p, sizeof p);
+    if (!create) {
+      glctx_set_err(err, n, "GLX: glXGetProcAddressARB does not return glXCreateContextAttribsARB");
+      return NULL;
+    }
+    context_request_glx_attributes(request, ca);
+    context = create(d, cfg, share, True, ca);
+    x->Sync(d, False);
+    if (!context || x_error_code) {
+      glctx_set_err(err, n, "GLX: glXCreateContextAttribsARB failed for %s (X error %d)", what, x_error_code);
+      return NULL;
+    }
+  } else {
+    context = g->CreateNewContext(d, cfg, GLX_RGBA_TYPE, share, True);
+    x->Sync(d, False);
+    if (!context || x_error_code) {
+      glctx_set_err(err, n, "GLX: glXCreateNewContext failed (X error %d)", x_error_code);
+      return NULL;
+    }
+  }
+  return context;
+}
+
 static glctx *glx_create(const glctx_options *o, char *err, size_t n)
 {
   glx_glctx *c = glctx_alloc(sizeof *c, &glctx_glx_ops, GLCTX_PLATFORM_GLX, o);
   char what[128];
   GLXFBConfig cfg;
-  XErrorHandler old = NULL;
-  int installed = 0, scr, drawable_type;
+  int drawable_type;
   const context_request asked = glctx_asked(o), request = glctx_effective(o);
 
   if (!c) {
@@ -264,50 +343,15 @@ static glctx *glx_create(const glctx_options *o, char *err, size_t n)
   if (x11_load(&c->x11, err, n) || glx_load(&c->glx, err, n)) goto fail;
   if (x_open(&c->x11, o->display, &c->x_dpy, err, n)) goto fail;
   if (glx_check_version(&c->glx, c->x_dpy, o->display, err, n)) goto fail;
-  scr = DefaultScreen(c->x_dpy);
 
   x_error_code = 0;
-  old = c->x11.SetErrorHandler(x_error_handler);
-  installed = 1;
+  x_recording = 1;
 
   if (glx_pick_config(c, o->visual, &cfg, err, n)) goto fail;
   c->glx_visual_id = glx_attr(&c->glx, c->x_dpy, cfg, GLX_VISUAL_ID);
 
-  if (!context_request_is_default(&request)) {
-    const char *ext = c->glx.QueryExtensionsString(c->x_dpy, scr);
-    PFNGLXCREATECONTEXTATTRIBSARBPROC create = NULL;
-    int ca[CONTEXT_ATTRIBUTES_MAX];
-    glctx_voidfn p;
-    if (!glctx_has_ext(ext, "GLX_ARB_create_context")) {
-      glctx_set_err(err, n, "GLX: GLX_ARB_create_context is not supported, cannot create %s", what);
-      goto fail;
-    }
-    if (request.profile != CONTEXT_PROFILE_ANY && !glctx_has_ext(ext, "GLX_ARB_create_context_profile")) {
-      glctx_set_err(err, n, "GLX: GLX_ARB_create_context_profile is not supported, cannot create %s", what);
-      goto fail;
-    }
-    p = c->glx.GetProcAddressARB((const GLubyte *)"glXCreateContextAttribsARB");
-    memcpy(&create, &p, sizeof p);
-    if (!create) {
-      glctx_set_err(err, n, "GLX: glXGetProcAddressARB does not return glXCreateContextAttribsARB");
-      goto fail;
-    }
-    context_request_glx_attributes(&request, ca);
-    c->glx_ctx = create(c->x_dpy, cfg, NULL, True, ca);
-    c->x11.Sync(c->x_dpy, False);
-    if (!c->glx_ctx || x_error_code) {
-      glctx_set_err(err, n, "GLX: glXCreateContextAttribsARB failed for %s (X error %d)",
-              what, x_error_code);
-      goto fail;
-    }
-  } else {
-    c->glx_ctx = c->glx.CreateNewContext(c->x_dpy, cfg, GLX_RGBA_TYPE, NULL, True);
-    c->x11.Sync(c->x_dpy, False);
-    if (!c->glx_ctx || x_error_code) {
-      glctx_set_err(err, n, "GLX: glXCreateNewContext failed (X error %d)", x_error_code);
-      goto fail;
-    }
-  }
+  c->glx_ctx = glx_new_context(&c->glx, &c->x11, c->x_dpy, cfg, &request, NULL, what, err, n);
+  if (!c->glx_ctx) goto fail;
 
   drawable_type = glx_attr(&c->glx, c->x_dpy, cfg, GLX_DRAWABLE_TYPE);
   if (drawable_type & GLX_PBUFFER_BIT) {
@@ -360,8 +404,7 @@ static glctx *glx_create(const glctx_options *o, char *err, size_t n)
     glctx_set_err(err, n, "GLX: glXMakeContextCurrent failed (X error %d)", x_error_code);
     goto fail;
   }
-  c->x11.SetErrorHandler(old);
-  installed = 0;
+  x_recording = 0;
 
   glctx_fetch_get_error(&c->base);
   if (!c->base.GetError) {
@@ -370,7 +413,7 @@ static glctx *glx_create(const glctx_options *o, char *err, size_t n)
   }
   return &c->base;
 fail:
-  if (installed) c->x11.SetErrorHandler(old);
+  x_recording = 0;
   glctx_destroy(&c->base);
   return NULL;
 }
@@ -386,14 +429,15 @@ static void glx_destroy(glctx *base)
 {
   glx_glctx *c = (glx_glctx *)base;
   if (c->x_dpy) {
-    XErrorHandler old = c->x11.SetErrorHandler(x_error_handler);
+    const int recording = x_recording;
+    x_recording = 1; /* the errors of taking it down are its own */
     if (c->glx_ctx) glx_release(base);
     glx_free_drawable(c);
     if (c->glx_ctx) c->glx.DestroyContext(c->x_dpy, c->glx_ctx);
     c->x11.Sync(c->x_dpy, False);
     c->x11.CloseDisplay(c->x_dpy);
-    c->x11.SetErrorHandler(old);
     c->x_dpy = NULL;
+    x_recording = recording;
   }
   /* libGL before libX11: its display-close hooks live in libGL. */
   glctx_unload(&c->glx.lib);
@@ -480,13 +524,17 @@ static int glx_make_current(glctx *base)
   return c->glx.MakeContextCurrent(c->x_dpy, c->glx_draw, c->glx_draw, c->glx_ctx) ? 0 : -1;
 }
 
-static void *glx_proc_address(const glctx *base, const char *name)
+static void *glx_function(const glx_api *g, const char *name)
 {
-  const glx_glctx *c = (const glx_glctx *)base;
-  glctx_voidfn f = c->glx.GetProcAddressARB((const GLubyte *)name);
+  glctx_voidfn f = g->GetProcAddressARB((const GLubyte *)name);
   void *r;
   memcpy(&r, &f, sizeof r);
   return r;
+}
+
+static void *glx_proc_address(const glctx *base, const char *name)
+{
+  return glx_function(&((const glx_glctx *)base)->glx, name);
 }
 
 static void *glx_native_display(const glctx *base)
@@ -499,7 +547,95 @@ static int glx_visual_id(const glctx *base)
   return ((const glx_glctx *)base)->glx_visual_id;
 }
 
+/* Bare contexts: all on one RGBA pbuffer config, each current on one 1x1 pbuffer. */
+typedef struct glx_bare_display {
+  glctx_bare_display base;
+  x11_api x11;
+  glx_api glx;
+  Display *x_dpy;
+  GLXFBConfig config;
+  GLXPbuffer pbuffer;
+} glx_bare_display;
+
+static void glx_bare_close(glctx_bare_display *base)
+{
+  glx_bare_display *d = (glx_bare_display *)base;
+  if (d->x_dpy) {
+    if (d->pbuffer) d->glx.DestroyPbuffer(d->x_dpy, d->pbuffer);
+    d->x11.CloseDisplay(d->x_dpy);
+  }
+  glctx_unload(&d->glx.lib);
+  glctx_unload(&d->x11.lib);
+  free(d);
+}
+
+static glctx_bare_display *glx_bare_open(const char *display, char *err, size_t n)
+{
+  static const int attributes[] = { GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT, GLX_RENDER_TYPE, GLX_RGBA_BIT, None };
+  static const int size[] = { GLX_PBUFFER_WIDTH, 1, GLX_PBUFFER_HEIGHT, 1, None };
+  glx_bare_display *d = calloc(1, sizeof *d);
+  const char *shown = (display && *display) ? display : getenv("DISPLAY");
+  GLXFBConfig *configs;
+  int count = 0;
+  if (!d) {
+    glctx_set_err(err, n, "GLX: out of memory");
+    return NULL;
+  }
+  if (x11_load(&d->x11, err, n) || glx_load(&d->glx, err, n) || x_open(&d->x11, display, &d->x_dpy, err, n))
+    goto fail;
+  x_catch_errors(&d->x11, d->x_dpy, x_record_always);
+  if (glx_check_version(&d->glx, d->x_dpy, display, err, n)) goto fail;
+  snprintf(d->base.description, sizeof d->base.description, "GLX on %s", shown);
+  configs = d->glx.ChooseFBConfig(d->x_dpy, DefaultScreen(d->x_dpy), attributes, &count);
+  if (!configs || count == 0) {
+    if (configs) d->x11.Free(configs);
+    glctx_set_err(err, n, "GLX: '%s' has no RGBA pbuffer config", shown);
+    goto fail;
+  }
+  d->config = configs[0];
+  d->x11.Free(configs);
+  x_error_code = 0;
+  d->pbuffer = d->glx.CreatePbuffer(d->x_dpy, d->config, size);
+  d->x11.Sync(d->x_dpy, False);
+  if (!d->pbuffer || x_error_code) {
+    glctx_set_err(err, n, "GLX: glXCreatePbuffer 1x1 failed on '%s' (X error %d)", shown, x_error_code);
+    goto fail;
+  }
+  return &d->base;
+fail:
+  glx_bare_close(&d->base);
+  return NULL;
+}
+
+static glctx_bare_context *glx_bare_create(glctx_bare_display *base, const context_request *request,
+                                           const char *what, glctx_bare_context *share, char *err, size_t n)
+{
+  glx_bare_display *d = (glx_bare_display *)base;
+  return (glctx_bare_context *)glx_new_context(&d->glx, &d->x11, d->x_dpy, d->config, request, (GLXContext)share,
+                                               what, err, n);
+}
+
+static int glx_bare_make_current(glctx_bare_display *base, glctx_bare_context *c)
+{
+  glx_bare_display *d = (glx_bare_display *)base;
+  if (!c) return d->glx.MakeContextCurrent(d->x_dpy, None, None, NULL) ? 0 : -1;
+  return d->glx.MakeContextCurrent(d->x_dpy, d->pbuffer, d->pbuffer, (GLXContext)c) ? 0 : -1;
+}
+
+static void glx_bare_destroy(glctx_bare_display *base, glctx_bare_context *c)
+{
+  glx_bare_display *d = (glx_bare_display *)base;
+  d->glx.DestroyContext(d->x_dpy, (GLXContext)c);
+}
+
+static void *glx_bare_proc_address(glctx_bare_display *base, const char *name)
+{
+  return glx_function(&((glx_bare_display *)base)->glx, name);
+}
+
 const glctx_platform_ops glctx_glx_ops = {
   glx_available, glx_create, glx_make_current, glx_release, glx_destroy,
   glx_proc_address, glx_native_display, glx_visual_id, glx_enumerate,
+  glx_bare_open, glx_bare_close, glx_bare_create, glx_bare_make_current, glx_bare_destroy,
+  glx_bare_proc_address,
 };

@@ -11,6 +11,7 @@
 
 #include "context_request.h"
 #include "glcontext.h"
+#include "glcontext_bare.h"
 
 #define GLCTX_HIDDEN __attribute__((visibility("hidden")))
 
@@ -39,9 +40,29 @@ typedef struct glctx_platform_ops {
   int (*visual_id)(const glctx *c);
   int (*enumerate)(const char *display, void (*cb)(const glctx_config_info *, void *), void *user,
                    char *err, size_t n);
+  /* Bare contexts (glcontext_bare.h), made by the same code as the platform's glctx. */
+  glctx_bare_display *(*bare_open)(const char *display, char *err, size_t n);
+  void (*bare_close)(glctx_bare_display *d);
+  /* `what`: the request described, for errors. */
+  glctx_bare_context *(*bare_create)(glctx_bare_display *d, const context_request *request, const char *what,
+                                     glctx_bare_context *share, char *err, size_t n);
+  int (*bare_make_current)(glctx_bare_display *d, glctx_bare_context *c);
+  void (*bare_destroy)(glctx_bare_display *d, glctx_bare_context *c);
+  void *(*bare_proc_address)(glctx_bare_display *d, const char *name);
 } glctx_platform_ops;
 
+/* What every platform's bare display starts with; bare_close frees it. */
+struct glctx_bare_display {
+  const glctx_platform_ops *ops;
+  char description[64];
+};
+
+/* The lookup glctx_set_symbol_lookup set: dlsym unless a process asked for another. */
+GLCTX_HIDDEN void *glctx_lookup(void *lib, const char *name);
+
 GLCTX_HIDDEN extern const glctx_platform_ops glctx_osmesa_ops, glctx_egl_ops, glctx_glx_ops;
+/* The ops of GLX, EGL or OSMesa; NULL for AUTO or anything else. */
+GLCTX_HIDDEN const glctx_platform_ops *glctx_platform_ops_of(glctx_platform p);
 
 /* A new context of `size` bytes (a platform's struct, which starts with a glctx). */
 GLCTX_HIDDEN void *glctx_alloc(size_t size, const glctx_platform_ops *ops, glctx_platform platform,

@@ -8,6 +8,7 @@
 
 #include "glcontext_internal.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -52,6 +53,28 @@ static int osm_load(osm_api *a, char *err, size_t n)
   return 0;
 }
 
+/* A context for `request` whose own framebuffer has `depth` and `stencil` bits, sharing
+ * with `share`: the one place both kinds of context are made. `what` describes the request
+ * as it was asked. NULL and a sentence in err where it cannot. OSMesa has no context flags:
+ * debug and forward-compatible are not asked of it. */
+static OSMesaContext osm_new_context(osm_api *a, const context_request *request, int depth, int stencil,
+                                     OSMesaContext share, const char *what, char *err, size_t n)
+{
+  OSMesaContext context = NULL;
+  if (a->CreateContextAttribs) {
+    int attribs[CONTEXT_ATTRIBUTES_MAX];
+    context_request_osmesa_attributes(request, depth, stencil, attribs);
+    context = a->CreateContextAttribs(attribs, share);
+  } else if (request->major == 0 && request->profile == CONTEXT_PROFILE_ANY) {
+    context = a->CreateContextExt(OSMESA_RGBA, depth, stencil, 0, share);
+  } else {
+    glctx_set_err(err, n, "OSMesa: %s lacks OSMesaCreateContextAttribs, cannot create %s", a->libname, what);
+    return NULL;
+  }
+  if (!context) glctx_set_err(err, n, "OSMesa: cannot create %s", what);
+  return context;
+}
+
 typedef struct osm_glctx {
   glctx base;
   osm_api osm;
@@ -63,7 +86,6 @@ static glctx *osm_create(const glctx_options *o, char *err, size_t n)
 {
   osm_glctx *c = glctx_alloc(sizeof *c, &glctx_osmesa_ops, GLCTX_PLATFORM_OSMESA, o);
   char what[128];
-  int attribs[CONTEXT_ATTRIBUTES_MAX];
   const context_request asked = glctx_asked(o), request = glctx_effective(o);
   if (!c) {
     glctx_set_err(err, n, "OSMesa: out of memory");
@@ -74,20 +96,8 @@ static glctx *osm_create(const glctx_options *o, char *err, size_t n)
     free(c);
     return NULL;
   }
-  if (c->osm.CreateContextAttribs) {
-    context_request_osmesa_attributes(&request, 24, 8, attribs);
-    c->osm_ctx = c->osm.CreateContextAttribs(attribs, NULL);
-  } else if (request.major == 0 && request.profile == CONTEXT_PROFILE_ANY) {
-    c->osm_ctx = c->osm.CreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
-  } else {
-    glctx_set_err(err, n, "OSMesa: %s lacks OSMesaCreateContextAttribs, cannot create %s",
-            c->osm.libname, what);
-    goto fail;
-  }
-  if (!c->osm_ctx) {
-    glctx_set_err(err, n, "OSMesa: cannot create %s", what);
-    goto fail;
-  }
+  c->osm_ctx = osm_new_context(&c->osm, &request, 24, 8, NULL, what, err, n);
+  if (!c->osm_ctx) goto fail;
   c->osm_buf = malloc((size_t)c->base.width * (size_t)c->base.height * 4);
   if (!c->osm_buf) {
     glctx_set_err(err, n, "OSMesa: out of memory for a %dx%d buffer", c->base.width, c->base.height);
@@ -176,13 +186,17 @@ static int osm_make_current(glctx *base)
   return c->osm.MakeCurrent(c->osm_ctx, c->osm_buf, GL_UNSIGNED_BYTE, c->base.width, c->base.height) ? 0 : -1;
 }
 
-static void *osm_proc_address(const glctx *base, const char *name)
+static void *osm_function(const osm_api *a, const char *name)
 {
-  const osm_glctx *c = (const osm_glctx *)base;
-  OSMESAproc f = c->osm.GetProcAddress(name);
+  OSMESAproc f = a->GetProcAddress(name);
   void *r;
   memcpy(&r, &f, sizeof r);
   return r;
+}
+
+static void *osm_proc_address(const glctx *base, const char *name)
+{
+  return osm_function(&((const osm_glctx *)base)->osm, name);
 }
 
 static void *osm_native_display(const glctx *c)
@@ -197,7 +211,64 @@ static int osm_visual_id(const glctx *c)
   return -1;
 }
 
+/* Bare contexts: no depth or stencil buffer of their own, each current on one 1x1 buffer
+ * that the context may overwrite at a flush, from any thread, and nobody reads. */
+typedef struct osm_bare_display {
+  glctx_bare_display base;
+  osm_api osm;
+  unsigned char unused_pixel[4];
+} osm_bare_display;
+
+static glctx_bare_display *osm_bare_open(const char *display, char *err, size_t n)
+{
+  osm_bare_display *d = calloc(1, sizeof *d);
+  (void)display;
+  if (!d) {
+    glctx_set_err(err, n, "OSMesa: out of memory");
+    return NULL;
+  }
+  if (osm_load(&d->osm, err, n)) {
+    free(d);
+    return NULL;
+  }
+  snprintf(d->base.description, sizeof d->base.description, "OSMesa");
+  return &d->base;
+}
+
+static void osm_bare_close(glctx_bare_display *base)
+{
+  osm_bare_display *d = (osm_bare_display *)base;
+  glctx_unload(&d->osm.lib);
+  free(d);
+}
+
+static glctx_bare_context *osm_bare_create(glctx_bare_display *base, const context_request *request,
+                                           const char *what, glctx_bare_context *share, char *err, size_t n)
+{
+  osm_bare_display *d = (osm_bare_display *)base;
+  return (glctx_bare_context *)osm_new_context(&d->osm, request, 0, 0, (OSMesaContext)share, what, err, n);
+}
+
+static int osm_bare_make_current(glctx_bare_display *base, glctx_bare_context *c)
+{
+  osm_bare_display *d = (osm_bare_display *)base;
+  if (!c) return d->osm.MakeCurrent(NULL, NULL, 0, 0, 0) ? 0 : -1;
+  return d->osm.MakeCurrent((OSMesaContext)c, d->unused_pixel, GL_UNSIGNED_BYTE, 1, 1) ? 0 : -1;
+}
+
+static void osm_bare_destroy(glctx_bare_display *base, glctx_bare_context *c)
+{
+  ((osm_bare_display *)base)->osm.DestroyContext((OSMesaContext)c);
+}
+
+static void *osm_bare_proc_address(glctx_bare_display *base, const char *name)
+{
+  return osm_function(&((osm_bare_display *)base)->osm, name);
+}
+
 const glctx_platform_ops glctx_osmesa_ops = {
   osm_available, osm_create, osm_make_current, osm_release, osm_destroy,
   osm_proc_address, osm_native_display, osm_visual_id, osm_enumerate,
+  osm_bare_open, osm_bare_close, osm_bare_create, osm_bare_make_current, osm_bare_destroy,
+  osm_bare_proc_address,
 };

@@ -103,9 +103,21 @@ void *glctx_open_first(const char *const *names, const char **opened,
   return NULL;
 }
 
+static void *(*symbol_lookup)(void *, const char *) = dlsym;
+
+void glctx_set_symbol_lookup(void *(*lookup)(void *handle, const char *name))
+{
+  symbol_lookup = lookup ? lookup : dlsym;
+}
+
+void *glctx_lookup(void *lib, const char *name)
+{
+  return symbol_lookup(lib, name);
+}
+
 int glctx_load_sym(void *lib, const char *name, void *dst, size_t sz)
 {
-  void *p = dlsym(lib, name);
+  void *p = glctx_lookup(lib, name);
   if (!p) return -1;
   memcpy(dst, &p, sz);
   return 0;

@@ -1,4 +1,6 @@
-// backend.h - where glremote's GL runs: one small interface, one file per back end.
+// backend.h - where glremote's GL runs: one small interface over the bare contexts of
+// common/glcontext (glcontext_bare.h), whose platform files (EGL, GLX, OSMesa) are the
+// project's one context maker (backend.cpp).
 //
 // A back end makes GL contexts and makes them current with no window of its own; every
 // drawable the application sees is a framebuffer object inside that context
@@ -46,12 +48,5 @@ Backend &backend();
 
 // The calling thread is glremote's own (spyglass traces nothing on it); first thing on it.
 void mark_own_thread();
-
-// Each back end's constructor; nullptr and `error` set where it cannot start.
-std::unique_ptr<Backend> make_egl_backend(std::string &error);
-// GLX on GLREMOTE_RENDER_DISPLAY, an X display of this machine with GLX.
-std::unique_ptr<Backend> make_glx_backend(std::string &error);
-// Mesa's off-screen library; needs libglremote_gl.so preloaded.
-std::unique_ptr<Backend> make_osmesa_backend(std::string &error);
 
 }  // namespace glr

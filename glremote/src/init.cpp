@@ -1,61 +1,9 @@
-// init.cpp - the back end, chosen once per process, and the library's start.
-#include <cstdlib>
-#include <cstring>
-#include <mutex>
-
+// init.cpp - the library's start, and what it tells spyglass.
 #include <X11/Xlib.h>
 
 #include "backend.h"
 #include "displays.h"
-#include "log.h"
 #include "stats.h"
-
-namespace glr {
-
-namespace {
-
-struct BackendKind {
-    const char *name;
-    std::unique_ptr<Backend> (*make)(std::string &error);
-    bool needs_gl_entries;
-};
-
-constexpr BackendKind kBackends[] = {
-    {"egl", make_egl_backend, false},
-    {"glx", make_glx_backend, false},
-    {"osmesa", make_osmesa_backend, true},
-};
-
-const BackendKind &chosen_kind() {
-    const char *name = std::getenv("GLREMOTE_BACKEND");
-    if (name == nullptr || *name == '\0') name = "egl";
-    for (const BackendKind &kind : kBackends)
-        if (std::strcmp(kind.name, name) == 0) return kind;
-    fatal("GLREMOTE_BACKEND: unknown back end '%s' (this build has: egl, glx, osmesa)", name);
-}
-
-}  // namespace
-
-bool backend_needs_gl_entries() {
-    static const bool needs = chosen_kind().needs_gl_entries;
-    return needs;
-}
-
-Backend &backend() {
-    static Backend *chosen = nullptr;
-    static std::once_flag once;
-    std::call_once(once, [] {
-        const BackendKind &kind = chosen_kind();
-        std::string error;
-        std::unique_ptr<Backend> made = kind.make(error);
-        if (!made) fatal("back end %s: %s", kind.name, error.c_str());
-        stats().set_backend(made->description().c_str());
-        chosen = made.release();  // never destroyed: exit handlers may still draw
-    });
-    return *chosen;
-}
-
-}  // namespace glr
 
 __attribute__((constructor)) static void glremote_start() {
     // The frame thread and the program's threads share displays (the glx back end's, glremote's
