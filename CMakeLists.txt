@@ -58,6 +58,8 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
 find_package(Threads REQUIRED)
+# JSON: volren --serve's messages, spyglass's state dumps (a header-only Debian package).
+find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 include(CTest)

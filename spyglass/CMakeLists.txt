@@ -2,8 +2,9 @@
 # from the same model as the loader, and the spyglass launcher beside it.
 set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated")
 glgen_generate(spyglass EMIT spyglass OUT_DIR "${gen}"
-  OUTPUTS "${gen}/spy_types.h" "${gen}/spy_wrappers.c" "${gen}/spy_enums.c"
-  ARGS --api gl --api glx --api egl --api osmesa)
+  OUTPUTS "${gen}/spy_types.h" "${gen}/spy_wrappers.c" "${gen}/spy_enums.c" "${gen}/spy_states.c"
+  ARGS --api gl --api glx --api egl --api osmesa --state-table ${PROJECT_SOURCE_DIR}/registry/gl_state.xml
+  DEPENDS ${PROJECT_SOURCE_DIR}/registry/gl_state.xml)
 
 # Everything but the process hooks (init: constructor and exit/exec; signals):
 # the formatter's fuzzer links these into a program of its own.
@@ -11,14 +12,14 @@ set(SPYGLASS_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/shim/config.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/format.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shim/output.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/resolve.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shim/special.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/trace.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/shim/signal_stack.cpp
-  "${gen}/spy_wrappers.c" "${gen}/spy_enums.c" CACHE INTERNAL "")
+  ${CMAKE_CURRENT_SOURCE_DIR}/shim/signal_stack.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/state_dump.cpp
+  "${gen}/spy_wrappers.c" "${gen}/spy_enums.c" "${gen}/spy_states.c" CACHE INTERNAL "")
 set(SPYGLASS_GENERATED_DIR "${gen}" CACHE INTERNAL "")
 add_library(spyglass_shim SHARED ${SPYGLASS_CORE_SOURCES} shim/init.cpp shim/exec.cpp shim/dl.cpp shim/signals.cpp)
 add_dependencies(spyglass_shim spyglass_generate)
 preloaded_library_sanitizers(spyglass_shim)
 target_include_directories(spyglass_shim PRIVATE shim "${gen}")
-target_link_libraries(spyglass_shim PRIVATE gl_dlsym ${CMAKE_DL_LIBS} Threads::Threads)
+target_link_libraries(spyglass_shim PRIVATE gl_dlsym nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_options(spyglass_shim PRIVATE ${PROJECT_WARNINGS})
 # The generated wrappers use every registry signature as written.
 set_source_files_properties("${gen}/spy_wrappers.c" PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
@@ -34,8 +35,8 @@ add_library(spyglass_options STATIC launcher/options.cpp)
 target_link_libraries(spyglass_options PUBLIC preload_launcher)
 target_include_directories(spyglass_options PUBLIC launcher)
 target_compile_options(spyglass_options PRIVATE ${PROJECT_WARNINGS})
-add_executable(spyglass_launcher launcher/spyglass.cpp)
-target_link_libraries(spyglass_launcher PRIVATE spyglass_options)
+add_executable(spyglass_launcher launcher/spyglass.cpp launcher/state_diff.cpp)
+target_link_libraries(spyglass_launcher PRIVATE spyglass_options nlohmann_json::nlohmann_json)
 set_target_properties(spyglass_launcher PROPERTIES OUTPUT_NAME spyglass)
 target_compile_options(spyglass_launcher PRIVATE ${PROJECT_WARNINGS})
 add_dependencies(spyglass_launcher spyglass_shim)

@@ -86,7 +86,6 @@ target_compile_options(volren_parallel PRIVATE ${PROJECT_WARNINGS})
 # frame stream, nlohmann-json reads and writes its messages, libturbojpeg
 # encodes the frames.
 find_package(Boost 1.74 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 set(viewer_page_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_page.cpp)
 add_custom_command(OUTPUT ${viewer_page_cpp}
   COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/src/serve/page.html -DOUTPUT=${viewer_page_cpp}

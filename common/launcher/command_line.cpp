@@ -77,7 +77,8 @@ void add_flag(CLI::App &app, const std::string &name, bool &value, const std::st
     as_flag(app.add_flag(name, value, help));
 }
 
-std::optional<std::vector<std::string>> parse(CLI::App &app, int argc, char **argv, const char *usage) {
+std::optional<std::vector<std::string>> parse(CLI::App &app, int argc, char **argv, const char *usage,
+                                              const std::function<bool()> &program_needed) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success &e) {  // --help, --version: printed to stdout
@@ -88,6 +89,10 @@ std::optional<std::vector<std::string>> parse(CLI::App &app, int argc, char **ar
     }
     const std::vector<std::string> rest = app.remaining();
     reject_empty_values(app, {argv + 1, argv + argc - rest.size()});
+    if (program_needed && !program_needed()) {
+        if (!rest.empty()) fail(rest.front(), "no PROGRAM goes with this option");
+        return std::vector<std::string>{};
+    }
     return program_and_args(rest, usage);
 }
 

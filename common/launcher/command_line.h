@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +29,9 @@ void add_value(CLI::App &app, const std::string &name, T &value, const std::stri
 extern const CLI::Validator kNonEmptyPath;
 
 // Parses; PROGRAM and its arguments, or nullopt after --help or --version. Throws
-// LauncherError.
-std::optional<std::vector<std::string>> parse(CLI::App &app, int argc, char **argv, const char *usage);
+// LauncherError. `program_needed`, asked after parsing: false where the options given run
+// no program (spyglass --diff), and then none may be given.
+std::optional<std::vector<std::string>> parse(CLI::App &app, int argc, char **argv, const char *usage,
+                                              const std::function<bool()> &program_needed = {});
 
 }  // namespace launcher

@@ -9,6 +9,7 @@ import time
 from .errors import GenError, one_line
 from .parse import parse
 from .select import DEFAULT_APIS, select
+from .state_table import parse_state_table
 
 EMITTERS = {}
 
@@ -72,6 +73,8 @@ def build_parser():
     p.add_argument("--gles-extensions", action="store_true",
                    help="with --api gl: also the extensions the registry lists for GL ES only, "
                         "as GL units (as GLEW 2.2 has them)")
+    p.add_argument("--state-table", metavar="FILE",
+                   help="spyglass: the glGet state table (registry/gl_state.xml) to emit as spy_states.c")
     p.add_argument("--dump-model", metavar="FILE", help="write the parsed model as JSON")
     p.add_argument("--timing", action="store_true", help="print the time of each stage")
     return p
@@ -107,6 +110,9 @@ def run(argv):
         emitter = _emitter(name)
         if name == "loader":
             emitter(sel, load_all_gl=args.load_all_gl).write(args.out_dir)
+        elif name == "spyglass":
+            states = parse_state_table(args.state_table, registry) if args.state_table else None
+            emitter(sel, state_table=states).write(args.out_dir)
         else:
             emitter(sel).write(args.out_dir)
     t3 = time.perf_counter()

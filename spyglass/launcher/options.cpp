@@ -24,6 +24,18 @@ const CLI::Validator kGlob(
     },
     "");
 
+constexpr unsigned long kMaxCall = 1000000000000UL;
+
+const CLI::Validator kCallNumber(
+    [](std::string &text) -> std::string {
+        const std::string why = "'" + text + "' is not an integer from 1 to " + std::to_string(kMaxCall);
+        if (text.empty() || text.size() > 13 || text.find_first_not_of("0123456789") != std::string::npos)
+            return why;
+        const unsigned long n = std::stoul(text);
+        return n < 1 || n > kMaxCall ? why : std::string{};
+    },
+    "");
+
 const CLI::Validator kFrameCount(
     [](std::string &text) -> std::string {
         const std::string why = "'" + text + "' is not an integer from 0 to " + std::to_string(kMaxFrames);
@@ -70,6 +82,16 @@ void define_options(CLI::App &app, Options &opts) {
     add_flag(app, "--no-trace", opts.no_trace, "Print no calls; --stats and error checks still run");
     add_flag(app, "--nested", opts.nested,
              "Also print the calls a GL library makes inside a traced call, marked '// nested'");
+    add_value(app, "--dump-state-at", opts.dump_state_at,
+              "Before the program's call N (the trace's Nth line, counted across threads), write the GL state "
+              "its context answers to --state-output as JSON",
+              "N", kCallNumber);
+    add_value(app, "--state-output", opts.state_output, "Where --dump-state-at writes (default: state.json)", "FILE",
+              kNonEmptyPath);
+    app.add_option("--diff", opts.diff, "Name each key that differs between two --dump-state-at files, and exit")
+        ->type_name("A.json B.json")
+        ->expected(2)
+        ->check(kNonEmptyPath);
     add_value(app, "--shim", opts.shim, "Preload this libspyglass.so instead of the one found", "PATH", kNonEmptyPath);
 }
 
@@ -81,7 +103,8 @@ std::optional<Options> parse_options(int argc, char **argv) {
                  "libspyglass.so and execs PROGRAM. Everything from PROGRAM (or after --) is PROGRAM's.",
                  "spyglass");
     define_options(app, opts);
-    std::optional<std::vector<std::string>> command = launcher::parse(app, argc, argv, kUsage);
+    std::optional<std::vector<std::string>> command =
+        launcher::parse(app, argc, argv, kUsage, [&opts] { return opts.diff.empty(); });
     if (!command) return std::nullopt;
     opts.command = std::move(*command);
     return opts;

@@ -8,7 +8,7 @@
 #include "launch_error.h"
 
 constexpr const char *kVersion = "spyglass 0.1.0";
-constexpr const char *kUsage = "spyglass [options] [--] PROGRAM [ARGS...]";
+constexpr const char *kUsage = "spyglass [options] [--] PROGRAM [ARGS...]  |  spyglass --diff A.json B.json";
 
 struct Options {
     std::string output;  // empty: the shim writes to stderr
@@ -24,6 +24,9 @@ struct Options {
     bool no_follow = false;
     bool no_trace = false;
     bool nested = false;
+    unsigned long dump_state_at = 0;  // 0: none
+    std::string state_output = "state.json";
+    std::vector<std::string> diff;    // --diff A B: no program is run
     std::string shim;
     std::vector<std::string> command;  // PROGRAM ARGS...
 };

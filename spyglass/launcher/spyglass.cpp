@@ -1,6 +1,7 @@
 // spyglass: the launcher of the OpenGL call tracer.
 //
 //   spyglass [options] [--] PROGRAM [ARGS...]
+//   spyglass --diff A.json B.json
 //
 // Turns the command-line options into SPYGLASS_* environment variables (the protocol the
 // shim reads, see README.md), puts libspyglass.so first in LD_PRELOAD and execs PROGRAM.
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "preload.h"
+#include "state_diff.h"
 
 namespace {
 
@@ -37,6 +39,8 @@ EnvVars spyglass_environment(const Options &opts) {
         {"SPYGLASS_FOLLOW", flag(!opts.no_follow)},
         {"SPYGLASS_TRACE", flag(!opts.no_trace)},
         {"SPYGLASS_NESTED", flag(opts.nested)},
+        {"SPYGLASS_DUMP_STATE_AT", std::to_string(opts.dump_state_at)},
+        {"SPYGLASS_STATE_OUTPUT", launcher::absolute_path("--state-output", opts.state_output)},
         // The shim's own bookkeeping: empty starts a new traced session.
         {"SPYGLASS_OWNER_PID", ""},
         {"SPYGLASS_STARTED", ""},
@@ -49,6 +53,7 @@ int main(int argc, char **argv) {
     try {
         const std::optional<Options> opts = parse_options(argc, argv);
         if (!opts) return 0;
+        if (!opts->diff.empty()) return diff_state_dumps(opts->diff[0], opts->diff[1], std::cout);
         EnvVars environment = spyglass_environment(*opts);
         // --shim, else $SPYGLASS_SHIM, else the first libspyglass.so found next to the launcher.
         const std::string shim = launcher::find_library(

@@ -59,6 +59,10 @@ void load_config() {
   c.excludes = globs("SPYGLASS_EXCLUDE");
   const char *frames = std::getenv("SPYGLASS_FRAMES");
   c.frames = frames ? std::atol(frames) : 0;
+  const char *dump_at = std::getenv("SPYGLASS_DUMP_STATE_AT");
+  c.dump_state_at = dump_at ? std::atol(dump_at) : 0;
+  const char *state_output = std::getenv("SPYGLASS_STATE_OUTPUT");
+  c.state_output = state_output && *state_output ? state_output : "state.json";
 }
 
 // Decided once per command, so a wrapper tests one byte per call.
@@ -83,7 +87,9 @@ void apply_states() {
     // calls inside it is not taken for the program's (below, when any is chosen).
     if (!chosen)
       state |= SPY_S_DEPTH;
-    any_chosen |= chosen && (state & ~(SPY_S_DEPTH | SPY_S_BREAK));
+    if (c.dump_state_at > 0)  // every call numbered, printed or not
+      state |= SPY_S_COUNT;
+    any_chosen |= (chosen && (state & ~(SPY_S_DEPTH | SPY_S_BREAK | SPY_S_COUNT))) || (state & SPY_S_COUNT);
     spy_state[i] = state;
   }
   if (!any_chosen)  // nothing is printed or counted: no call needs to be seen

@@ -69,6 +69,7 @@ void finish_trace() {
   close_open_line_for_signal(0);  // an exit from inside a call (a callback's)
   if (config().stats)
     print_stats();
+  report_unreached_dump();
   flush_output();
 }
 

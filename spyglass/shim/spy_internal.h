@@ -18,6 +18,8 @@ struct Config {
   bool deterministic = false, follow = true, trace = true, nested = false;
   std::vector<std::string> breaks, filters, excludes;
   long frames = 0;     // 0: unlimited
+  long dump_state_at = 0;    // --dump-state-at: the call whose state is written (0: none)
+  std::string state_output;  // --state-output
 };
 const Config &config();
 void load_config();
@@ -76,6 +78,20 @@ void enable_stats();
 double tick_ns();
 bool take_pending_error(unsigned *error);
 void close_open_line_for_signal(int sig);  // sig 0: an exit inside a call
+
+// Takes the errors GL holds for the program into the thread's pending list, which the
+// glGetError wrapper hands back first: a query of the shim's own can then read its own.
+// false inside glBegin/glEnd, where asking glGetError is itself an error.
+bool hold_program_errors();
+// The errors held for the program, oldest first (what its next glGetError calls answer).
+std::vector<unsigned> held_errors();
+int thread_number();  // the calling thread's number in the trace (1: the first)
+
+// state_dump.cpp: --dump-state-at N: before the program's call N (counted from 1 across
+// threads in trace order, a GL library's nested calls left out) the state its context
+// answers, as JSON; at exit, a word if the program never made call N.
+void count_call(unsigned command, const spy_arg *args);
+void report_unreached_dump();
 
 // signals.cpp: flush on the signals that end a process, keep the application's handlers
 void install_signal_handlers();

@@ -84,10 +84,27 @@ extern const unsigned spy_gl_enum_count;
 
 /* SPY_S_DEPTH: neither printed nor counted, but seen, so that the calls a
    library makes inside it are known as the library's (with --filter). */
-enum spy_state_bit { SPY_S_PRINT = 1, SPY_S_STATS = 2, SPY_S_ERRORS = 4, SPY_S_BREAK = 8, SPY_S_DEPTH = 16 };
+enum spy_state_bit { SPY_S_PRINT = 1, SPY_S_STATS = 2, SPY_S_ERRORS = 4, SPY_S_BREAK = 8, SPY_S_DEPTH = 16,
+                     SPY_S_COUNT = 64 /* numbered, for --dump-state-at */ };
 /* A call's state when an object that exports spyglass_gl_interposer made it (glremote):
  * not the program's call at all, not even seen (the thread is not counted as the program's). */
 #define SPY_S_UNTRACED 32
+
+/* One state glGet answers (registry/gl_state.xml): how it is asked and printed, and how
+   many values it has: `count`, or (0) the value of spy_states[count_state]. */
+enum spy_state_type {
+  SPY_STATE_BOOL, SPY_STATE_INT, SPY_STATE_ENUM, SPY_STATE_BITMASK, SPY_STATE_NAME, SPY_STATE_INT64, SPY_STATE_FLOAT
+};
+struct spy_state_entry {
+  const char *name;
+  uint32_t pname;
+  unsigned char type;  /* enum spy_state_type */
+  unsigned char count;
+  short count_state;
+  const char *table;   /* the specification's table it belongs to */
+};
+extern const struct spy_state_entry spy_states[]; /* generated: spy_states.c */
+extern const unsigned spy_state_count;
 
 /* What spy_begin leaves for spy_end. */
 struct spy_call {

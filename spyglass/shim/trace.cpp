@@ -297,6 +297,29 @@ void end_frame() {
 
 }  // namespace
 
+bool hold_program_errors() {
+  ThreadState &t = current();
+  if (t.in_begin_end)
+    return false;
+  // GL holds at most one error per kind; a few more reads than kinds end it anyway.
+  for (int i = 0; i < 16; ++i) {
+    unsigned error = real_gl_get_error();
+    if (error == 0)
+      break;
+    if (t.npending < kMaxPending)
+      t.pending[t.npending++] = error;
+  }
+  return true;
+}
+
+std::vector<unsigned> held_errors() {
+  const ThreadState &t = thread_state;
+  return std::vector<unsigned>(t.pending, t.pending + t.npending);
+}
+
+int thread_number() { return current().id; }
+
+
 uint64_t ticks() { return __rdtsc(); }
 
 // The time-stamp counter's rate, measured against the monotonic clock over
@@ -434,7 +457,9 @@ void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, con
   }
   call->state = state;
   call->command = command;
-  if (state == SPY_S_DEPTH)  // left out by a filter: only seen
+  if (state & SPY_S_COUNT)
+    count_call(command, args);
+  if ((state & ~SPY_S_COUNT) == SPY_S_DEPTH)  // left out by a filter: only seen
     return;
   call->args = args;
   call->line = -1;
@@ -452,7 +477,7 @@ void spy_end(struct spy_call *call, const spy_arg *result) {
   unsigned char state = call->state;
   if (state == SPY_S_UNTRACED)
     return;
-  if (state == SPY_S_DEPTH) {  // left out by a filter, but frames still end
+  if ((state & ~SPY_S_COUNT) == SPY_S_DEPTH) {  // left out by a filter, but frames still end
     ThreadState &t = thread_state;
     if (t.depth > 0)
       --t.depth;

@@ -4,10 +4,11 @@ add_subdirectory(programs)
 
 set(spy_cases osmesa_golden osmesa_record nested dlopen value_formats transparent_errors symbolize crash threads fork exec
     breakpoint breakpoint_without_debugger filter stats osmesa_frames glx egl eglinfo no_gl launcher_errors killed killed_stats own_handlers
-    robustness claims cancelled_thread)
+    robustness claims cancelled_thread state_dump)
 set(spy_runner ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.py
     --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs
-    --golden ${PROJECT_SOURCE_DIR}/tests/golden --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+    --golden ${PROJECT_SOURCE_DIR}/tests/golden --work ${CMAKE_CURRENT_BINARY_DIR}/work
+    --state-table ${PROJECT_SOURCE_DIR}/registry/gl_state.xml)
 foreach(file IN LISTS GLGEN_REGISTRY_FILES)
   list(APPEND spy_runner --registry ${file})
 endforeach()

@@ -8,12 +8,14 @@ import argparse
 import collections
 import difflib
 import glob
+import json
 import os
 import re
 import shutil
 import signal
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracle"))
 import registry  # noqa: E402
@@ -549,6 +551,109 @@ def case_cancelled_thread(r):
         check(any(", 1, 0, 1);" in l for l in clear_color_lines(text)), "the thread's calls are traced")
 
 
+def strict_json(path):
+    """A --dump-state-at file, parsed as strict JSON: NaN and Infinity are refused."""
+    def refuse(name):
+        raise Failure(f"{path}: {name} is not JSON")
+    with open(path, encoding="utf-8") as f:
+        return json.load(f, parse_constant=refuse)
+
+
+def state_table_names(path, table_prefix=""):
+    """The state names of registry/gl_state.xml (of the tables whose name starts with
+    table_prefix), read here with xml.etree."""
+    return [node.get("name") for table in ET.parse(path).getroot().iter("table")
+            if table.get("name").startswith(table_prefix) for node in table.iter("state")]
+
+
+def check_dump(r, dump, number, profile):
+    """The state before the program's second glViewport: what its earlier calls set."""
+    call = dump["call"]
+    check(call["number"] == number and call["command"] == "glViewport" and
+          call["text"].startswith("glViewport(5, 6, 50, 60)"), f"{profile}: the dump's call is {call}")
+    state = dump["state"]
+    check(list(state) == state_table_names(r.args.state_table),
+          f"{profile}: the dump's keys are not the state table's, in order")
+    want = {"GL_VIEWPORT": [1, 2, 30, 40], "GL_BLEND": True, "GL_BLEND_SRC_RGB": "GL_SRC_ALPHA",
+            "GL_BLEND_DST_RGB": "GL_ONE_MINUS_SRC_ALPHA", "GL_COLOR_CLEAR_VALUE": [0.25, 0.5, 0.75, 1.0],
+            "GL_DEPTH_TEST": False, "GL_DEPTH_FUNC": "GL_LESS", "GL_PACK_ALIGNMENT": 4}
+    for name, value in want.items():
+        check(state[name] == value, f"{profile}: {name} is {state[name]!r}, the program set {value!r}")
+    check(dump["pending_errors"] == ["GL_INVALID_ENUM"],
+          f"{profile}: pending errors {dump['pending_errors']}, the program left GL_INVALID_ENUM")
+    check("count_mismatches" not in dump,
+          f"{profile}: the driver wrote other counts than the table's: {dump.get('count_mismatches')}")
+    errors = [name for name, value in state.items() if isinstance(value, dict)]
+    # A compatibility context answers every state of the table. A core one refuses only
+    # state of the compatibility profile's (the table's last), at least glIsEnabled's
+    # GL_TEXTURE_2D: Mesa 22 still answers the others (GL_MATRIX_MODE, ...) in core.
+    if profile == "core":
+        compat_only = state_table_names(r.args.state_table, "Compatibility profile only")
+        check(errors and set(errors) <= set(compat_only), f"core: the context refused {errors}")
+        check(state["GL_TEXTURE_2D"] == {"error": "GL_INVALID_ENUM"}, f"core: GL_TEXTURE_2D is {state['GL_TEXTURE_2D']}")
+    else:
+        check(errors == [], f"compat: the context refused {errors}")
+        check(state["GL_MATRIX_MODE"] == "GL_MODELVIEW", f"compat: GL_MATRIX_MODE is {state['GL_MATRIX_MODE']}")
+    return errors
+
+
+def case_state_dump(r):
+    """--dump-state-at N writes, before the program's call N (the Nth call of its own
+    record), the state its context answers, as strict JSON: the values its earlier calls
+    set, its pending error, an error beside a query the context refuses, and every state
+    of the table with the count the driver writes. Nothing the program sees or the trace
+    shows changes. --diff of the dumps before and after one glViewport names that key alone."""
+    program = r.program("state_scene")
+    for profile in ("compat", "core"):
+        direct = r.run([program, profile], traced=False)
+        check(direct.returncode == 0 and "first error: 0x0500" in direct.stdout, f"{profile}: {direct.stdout}")
+        result, text, record = r.trace_and_record([program, profile], ["--deterministic"])
+        check_against_record(r, record, text)
+        names = [line.split()[2] for line in record.splitlines()]
+        second = [i for i, name in enumerate(names, 1) if name == "glViewport"][1]
+        paths = {}
+        for number, options in ((second, []), (second, ["--no-errors"]), (second + 1, [])):
+            path = os.path.join(r.work, f"state-{profile}-{number}{'-'.join(options)}.json")
+            dumped, dumped_text = r.trace([program, profile], ["--deterministic", "--dump-state-at", str(number),
+                                                               "--state-output", path, *options])
+            check(dumped.returncode == 0, f"{profile}: exit {dumped.returncode}: {dumped.stderr}")
+            check(dumped.stdout == direct.stdout, f"{profile} {options}: the program saw other results with "
+                                                  f"the dump:\n{dumped.stdout}---\n{direct.stdout}")
+            if not options:
+                check(dumped_text == text, f"{profile}: the trace differs with --dump-state-at")
+            paths[number, tuple(options)] = path
+        errors = check_dump(r, strict_json(paths[second, ()]), second, profile)
+        check_dump(r, strict_json(paths[second, ("--no-errors",)]), second, profile)
+        diff = subprocess.run([r.args.launcher, "--diff", paths[second, ()], paths[second + 1, ()]],
+                              capture_output=True, text=True, timeout=30)
+        named = [line.split(":")[0] for line in diff.stdout.splitlines()]
+        check(diff.returncode == 1 and named == ["state.GL_VIEWPORT"],
+              f"{profile}: --diff across one glViewport: exit {diff.returncode}, named {named}")
+        before, after = (json.loads(side) for side in diff.stdout.split(":", 1)[1].split(" -> "))
+        check((before, after) == ([1, 2, 30, 40], [5, 6, 50, 60]), f"{profile}: --diff shows {diff.stdout!r}")
+        same = subprocess.run([r.args.launcher, "--diff", paths[second, ()], paths[second, ("--no-errors",)]],
+                              capture_output=True, text=True, timeout=30)
+        check(same.returncode == 0 and same.stdout == "", f"{profile}: --diff of equal states: {same.stdout}")
+        print(f"{profile}: the state before call {second} of {len(names)}: {len(dump_keys(paths[second, ()]))} "
+              f"values, {len(errors)} refused by the context ({', '.join(errors[:4])}...)")
+
+    beyond = os.path.join(r.work, "never.json")
+    late, _ = r.trace([program], ["--dump-state-at", "100000", "--state-output", beyond])
+    check(late.returncode == 0 and "--dump-state-at 100000: the program made" in late.stderr,
+          f"a call the program never makes: {late.stderr}")
+    for argv, where in ((["--dump-state-at", "0", "--", program], "--dump-state-at"),
+                        (["--diff", r.args.state_table, r.args.state_table], "--diff"),
+                        (["--diff", paths[second, ()], paths[second, ()], program], "--diff")):
+        bad = subprocess.run([r.args.launcher, *argv], capture_output=True, text=True, timeout=30)
+        lines = bad.stderr.splitlines()
+        check(bad.returncode == 2 and len(lines) == 1 and lines[0].startswith(f"spyglass: error: {where}"),
+              f"spyglass {' '.join(argv)}: exit {bad.returncode}, {bad.stderr!r}")
+
+
+def dump_keys(path):
+    return strict_json(path)["state"]
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
@@ -560,6 +665,7 @@ def main():
     p.add_argument("--work", required=True)
     p.add_argument("--registry", action="append", required=True,
                    help="a registry XML file whose enums name values (repeatable)")
+    p.add_argument("--state-table", required=True, help="registry/gl_state.xml")
     p.add_argument("--update", action="store_true", help="rewrite golden traces")
     p.add_argument("case", choices=sorted(CASES))
     args = p.parse_args()

@@ -28,6 +28,7 @@ function(spy_program name)
 endfunction()
 
 spy_program(osmesa_calls PkgConfig::OSMESA)
+spy_program(state_scene PkgConfig::OSMESA)
 spy_program(debug_callback PkgConfig::OSMESA)
 spy_program(robustness PkgConfig::OSMESA)
 # Loads GL with dlopen only: X11 is its one GL-free link.

@@ -1,0 +1,180 @@
+// --dump-state-at N: the program's calls numbered from 1 across its threads in the order
+// they begin (the trace's order; a GL library's nested calls are not the program's), and
+// before call N runs, the state its context answers for every entry of spy_states
+// (registry/gl_state.xml), asked on the program's own thread, as strict JSON.
+//
+// Transparent: the errors GL holds for the program are taken first and handed back by the
+// glGetError wrapper as if GL still held them; every query's own error is the query's,
+// reported beside it. Only glGet* is called, which changes no state.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "spy_internal.h"
+
+namespace spy {
+namespace {
+
+constexpr unsigned kGlVendor = 0x1F00, kGlRenderer = 0x1F01, kGlVersion = 0x1F02;
+
+std::atomic<long> calls_made{0};
+
+// A real GL function, never the wrapper: the dump's own calls are not traced.
+template <typename Fn>
+Fn real(const char *name) {
+  const int index = find_command(name);
+  return index < 0 ? nullptr : reinterpret_cast<Fn>(SPY_REAL(index));
+}
+
+struct Getters {
+  unsigned (*GetError)() = real<unsigned (*)()>("glGetError");
+  void (*GetBooleanv)(unsigned, unsigned char *) = real<void (*)(unsigned, unsigned char *)>("glGetBooleanv");
+  void (*GetIntegerv)(unsigned, int *) = real<void (*)(unsigned, int *)>("glGetIntegerv");
+  void (*GetInteger64v)(unsigned, int64_t *) = real<void (*)(unsigned, int64_t *)>("glGetInteger64v");
+  void (*GetFloatv)(unsigned, float *) = real<void (*)(unsigned, float *)>("glGetFloatv");
+  const char *(*GetString)(unsigned) = real<const char *(*)(unsigned)>("glGetString");
+};
+
+const char *error_name(unsigned error) {
+  const char *name = gl_enum_name(error);
+  return name ? name : "unknown GL error";
+}
+
+// JSON has no NaN or infinity: such values are written as strings.
+nlohmann::ordered_json number(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  return v;
+}
+
+// One state's values, asked with `get` into a buffer filled with `pattern` first, so that
+// how many the driver wrote shows (`written`); the first `count` of them, each converted.
+template <typename T, typename Convert>
+nlohmann::ordered_json values_of(void (*get)(unsigned, T *), unsigned pname, T pattern, int count, int &written,
+                                 Convert convert) {
+  constexpr int kRoom = 64;
+  T v[kRoom];
+  std::fill(v, v + kRoom, pattern);
+  get(pname, v);
+  written = 0;
+  for (int i = 0; i < kRoom; ++i)
+    if (std::memcmp(&v[i], &pattern, sizeof pattern) != 0) written = i + 1;
+  nlohmann::ordered_json values = nlohmann::ordered_json::array();
+  for (int i = 0; i < count; ++i) values.push_back(convert(v[i]));
+  return values;
+}
+
+nlohmann::ordered_json ask(const Getters &gl, const spy_state_entry &s, int count, int &written) {
+  using json = nlohmann::ordered_json;
+  json values;
+  switch (s.type) {
+  case SPY_STATE_BOOL:
+    values = values_of<unsigned char>(gl.GetBooleanv, s.pname, 0xA5, count, written,
+                                      [](unsigned char v) { return json(v != 0); });
+    break;
+  case SPY_STATE_INT64:
+    values = values_of<int64_t>(gl.GetInteger64v, s.pname, INT64_C(0x5A5A5A5A5A5A5A5A), count, written,
+                                [](int64_t v) { return json(v); });
+    break;
+  case SPY_STATE_FLOAT:
+    values = values_of<float>(gl.GetFloatv, s.pname, -12345.678f, count, written, number);
+    break;
+  default:  // int, enum, bitmask, name
+    values = values_of<int>(gl.GetIntegerv, s.pname, 0x5A5A5A5A, count, written, [&s](int v) {
+      const char *name = s.type == SPY_STATE_ENUM && v != 0 ? gl_enum_name(static_cast<uint32_t>(v)) : nullptr;
+      return name ? json(name) : json(v);
+    });
+  }
+  if (count == 1 && s.count == 1) return values[0];
+  return values;
+}
+
+nlohmann::ordered_json context_state(const Getters &gl, nlohmann::ordered_json &mismatches) {
+  using json = nlohmann::ordered_json;
+  json state = json::object();
+  std::vector<long> single(spy_state_count, -1);  // each single int state's value, for counts
+  for (unsigned i = 0; i < spy_state_count; ++i) {
+    const spy_state_entry &s = spy_states[i];
+    int count = s.count;
+    if (count == 0) {
+      const long counted = s.count_state >= 0 ? single[static_cast<unsigned>(s.count_state)] : -1;
+      if (counted < 0) {
+        state[s.name] = {{"error", std::string("its count, ") + spy_states[s.count_state].name + ", is unknown"}};
+        continue;
+      }
+      count = static_cast<int>(std::min<long>(counted, 64));
+    }
+    int written = 0;
+    json values = ask(gl, s, count, written);
+    const unsigned error = gl.GetError();
+    if (error != 0) {
+      state[s.name] = {{"error", error_name(error)}};
+      continue;
+    }
+    if (s.count == 1 && s.type == SPY_STATE_INT) single[i] = values.get<long>();
+    state[s.name] = values;
+    if (written != count) mismatches[s.name] = {{"table", count}, {"written", written}};
+  }
+  return state;
+}
+
+void write_dump(unsigned command, const spy_arg *args, long number) {
+  using json = nlohmann::ordered_json;
+  static const Getters gl;
+  Line call_text;
+  format_call(call_text, command, args);
+  json dump = {{"version", 1},
+               {"call", {{"number", number},
+                         {"thread", thread_number()},
+                         {"command", spy_commands[command].name},
+                         {"text", std::string(call_text.text, call_text.size)}}}};
+  if (!hold_program_errors()) {
+    dump["context"] = nullptr;
+    dump["why"] = "inside glBegin/glEnd, where GL answers no query";
+  } else if (const char *version = gl.GetString ? gl.GetString(kGlVersion) : nullptr) {
+    dump["context"] = {{"version", version},
+                       {"renderer", gl.GetString(kGlRenderer) ? gl.GetString(kGlRenderer) : ""},
+                       {"vendor", gl.GetString(kGlVendor) ? gl.GetString(kGlVendor) : ""}};
+    json pending = json::array();
+    for (unsigned error : held_errors()) pending.push_back(error_name(error));
+    dump["pending_errors"] = pending;
+    json mismatches = json::object();
+    dump["state"] = context_state(gl, mismatches);
+    if (!mismatches.empty()) dump["count_mismatches"] = mismatches;
+  } else {
+    gl.GetError();  // glGetString's, without a context (if it set one)
+    dump["context"] = nullptr;
+    dump["why"] = "no GL context is current on the calling thread";
+  }
+  const std::string &path = config().state_output;
+  std::ofstream out(path);
+  out << dump.dump(1) << '\n';
+  if (!out) {
+    std::fprintf(stderr, "spyglass: error: --state-output %s: cannot be written\n", path.c_str());
+    return;
+  }
+  std::fprintf(stderr, "spyglass: the state before call %ld (%s) is in %s\n", number, spy_commands[command].name,
+               path.c_str());
+}
+
+}  // namespace
+
+void count_call(unsigned command, const spy_arg *args) {
+  const long number = calls_made.fetch_add(1, std::memory_order_relaxed) + 1;
+  if (number == config().dump_state_at) write_dump(command, args, number);
+}
+
+void report_unreached_dump() {
+  const long made = calls_made.load();
+  if (config().dump_state_at > made)
+    std::fprintf(stderr, "spyglass: --dump-state-at %ld: the program made %ld calls; no state was written\n",
+                 config().dump_state_at, made);
+}
+
+}  // namespace spy
