@@ -2,6 +2,7 @@
 // each thread.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -40,6 +41,10 @@ Current &current();
 
 // The context behind a GLXContext handle, or nullptr if it is none of glremote's.
 Context *find_context(GLXContext handle);
+
+// Whether a framebuffer of any context in `group` passes `test` (its objects are shared in
+// the group). With the registry lock held.
+bool group_has_framebuffer(const ShareGroup *group, const std::function<bool(const Framebuffer &)> &test);
 
 // Shows the current drawable's front buffer in its window if the program draws into it (a
 // single-buffered drawable, or GL_FRONT as the draw buffer): at glFlush, glFinish,

@@ -35,6 +35,11 @@ class Framebuffer {
     // The owning context, current nowhere, is about to go: its objects go with it, not
     // through GL. Returns once the frames read from our renderbuffers have been shown.
     void abandon();
+    // Whether `name` is one of our renderbuffers, or of our pixel buffer objects.
+    bool owns_renderbuffer(GLuint name) const {
+        return name != 0 && (name == color_[0] || name == color_[1] || name == depth_stencil_);
+    }
+    bool owns_buffer(GLuint name) const { return name != 0 && pbos_ && pbos_->holds(name); }
     // The pixel buffer objects frames of this framebuffer are read into (made on first use).
     PboRing &pbos() {
         if (!pbos_) pbos_ = std::make_unique<PboRing>();

@@ -3,7 +3,9 @@
 // The drawable is a framebuffer object of glremote's, so the few GL calls that name the
 // default framebuffer or its buffers are answered here: binding 0 binds glremote's object,
 // GL_BACK and GL_FRONT name its attachments, deleting the bound framebuffer binds the
-// drawable's again (and never deletes it), and queries give back what the application set. Everything else goes straight to the back end's GL.
+// drawable's again (and never deletes it), deleting renderbuffers or buffers never deletes
+// glremote's own, and queries give back what the application set. Everything else goes
+// straight to the back end's GL.
 #include <algorithm>
 #include <cstring>
 #include <vector>
@@ -93,6 +95,31 @@ bool is_drawable_framebuffer(const Context &context, GLuint name) {
     return false;
 }
 
+// Of `names`, those that are not objects of glremote's in the current context's share group
+// (a drawable's renderbuffers, the pixel buffers frames are read into): a program that
+// deletes names it never made (1 to 16, say) deletes nothing of the drawables'.
+std::vector<GLuint> program_names(GLsizei n, const GLuint *names, bool (Framebuffer::*ours)(GLuint) const) {
+    std::vector<GLuint> theirs;
+    std::lock_guard lock(registry_lock());
+    const ShareGroup *group = current().context->group.get();
+    for (GLsizei i = 0; i < n; ++i) {
+        const GLuint name = names[i];
+        if (!group_has_framebuffer(group, [&](const Framebuffer &f) { return (f.*ours)(name); }))
+            theirs.push_back(name);
+    }
+    return theirs;
+}
+
+template <typename Delete>
+void delete_program_names(GLsizei n, const GLuint *names, bool (Framebuffer::*ours)(GLuint) const, Delete remove) {
+    if (!current().context || n <= 0 || names == nullptr) {
+        remove(n, names);  // GL's own error, or nothing to do
+        return;
+    }
+    const std::vector<GLuint> theirs = program_names(n, names, ours);
+    remove(static_cast<GLsizei>(theirs.size()), theirs.data());
+}
+
 // GL 4.6, 9.2: deleting the bound framebuffer binds 0 in its place, which here is the drawable's.
 void delete_framebuffers(GLsizei n, const GLuint *names) {
     Current &now = current();
@@ -129,6 +156,19 @@ GLR_GL_EXPORT void glDeleteFramebuffers(GLsizei n, const GLuint *framebuffers) {
 }
 GLR_GL_EXPORT void glDeleteFramebuffersEXT(GLsizei n, const GLuint *framebuffers) {
     delete_framebuffers(n, framebuffers);
+}
+
+GLR_GL_EXPORT void glDeleteRenderbuffers(GLsizei n, const GLuint *renderbuffers) {
+    delete_program_names(n, renderbuffers, &Framebuffer::owns_renderbuffer, gl().DeleteRenderbuffers);
+}
+GLR_GL_EXPORT void glDeleteRenderbuffersEXT(GLsizei n, const GLuint *renderbuffers) {
+    delete_program_names(n, renderbuffers, &Framebuffer::owns_renderbuffer, gl().DeleteRenderbuffers);
+}
+GLR_GL_EXPORT void glDeleteBuffers(GLsizei n, const GLuint *buffers) {
+    delete_program_names(n, buffers, &Framebuffer::owns_buffer, gl().DeleteBuffers);
+}
+GLR_GL_EXPORT void glDeleteBuffersARB(GLsizei n, const GLuint *buffers) {
+    delete_program_names(n, buffers, &Framebuffer::owns_buffer, gl().DeleteBuffers);
 }
 
 GLR_GL_EXPORT void glDrawBuffer(GLenum buf) {
@@ -223,6 +263,10 @@ glr_proc gl_override(const char *name) {
         {"glBindFramebufferEXT", reinterpret_cast<glr_proc>(glBindFramebufferEXT)},
         {"glDeleteFramebuffers", reinterpret_cast<glr_proc>(glDeleteFramebuffers)},
         {"glDeleteFramebuffersEXT", reinterpret_cast<glr_proc>(glDeleteFramebuffersEXT)},
+        {"glDeleteRenderbuffers", reinterpret_cast<glr_proc>(glDeleteRenderbuffers)},
+        {"glDeleteRenderbuffersEXT", reinterpret_cast<glr_proc>(glDeleteRenderbuffersEXT)},
+        {"glDeleteBuffers", reinterpret_cast<glr_proc>(glDeleteBuffers)},
+        {"glDeleteBuffersARB", reinterpret_cast<glr_proc>(glDeleteBuffersARB)},
         {"glDrawBuffer", reinterpret_cast<glr_proc>(glDrawBuffer)},
         {"glDrawBuffers", reinterpret_cast<glr_proc>(glDrawBuffers)},
         {"glDrawBuffersARB", reinterpret_cast<glr_proc>(glDrawBuffers)},

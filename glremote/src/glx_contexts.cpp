@@ -168,6 +168,15 @@ Current &current() {
     return state;
 }
 
+bool group_has_framebuffer(const ShareGroup *group, const std::function<bool(const Framebuffer &)> &test) {
+    for (const auto &context : contexts()) {
+        if (context->group.get() != group) continue;
+        for (const auto &[id, framebuffer] : context->framebuffers)
+            if (test(*framebuffer)) return true;
+    }
+    return false;
+}
+
 Context *find_context(GLXContext handle) {
     for (const auto &context : contexts())
         if (reinterpret_cast<GLXContext>(context.get()) == handle && !context->destroyed) return context.get();

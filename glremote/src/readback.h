@@ -3,6 +3,7 @@
 // once and the pixels are mapped later, on glremote's frame thread (frame_pipeline.h).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <condition_variable>
 #include <mutex>
@@ -29,6 +30,7 @@ class PboRing {
     int acquire();
     void release(int slot);
     GLuint name(int slot) const { return names_[slot]; }
+    bool holds(GLuint name) const { return std::find(names_.begin(), names_.end(), name) != names_.end(); }
     // The objects die with the context's share group instead (the context is gone).
     void abandon() { abandoned_ = true; }
 

@@ -179,6 +179,7 @@ def scene_against_direct(args, work, mode, size, direct_display, glremote, remot
 # is held against the direct double-buffered window of the same scene.
 SCENES = [("double", "256x192", "double"), ("double", "301x77", "double"), ("single", "256x192", "single"),
           ("front", "256x192", "front"), ("delete-bound", "256x192", "delete-bound"),
+          ("delete-foreign", "256x192", "delete-foreign"),
           ("resize", "256x192", "resize"), ("two-windows", "160x120", "two-windows"),
           ("two-threads", "160x120", "two-threads"), ("pbuffer", "256x192", "double"),
           ("pixmap", "256x192", "pixmap")]
@@ -193,7 +194,7 @@ def scenes_against_direct(args, servers, work, options):
             servers.without_glx.display, direct_mode)
         stats = stats_line(stderr)
         check(stderr.count("\n") == 1, f"{mode}, under glremote, messages:\n{stderr}")
-        if mode in ("single", "front"):
+        if mode in ("single", "front", "delete-foreign"):
             # Each of the 3 frames' glFlush shows one (or drops it for a newer one), besides
             # the final glXWaitGL's and the release's: not only those two.
             delivered, dropped, _ = stats_numbers(stats)

@@ -16,6 +16,9 @@
  *   delete-bound double-buffered; before each frame a framebuffer object is made, bound
  *                and deleted with every name from 1 to 16 (which also names the
  *                implementation's own objects under glremote), so that 0 is bound again
+ *   delete-foreign  as front, but before each frame the renderbuffers and buffer objects
+ *                named 1 to 16 are deleted, names the program never made (under glremote,
+ *                those of its drawable and its pixel buffers), which GL ignores
  *   resize       double-buffered, the window resized before each frame (WxH, then
  *                smaller and larger), glViewport to the new size
  *   two-windows  one context drawing two windows in turn
@@ -261,6 +264,18 @@ static void bind_and_delete_a_framebuffer(void) {
   del(16, every);
 }
 
+/* delete-foreign: glDeleteRenderbuffers and glDeleteBuffers of names never made are no-ops. */
+static void delete_names_never_made(void) {
+  typedef void (*Delete)(GLsizei, const GLuint *);
+  Delete renderbuffers = (Delete)glXGetProcAddressARB((const GLubyte *)"glDeleteRenderbuffers");
+  Delete buffers = (Delete)glXGetProcAddressARB((const GLubyte *)"glDeleteBuffers");
+  if (!renderbuffers || !buffers) fail("no glDeleteRenderbuffers or glDeleteBuffers");
+  GLuint every[16];
+  for (GLuint i = 0; i < 16; ++i) every[i] = i + 1;
+  renderbuffers(16, every);
+  buffers(16, every);
+}
+
 int main(int argc, char **argv) {
   int frames = 3, width = 256, height = 192;
   const char *out = NULL, *mode = "double";
@@ -291,10 +306,11 @@ int main(int argc, char **argv) {
 
   const int still = strcmp(mode, "static") == 0;
   const int delete_bound = strcmp(mode, "delete-bound") == 0;
+  const int delete_foreign = strcmp(mode, "delete-foreign") == 0;
   if (strcmp(mode, "double") == 0 || still || single || strcmp(mode, "front") == 0 || strcmp(mode, "resize") == 0 ||
-      delete_bound) {
+      delete_bound || delete_foreign) {
     if (!glXMakeCurrent(display, windows[0].id, windows[0].context)) fail("cannot make the context current");
-    const int front = strcmp(mode, "front") == 0;
+    const int front = strcmp(mode, "front") == 0 || delete_foreign;
     if (front) glDrawBuffer(GL_FRONT);
     for (int frame = 0; frame < frames; ++frame) {
       if (strcmp(mode, "resize") == 0 && frame > 0) {
@@ -302,6 +318,7 @@ int main(int argc, char **argv) {
         resize_window(&windows[0], width * scale[frame % 3] / 100, height * scale[(frame + 1) % 3] / 100);
       }
       if (delete_bound) bind_and_delete_a_framebuffer();
+      if (delete_foreign) delete_names_never_made();
       draw_frame(still ? 0 : frame);
       if (front) draw_mark(frame);
       if (single || front) glFlush();
@@ -335,8 +352,8 @@ int main(int argc, char **argv) {
     }
     for (int i = 0; i < 2; ++i) pthread_join(thread[i], NULL);
   } else {
-    fail("--mode: not double, static, single, front, delete-bound, resize, two-windows, two-threads, pbuffer or "
-         "pixmap");
+    fail("--mode: not double, static, single, front, delete-bound, delete-foreign, resize, two-windows, two-threads, "
+         "pbuffer or pixmap");
   }
   XSync(display, False);
   write_windows(windows, count, out);

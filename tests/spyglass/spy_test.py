@@ -566,34 +566,34 @@ def state_table_names(path, table_prefix=""):
             if table.get("name").startswith(table_prefix) for node in table.iter("state")]
 
 
-def check_dump(r, dump, number, profile):
+def check_dump(r, dump, number, label):
     """The state before the program's second glViewport: what its earlier calls set."""
     call = dump["call"]
     check(call["number"] == number and call["command"] == "glViewport" and
-          call["text"].startswith("glViewport(5, 6, 50, 60)"), f"{profile}: the dump's call is {call}")
+          call["text"].startswith("glViewport(5, 6, 50, 60)"), f"{label}: the dump's call is {call}")
     state = dump["state"]
     check(list(state) == state_table_names(r.args.state_table),
-          f"{profile}: the dump's keys are not the state table's, in order")
+          f"{label}: the dump's keys are not the state table's, in order")
     want = {"GL_VIEWPORT": [1, 2, 30, 40], "GL_BLEND": True, "GL_BLEND_SRC_RGB": "GL_SRC_ALPHA",
             "GL_BLEND_DST_RGB": "GL_ONE_MINUS_SRC_ALPHA", "GL_COLOR_CLEAR_VALUE": [0.25, 0.5, 0.75, 1.0],
             "GL_DEPTH_TEST": False, "GL_DEPTH_FUNC": "GL_LESS", "GL_PACK_ALIGNMENT": 4}
     for name, value in want.items():
-        check(state[name] == value, f"{profile}: {name} is {state[name]!r}, the program set {value!r}")
+        check(state[name] == value, f"{label}: {name} is {state[name]!r}, the program set {value!r}")
     check(dump["pending_errors"] == ["GL_INVALID_ENUM"],
-          f"{profile}: pending errors {dump['pending_errors']}, the program left GL_INVALID_ENUM")
+          f"{label}: pending errors {dump['pending_errors']}, the program left GL_INVALID_ENUM")
     check("count_mismatches" not in dump,
-          f"{profile}: the driver wrote other counts than the table's: {dump.get('count_mismatches')}")
+          f"{label}: the driver wrote other counts than the table's: {dump.get('count_mismatches')}")
     errors = [name for name, value in state.items() if isinstance(value, dict)]
     # A compatibility context answers every state of the table. A core one refuses only
     # state of the compatibility profile's (the table's last), at least glIsEnabled's
     # GL_TEXTURE_2D: Mesa 22 still answers the others (GL_MATRIX_MODE, ...) in core.
-    if profile == "core":
+    if label.endswith("core"):
         compat_only = state_table_names(r.args.state_table, "Compatibility profile only")
-        check(errors and set(errors) <= set(compat_only), f"core: the context refused {errors}")
-        check(state["GL_TEXTURE_2D"] == {"error": "GL_INVALID_ENUM"}, f"core: GL_TEXTURE_2D is {state['GL_TEXTURE_2D']}")
+        check(errors and set(errors) <= set(compat_only), f"{label}: the context refused {errors}")
+        check(state["GL_TEXTURE_2D"] == {"error": "GL_INVALID_ENUM"}, f"{label}: GL_TEXTURE_2D is {state['GL_TEXTURE_2D']}")
     else:
-        check(errors == [], f"compat: the context refused {errors}")
-        check(state["GL_MATRIX_MODE"] == "GL_MODELVIEW", f"compat: GL_MATRIX_MODE is {state['GL_MATRIX_MODE']}")
+        check(errors == [], f"{label}: the context refused {errors}")
+        check(state["GL_MATRIX_MODE"] == "GL_MODELVIEW", f"{label}: GL_MATRIX_MODE is {state['GL_MATRIX_MODE']}")
     return errors
 
 
@@ -604,37 +604,38 @@ def case_state_dump(r):
     of the table with the count the driver writes. Nothing the program sees or the trace
     shows changes. --diff of the dumps before and after one glViewport names that key alone."""
     program = r.program("state_scene")
-    for profile in ("compat", "core"):
-        direct = r.run([program, profile], traced=False)
-        check(direct.returncode == 0 and "first error: 0x0500" in direct.stdout, f"{profile}: {direct.stdout}")
-        result, text, record = r.trace_and_record([program, profile], ["--deterministic"])
+    for platform, profile in (("osmesa", "compat"), ("osmesa", "core"), ("egl", "compat"), ("egl", "core")):
+        scene = [program, platform, profile]
+        direct = r.run(scene, traced=False)
+        check(direct.returncode == 0 and "first error: 0x0500" in direct.stdout, f"{platform} {profile}: {direct.stdout}")
+        result, text, record = r.trace_and_record(scene, ["--deterministic"])
         check_against_record(r, record, text)
         names = [line.split()[2] for line in record.splitlines()]
         second = [i for i, name in enumerate(names, 1) if name == "glViewport"][1]
         paths = {}
         for number, options in ((second, []), (second, ["--no-errors"]), (second + 1, [])):
-            path = os.path.join(r.work, f"state-{profile}-{number}{'-'.join(options)}.json")
-            dumped, dumped_text = r.trace([program, profile], ["--deterministic", "--dump-state-at", str(number),
+            path = os.path.join(r.work, f"state-{platform}-{profile}-{number}{'-'.join(options)}.json")
+            dumped, dumped_text = r.trace(scene, ["--deterministic", "--dump-state-at", str(number),
                                                                "--state-output", path, *options])
-            check(dumped.returncode == 0, f"{profile}: exit {dumped.returncode}: {dumped.stderr}")
-            check(dumped.stdout == direct.stdout, f"{profile} {options}: the program saw other results with "
+            check(dumped.returncode == 0, f"{platform} {profile}: exit {dumped.returncode}: {dumped.stderr}")
+            check(dumped.stdout == direct.stdout, f"{platform} {profile} {options}: the program saw other results with "
                                                   f"the dump:\n{dumped.stdout}---\n{direct.stdout}")
             if not options:
-                check(dumped_text == text, f"{profile}: the trace differs with --dump-state-at")
+                check(dumped_text == text, f"{platform} {profile}: the trace differs with --dump-state-at")
             paths[number, tuple(options)] = path
-        errors = check_dump(r, strict_json(paths[second, ()]), second, profile)
-        check_dump(r, strict_json(paths[second, ("--no-errors",)]), second, profile)
+        errors = check_dump(r, strict_json(paths[second, ()]), second, f"{platform} {profile}")
+        check_dump(r, strict_json(paths[second, ("--no-errors",)]), second, f"{platform} {profile}")
         diff = subprocess.run([r.args.launcher, "--diff", paths[second, ()], paths[second + 1, ()]],
                               capture_output=True, text=True, timeout=30)
         named = [line.split(":")[0] for line in diff.stdout.splitlines()]
         check(diff.returncode == 1 and named == ["state.GL_VIEWPORT"],
-              f"{profile}: --diff across one glViewport: exit {diff.returncode}, named {named}")
+              f"{platform} {profile}: --diff across one glViewport: exit {diff.returncode}, named {named}")
         before, after = (json.loads(side) for side in diff.stdout.split(":", 1)[1].split(" -> "))
-        check((before, after) == ([1, 2, 30, 40], [5, 6, 50, 60]), f"{profile}: --diff shows {diff.stdout!r}")
+        check((before, after) == ([1, 2, 30, 40], [5, 6, 50, 60]), f"{platform} {profile}: --diff shows {diff.stdout!r}")
         same = subprocess.run([r.args.launcher, "--diff", paths[second, ()], paths[second, ("--no-errors",)]],
                               capture_output=True, text=True, timeout=30)
-        check(same.returncode == 0 and same.stdout == "", f"{profile}: --diff of equal states: {same.stdout}")
-        print(f"{profile}: the state before call {second} of {len(names)}: {len(dump_keys(paths[second, ()]))} "
+        check(same.returncode == 0 and same.stdout == "", f"{platform} {profile}: --diff of equal states: {same.stdout}")
+        print(f"{platform} {profile}: the state before call {second} of {len(names)}: {len(dump_keys(paths[second, ()]))} "
               f"values, {len(errors)} refused by the context ({', '.join(errors[:4])}...)")
 
     beyond = os.path.join(r.work, "never.json")

@@ -1,34 +1,77 @@
 /*
- * state_scene [compat|core]: sets GL state to known values on an OSMesa context, leaves an
- * error for itself to read, changes one state (the viewport) and draws. The state a
- * --dump-state-at stop reports is checked against these calls' own arguments, the call
- * numbers against the program's record (SPY_RECORD), and what the program reads back
- * (the error, a pixel) against a run without the tracer.
+ * state_scene [osmesa|egl] [compat|core]: sets GL state to known values on an OSMesa
+ * context or an EGL surfaceless one, leaves an error for itself to read, changes one state
+ * (the viewport) and draws. The state a --dump-state-at stop reports is checked against
+ * these calls' own arguments, the call numbers against the program's record (SPY_RECORD),
+ * and what the program reads back (the error, a pixel) against a run without the tracer.
  *
  *   glViewport(1, 2, 30, 40), blending with GL_SRC_ALPHA / GL_ONE_MINUS_SRC_ALPHA,
  *   clear colour (0.25, 0.5, 0.75, 1), glEnable(0xBAD) (GL_INVALID_ENUM, left pending),
  *   glViewport(5, 6, 50, 60), glClear, then glGetError and one pixel, printed.
+ *
+ * Linked against libOSMesa first: its gl* exports reach EGL's contexts too (Mesa's shared
+ * dispatch), so one program serves both platforms.
  */
 #define SPY_WITH_OSMESA
 #include "spy_common.h"
 
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
 #include <GL/gl.h>
 
-int main(int argc, char **argv) {
-  static unsigned char pixels[64 * 64 * 4];
-  const int core = argc > 1 && strcmp(argv[1], "core") == 0;
+#define SIZE 64
+
+static void osmesa_context(int core) {
+  static unsigned char pixels[SIZE * SIZE * 4];
   const int attribs[] = {
     OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
     OSMESA_PROFILE, core ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE,
     OSMESA_CONTEXT_MAJOR_VERSION, core ? 4 : 2, OSMESA_CONTEXT_MINOR_VERSION, core ? 5 : 1,
     0
   };
-  spy_set_progname(argv[0]);
   OSMesaContext ctx = RECORDED(OSMesaCreateContextAttribs, "pp", attribs, NULL);
   if (!ctx)
     spy_die("cannot create a %s OSMesa context", core ? "core 4.5" : "compatibility 2.1");
-  if (!RECORDED(OSMesaMakeCurrent, "ppuii", ctx, pixels, GL_UNSIGNED_BYTE, 64, 64))
+  if (!RECORDED(OSMesaMakeCurrent, "ppuii", ctx, pixels, GL_UNSIGNED_BYTE, SIZE, SIZE))
     spy_die("OSMesaMakeCurrent failed");
+}
+
+static void egl_context(int core) {
+  EGLDisplay dpy = RECORDED(eglGetPlatformDisplay, "upp", EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
+  if (dpy == EGL_NO_DISPLAY || !RECORDED(eglInitialize, "ppp", dpy, NULL, NULL))
+    spy_die("cannot initialize the surfaceless EGL display");
+  if (!RECORDED(eglBindAPI, "u", EGL_OPENGL_API))
+    spy_die("eglBindAPI(EGL_OPENGL_API) failed");
+  static const EGLint config_attribs[] = {
+    EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+    EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24,
+    EGL_NONE
+  };
+  EGLConfig config;
+  EGLint count = 0;
+  if (!RECORDED(eglChooseConfig, "pppip", dpy, config_attribs, &config, 1, &count) || count < 1)
+    spy_die("no pbuffer config renderable with desktop OpenGL");
+  static const EGLint pbuffer_attribs[] = { EGL_WIDTH, SIZE, EGL_HEIGHT, SIZE, EGL_NONE };
+  EGLSurface surface = RECORDED(eglCreatePbufferSurface, "ppp", dpy, config, pbuffer_attribs);
+  const EGLint context_attribs[] = {
+    EGL_CONTEXT_MAJOR_VERSION, core ? 4 : 2, EGL_CONTEXT_MINOR_VERSION, core ? 5 : 1,
+    EGL_CONTEXT_OPENGL_PROFILE_MASK,
+    core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+    EGL_NONE
+  };
+  EGLContext ctx = RECORDED(eglCreateContext, "pppp", dpy, config, EGL_NO_CONTEXT, context_attribs);
+  if (surface == EGL_NO_SURFACE || ctx == EGL_NO_CONTEXT || !RECORDED(eglMakeCurrent, "pppp", dpy, surface, surface, ctx))
+    spy_die("cannot make a %s EGL context current", core ? "core 4.5" : "compatibility 2.1");
+}
+
+int main(int argc, char **argv) {
+  const int egl = argc > 1 && strcmp(argv[1], "egl") == 0;
+  const int core = argc > 2 && strcmp(argv[2], "core") == 0;
+  spy_set_progname(argv[0]);
+  if (egl)
+    egl_context(core);
+  else
+    osmesa_context(core);
 
   RECORDED(glViewport, "iiii", 1, 2, 30, 40);
   RECORDED(glEnable, "u", GL_BLEND);
@@ -38,9 +81,9 @@ int main(int argc, char **argv) {
   RECORDED(glViewport, "iiii", 5, 6, 50, 60);
   RECORDED(glClear, "u", GL_COLOR_BUFFER_BIT);
   GLenum error = RECORDED0(glGetError);
-  RECORDED0(glFinish);
+  unsigned char pixel[4] = {0, 0, 0, 0};
+  RECORDED(glReadPixels, "iiiiuup", 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
   printf("first error: 0x%04x\n", (unsigned)error);
-  printf("pixel: %u %u %u %u\n", pixels[0], pixels[1], pixels[2], pixels[3]);
-  RECORDED(OSMesaDestroyContext, "p", ctx);
+  printf("pixel: %u %u %u %u\n", pixel[0], pixel[1], pixel[2], pixel[3]);
   return 0;
 }
