@@ -8,6 +8,7 @@
 // reported beside it. Only glGet* is called, which changes no state.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -127,6 +128,7 @@ nlohmann::ordered_json context_state(const Getters &gl, nlohmann::ordered_json &
 void write_dump(unsigned command, const spy_arg *args, long number) {
   using json = nlohmann::ordered_json;
   static const Getters gl;
+  const auto started = std::chrono::steady_clock::now();
   Line call_text;
   format_call(call_text, command, args);
   json dump = {{"version", 1},
@@ -152,6 +154,8 @@ void write_dump(unsigned command, const spy_arg *args, long number) {
     dump["context"] = nullptr;
     dump["why"] = "no GL context is current on the calling thread";
   }
+  // From the stop until the state is in memory, before it is encoded and written.
+  const double asked_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   const std::string &path = config().state_output;
   std::ofstream out(path);
   out << dump.dump(1) << '\n';
@@ -159,8 +163,8 @@ void write_dump(unsigned command, const spy_arg *args, long number) {
     std::fprintf(stderr, "spyglass: error: --state-output %s: cannot be written\n", path.c_str());
     return;
   }
-  std::fprintf(stderr, "spyglass: the state before call %ld (%s) is in %s\n", number, spy_commands[command].name,
-               path.c_str());
+  std::fprintf(stderr, "spyglass: the state before call %ld (%s) is in %s (asked in %.2f ms)\n", number,
+               spy_commands[command].name, path.c_str(), asked_ms);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ foreach(file IN LISTS GLGEN_REGISTRY_FILES)
 endforeach()
 foreach(case IN LISTS spy_cases)
   set(launcher "")
-  if(case STREQUAL "glx")
+  if(case STREQUAL "glx" OR case STREQUAL "state_dump")
     set(launcher ${WITH_XVFB})  # on an Xvfb of its own
   endif()
   add_test(NAME spyglass.${case} COMMAND ${launcher} ${spy_runner} ${case})

@@ -604,7 +604,8 @@ def case_state_dump(r):
     of the table with the count the driver writes. Nothing the program sees or the trace
     shows changes. --diff of the dumps before and after one glViewport names that key alone."""
     program = r.program("state_scene")
-    for platform, profile in (("osmesa", "compat"), ("osmesa", "core"), ("egl", "compat"), ("egl", "core")):
+    for platform, profile in (("osmesa", "compat"), ("osmesa", "core"), ("egl", "compat"), ("egl", "core"),
+                              ("glx", "compat"), ("glx", "core")):
         scene = [program, platform, profile]
         direct = r.run(scene, traced=False)
         check(direct.returncode == 0 and "first error: 0x0500" in direct.stdout, f"{platform} {profile}: {direct.stdout}")
@@ -612,7 +613,7 @@ def case_state_dump(r):
         check_against_record(r, record, text)
         names = [line.split()[2] for line in record.splitlines()]
         second = [i for i, name in enumerate(names, 1) if name == "glViewport"][1]
-        paths = {}
+        paths, stderr_of = {}, {}
         for number, options in ((second, []), (second, ["--no-errors"]), (second + 1, [])):
             path = os.path.join(r.work, f"state-{platform}-{profile}-{number}{'-'.join(options)}.json")
             dumped, dumped_text = r.trace(scene, ["--deterministic", "--dump-state-at", str(number),
@@ -623,6 +624,7 @@ def case_state_dump(r):
             if not options:
                 check(dumped_text == text, f"{platform} {profile}: the trace differs with --dump-state-at")
             paths[number, tuple(options)] = path
+            stderr_of[number] = dumped.stderr
         errors = check_dump(r, strict_json(paths[second, ()]), second, f"{platform} {profile}")
         check_dump(r, strict_json(paths[second, ("--no-errors",)]), second, f"{platform} {profile}")
         diff = subprocess.run([r.args.launcher, "--diff", paths[second, ()], paths[second + 1, ()]],
@@ -636,7 +638,8 @@ def case_state_dump(r):
                               capture_output=True, text=True, timeout=30)
         check(same.returncode == 0 and same.stdout == "", f"{platform} {profile}: --diff of equal states: {same.stdout}")
         print(f"{platform} {profile}: the state before call {second} of {len(names)}: {len(dump_keys(paths[second, ()]))} "
-              f"values, {len(errors)} refused by the context ({', '.join(errors[:4])}...)")
+              f"values, {len(errors)} refused by the context ({', '.join(errors) or 'none'}); "
+              f"{re.search(r'asked in [0-9.]+ ms', stderr_of[second]).group(0)}")
 
     beyond = os.path.join(r.work, "never.json")
     late, _ = r.trace([program], ["--dump-state-at", "100000", "--state-output", beyond])

@@ -40,7 +40,7 @@ spy_program(egl_surfaceless ${SPY_LIBEGL} ${SPY_LIBGL})
 # libOSMesa first: its gl* exports work on the GLX and EGL contexts too (they
 # dispatch through Mesa's shared libglapi), libGL's do nothing under OSMesa.
 spy_program(uniform_loop ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
-spy_program(state_scene ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL})
+spy_program(state_scene ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
 spy_program(no_gl)
 spy_program(signals PkgConfig::OSMESA)
 spy_program(cancel PkgConfig::OSMESA Threads::Threads)

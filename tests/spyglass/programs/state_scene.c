@@ -1,6 +1,7 @@
 /*
- * state_scene [osmesa|egl] [compat|core]: sets GL state to known values on an OSMesa
- * context or an EGL surfaceless one, leaves an error for itself to read, changes one state
+ * state_scene [osmesa|egl|glx] [compat|core]: sets GL state to known values on an OSMesa
+ * context, an EGL surfaceless one or a GLX pbuffer's on $DISPLAY, leaves an error for
+ * itself to read, changes one state
  * (the viewport) and draws. The state a --dump-state-at stop reports is checked against
  * these calls' own arguments, the call numbers against the program's record (SPY_RECORD),
  * and what the program reads back (the error, a pixel) against a run without the tracer.
@@ -9,8 +10,8 @@
  *   clear colour (0.25, 0.5, 0.75, 1), glEnable(0xBAD) (GL_INVALID_ENUM, left pending),
  *   glViewport(5, 6, 50, 60), glClear, then glGetError and one pixel, printed.
  *
- * Linked against libOSMesa first: its gl* exports reach EGL's contexts too (Mesa's shared
- * dispatch), so one program serves both platforms.
+ * Linked against libOSMesa first: its gl* exports reach EGL's and GLX's contexts too
+ * (Mesa's shared dispatch), so one program serves all three platforms.
  */
 #define SPY_WITH_OSMESA
 #include "spy_common.h"
@@ -18,6 +19,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/gl.h>
+#include <GL/glx.h>
+#include <GL/glxext.h>
 
 #define SIZE 64
 
@@ -64,12 +67,43 @@ static void egl_context(int core) {
     spy_die("cannot make a %s EGL context current", core ? "core 4.5" : "compatibility 2.1");
 }
 
+static void glx_context(int core) {
+  Display *display = XOpenDisplay(NULL);
+  if (!display)
+    spy_die("cannot open the X display");
+  static const int config_attribs[] = {
+    GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT, GLX_RENDER_TYPE, GLX_RGBA_BIT,
+    GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 24, None
+  };
+  int count = 0;
+  GLXFBConfig *configs = RECORDED(glXChooseFBConfig, "pipp", display, DefaultScreen(display), config_attribs, &count);
+  if (!configs || count < 1)
+    spy_die("no GLX pbuffer config");
+  PFNGLXCREATECONTEXTATTRIBSARBPROC create = (PFNGLXCREATECONTEXTATTRIBSARBPROC)RECORDED(
+    glXGetProcAddressARB, "s", (const GLubyte *)"glXCreateContextAttribsARB");
+  const int context_attribs[] = {
+    GLX_CONTEXT_MAJOR_VERSION_ARB, core ? 4 : 2, GLX_CONTEXT_MINOR_VERSION_ARB, core ? 5 : 1,
+    GLX_CONTEXT_PROFILE_MASK_ARB, core ? GLX_CONTEXT_CORE_PROFILE_BIT_ARB : GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB,
+    None
+  };
+  static const int pbuffer_attribs[] = { GLX_PBUFFER_WIDTH, SIZE, GLX_PBUFFER_HEIGHT, SIZE, None };
+  GLXContext ctx = create ? RECORDED_AS("glXCreateContextAttribsARB", create, "pppip", display, configs[0], NULL,
+                                        True, context_attribs) : NULL;
+  GLXPbuffer pbuffer = RECORDED(glXCreatePbuffer, "ppp", display, configs[0], pbuffer_attribs);
+  if (!ctx || !pbuffer || !RECORDED(glXMakeContextCurrent, "pppp", display, pbuffer, pbuffer, ctx))
+    spy_die("cannot make a %s GLX context current", core ? "core 4.5" : "compatibility 2.1");
+  XFree(configs);
+}
+
 int main(int argc, char **argv) {
   const int egl = argc > 1 && strcmp(argv[1], "egl") == 0;
+  const int glx = argc > 1 && strcmp(argv[1], "glx") == 0;
   const int core = argc > 2 && strcmp(argv[2], "core") == 0;
   spy_set_progname(argv[0]);
   if (egl)
     egl_context(core);
+  else if (glx)
+    glx_context(core);
   else
     osmesa_context(core);
 
