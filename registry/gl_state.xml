@@ -6,12 +6,14 @@
      <state name> is a gl.xml enum; type says how it is asked and printed:
        bool (glGetBooleanv), int, enum (a value of an enum, printed by name), bitmask,
        name (an object name) (glGetIntegerv), int64 (glGetInteger64v), float (glGetFloatv);
-     count is the number of values, or the state whose value is that number.
-     Not here yet: indexed state (glGet*i_v), per-object state (textures, buffers, programs). -->
+     count is the number of values, or the state whose value is that number;
+     indexed names the state whose value is the number of indices glGet*i_v answers it for
+     (the drawable's viewports, draw buffers, buffer binding points).
+     Not here yet: per-object state (textures, buffers, programs), per texture unit state. -->
 <states>
   <table name="Transformation">
-    <state name="GL_VIEWPORT" type="float" count="4"/>
-    <state name="GL_DEPTH_RANGE" type="float" count="2"/>
+    <state name="GL_VIEWPORT" type="float" count="4" indexed="GL_MAX_VIEWPORTS"/>
+    <state name="GL_DEPTH_RANGE" type="float" count="2" indexed="GL_MAX_VIEWPORTS"/>
     <state name="GL_DEPTH_CLAMP" type="bool" count="1"/>
     <state name="GL_CLIP_ORIGIN" type="enum" count="1"/>
     <state name="GL_CLIP_DEPTH_MODE" type="enum" count="1"/>
@@ -69,7 +71,7 @@
   </table>
   <table name="Pixel operations">
     <state name="GL_SCISSOR_TEST" type="bool" count="1"/>
-    <state name="GL_SCISSOR_BOX" type="int" count="4"/>
+    <state name="GL_SCISSOR_BOX" type="int" count="4" indexed="GL_MAX_VIEWPORTS"/>
     <state name="GL_STENCIL_TEST" type="bool" count="1"/>
     <state name="GL_STENCIL_FUNC" type="enum" count="1"/>
     <state name="GL_STENCIL_VALUE_MASK" type="int" count="1"/>
@@ -86,12 +88,12 @@
     <state name="GL_DEPTH_TEST" type="bool" count="1"/>
     <state name="GL_DEPTH_FUNC" type="enum" count="1"/>
     <state name="GL_BLEND" type="bool" count="1"/>
-    <state name="GL_BLEND_SRC_RGB" type="enum" count="1"/>
-    <state name="GL_BLEND_SRC_ALPHA" type="enum" count="1"/>
-    <state name="GL_BLEND_DST_RGB" type="enum" count="1"/>
-    <state name="GL_BLEND_DST_ALPHA" type="enum" count="1"/>
-    <state name="GL_BLEND_EQUATION_RGB" type="enum" count="1"/>
-    <state name="GL_BLEND_EQUATION_ALPHA" type="enum" count="1"/>
+    <state name="GL_BLEND_SRC_RGB" type="enum" count="1" indexed="GL_MAX_DRAW_BUFFERS"/>
+    <state name="GL_BLEND_SRC_ALPHA" type="enum" count="1" indexed="GL_MAX_DRAW_BUFFERS"/>
+    <state name="GL_BLEND_DST_RGB" type="enum" count="1" indexed="GL_MAX_DRAW_BUFFERS"/>
+    <state name="GL_BLEND_DST_ALPHA" type="enum" count="1" indexed="GL_MAX_DRAW_BUFFERS"/>
+    <state name="GL_BLEND_EQUATION_RGB" type="enum" count="1" indexed="GL_MAX_DRAW_BUFFERS"/>
+    <state name="GL_BLEND_EQUATION_ALPHA" type="enum" count="1" indexed="GL_MAX_DRAW_BUFFERS"/>
     <state name="GL_BLEND_COLOR" type="float" count="4"/>
     <state name="GL_FRAMEBUFFER_SRGB" type="bool" count="1"/>
     <state name="GL_DITHER" type="bool" count="1"/>
@@ -99,7 +101,7 @@
     <state name="GL_LOGIC_OP_MODE" type="enum" count="1"/>
   </table>
   <table name="Framebuffer control">
-    <state name="GL_COLOR_WRITEMASK" type="bool" count="4"/>
+    <state name="GL_COLOR_WRITEMASK" type="bool" count="4" indexed="GL_MAX_DRAW_BUFFERS"/>
     <state name="GL_DEPTH_WRITEMASK" type="bool" count="1"/>
     <state name="GL_STENCIL_WRITEMASK" type="int" count="1"/>
     <state name="GL_STENCIL_BACK_WRITEMASK" type="int" count="1"/>
@@ -147,10 +149,10 @@
     <state name="GL_DRAW_INDIRECT_BUFFER_BINDING" type="name" count="1"/>
     <state name="GL_DISPATCH_INDIRECT_BUFFER_BINDING" type="name" count="1"/>
     <state name="GL_QUERY_BUFFER_BINDING" type="name" count="1"/>
-    <state name="GL_SHADER_STORAGE_BUFFER_BINDING" type="name" count="1"/>
-    <state name="GL_TRANSFORM_FEEDBACK_BUFFER_BINDING" type="name" count="1"/>
-    <state name="GL_UNIFORM_BUFFER_BINDING" type="name" count="1"/>
-    <state name="GL_ATOMIC_COUNTER_BUFFER_BINDING" type="name" count="1"/>
+    <state name="GL_SHADER_STORAGE_BUFFER_BINDING" type="name" count="1" indexed="GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS"/>
+    <state name="GL_TRANSFORM_FEEDBACK_BUFFER_BINDING" type="name" count="1" indexed="GL_MAX_TRANSFORM_FEEDBACK_BUFFERS"/>
+    <state name="GL_UNIFORM_BUFFER_BINDING" type="name" count="1" indexed="GL_MAX_UNIFORM_BUFFER_BINDINGS"/>
+    <state name="GL_ATOMIC_COUNTER_BUFFER_BINDING" type="name" count="1" indexed="GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS"/>
   </table>
   <table name="Programs">
     <state name="GL_CURRENT_PROGRAM" type="name" count="1"/>
@@ -193,6 +195,9 @@
     <state name="GL_MAX_COLOR_ATTACHMENTS" type="int" count="1"/>
     <state name="GL_MAX_SAMPLES" type="int" count="1"/>
     <state name="GL_MAX_UNIFORM_BUFFER_BINDINGS" type="int" count="1"/>
+    <state name="GL_MAX_TRANSFORM_FEEDBACK_BUFFERS" type="int" count="1"/>
+    <state name="GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS" type="int" count="1"/>
+    <state name="GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS" type="int" count="1"/>
     <state name="GL_MAX_UNIFORM_BLOCK_SIZE" type="int64" count="1"/>
     <state name="GL_MAX_TEXTURE_LOD_BIAS" type="float" count="1"/>
     <state name="GL_MAX_CLIP_DISTANCES" type="int" count="1"/>

@@ -31,6 +31,7 @@ class StateEntry:
     count_state: str | None
     table: str
     line: int
+    indexed_by: str | None = None  # the single int state that holds how many indices it has
 
 
 def parse_state_table(path, registry):
@@ -50,6 +51,11 @@ def parse_state_table(path, registry):
             seen[entries[-1].name] = entries[-1]
     if not entries:
         raise GenError("no <state> in any <table>", file=display, line=root.line)
+    for entry in entries:  # an index limit may be listed anywhere in the table
+        limit = seen.get(entry.indexed_by) if entry.indexed_by else None
+        if entry.indexed_by and (limit is None or limit.type != "int" or limit.count != 1):
+            raise GenError(f"indexed {entry.indexed_by!r} is no single int state of the table",
+                           file=display, line=entry.line, element=f"<state {entry.name}>")
     return entries
 
 
@@ -66,10 +72,13 @@ def _entry(node, table, registry, seen, display):
         raise GenError(f"{name} is no GL enum of the registry", **where)
     if type_ not in STATE_TYPES:
         raise GenError(f"unknown type {type_!r} (expected one of {', '.join(STATE_TYPES)})", **where)
+    indexed = node.get("indexed")
     if count.isdigit():
         if not 1 <= int(count) <= MAX_COUNT:
             raise GenError(f"count {count} is not between 1 and {MAX_COUNT}", **where)
-        return StateEntry(name, value, type_, int(count), None, table, node.line)
+        return StateEntry(name, value, type_, int(count), None, table, node.line, indexed)
+    if indexed:
+        raise GenError("an indexed state needs a count that is a number", **where)
     counted_by = seen.get(count)
     if counted_by is None or counted_by.type != "int" or counted_by.count != 1:
         raise GenError(f"count {count!r} is neither a number nor a single int state listed before", **where)

@@ -22,7 +22,7 @@ NO_GROUP_IN_GL_XML = {
     "GL_POINT_SPRITE_COORD_ORIGIN", "GL_MIN_SAMPLE_SHADING_VALUE", "GL_MAX_SAMPLES",
     "GL_DRAW_INDIRECT_BUFFER_BINDING", "GL_DRAW_BUFFER0", "GL_COPY_WRITE_BUFFER_BINDING",
     "GL_COPY_READ_BUFFER_BINDING", "GL_CLIP_ORIGIN", "GL_CLIP_DEPTH_MODE", "GL_CLAMP_READ_COLOR",
-    "GL_ATOMIC_COUNTER_BUFFER_BINDING",
+    "GL_ATOMIC_COUNTER_BUFFER_BINDING", "GL_MAX_TRANSFORM_FEEDBACK_BUFFERS", "GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS",
 }
 
 
@@ -62,6 +62,8 @@ class StateTableTest(unittest.TestCase):
         self.assertEqual([e.name for e in self.entries], names)
         counted = next(e for e in self.entries if e.name == "GL_COMPRESSED_TEXTURE_FORMATS")
         self.assertEqual((counted.count, counted.count_state), (0, "GL_NUM_COMPRESSED_TEXTURE_FORMATS"))
+        viewport = next(e for e in self.entries if e.name == "GL_VIEWPORT")
+        self.assertEqual((viewport.count, viewport.indexed_by), (4, "GL_MAX_VIEWPORTS"))
 
     def broken(self, body):
         with tempfile.TemporaryDirectory() as folder:
@@ -79,6 +81,7 @@ class StateTableTest(unittest.TestCase):
             ('<state name="GL_VIEWPORT" type="int" count="0"/>', "not between 1 and 64"),
             ('<state name="GL_VIEWPORT" type="int" count="GL_BLEND"/>', "neither a number"),
             ('<state name="GL_VIEWPORT" type="int"/>', "needs name, type and count"),
+            ('<state name="GL_VIEWPORT" type="float" count="4" indexed="GL_MAX_VIEWPORTS"/>', "no single int state"),
         ]
         for body, what in cases:
             with self.subTest(body=body):

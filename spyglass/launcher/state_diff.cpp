@@ -36,7 +36,7 @@ void flatten(const json &value, const std::string &key, std::map<std::string, js
 
 std::map<std::string, json> compared_part(const json &dump) {
     std::map<std::string, json> leaves;
-    for (const char *section : {"context", "pending_errors", "state", "why"})
+    for (const char *section : {"context", "pending_errors", "state", "indexed", "why"})
         if (dump.contains(section)) flatten(dump[section], section, leaves);
     return leaves;
 }

@@ -90,8 +90,9 @@ enum spy_state_bit { SPY_S_PRINT = 1, SPY_S_STATS = 2, SPY_S_ERRORS = 4, SPY_S_B
  * not the program's call at all, not even seen (the thread is not counted as the program's). */
 #define SPY_S_UNTRACED 32
 
-/* One state glGet answers (registry/gl_state.xml): how it is asked and printed, and how
-   many values it has: `count`, or (0) the value of spy_states[count_state]. */
+/* One state glGet answers (registry/gl_state.xml): how it is asked and printed, how many
+   values it has (`count`, or (0) the value of spy_states[count_state]) and, where it is
+   indexed, for how many indices glGet*i_v answers it (the value of spy_states[index_state]). */
 enum spy_state_type {
   SPY_STATE_BOOL, SPY_STATE_INT, SPY_STATE_ENUM, SPY_STATE_BITMASK, SPY_STATE_NAME, SPY_STATE_INT64, SPY_STATE_FLOAT
 };
@@ -101,6 +102,7 @@ struct spy_state_entry {
   unsigned char type;  /* enum spy_state_type */
   unsigned char count;
   short count_state;
+  short index_state;   /* -1: not indexed */
   const char *table;   /* the specification's table it belongs to */
 };
 extern const struct spy_state_entry spy_states[]; /* generated: spy_states.c */

@@ -39,6 +39,12 @@ struct Getters {
   void (*GetIntegerv)(unsigned, int *) = real<void (*)(unsigned, int *)>("glGetIntegerv");
   void (*GetInteger64v)(unsigned, int64_t *) = real<void (*)(unsigned, int64_t *)>("glGetInteger64v");
   void (*GetFloatv)(unsigned, float *) = real<void (*)(unsigned, float *)>("glGetFloatv");
+  void (*GetBooleani_v)(unsigned, unsigned, unsigned char *) =
+      real<void (*)(unsigned, unsigned, unsigned char *)>("glGetBooleani_v");
+  void (*GetIntegeri_v)(unsigned, unsigned, int *) = real<void (*)(unsigned, unsigned, int *)>("glGetIntegeri_v");
+  void (*GetInteger64i_v)(unsigned, unsigned, int64_t *) =
+      real<void (*)(unsigned, unsigned, int64_t *)>("glGetInteger64i_v");
+  void (*GetFloati_v)(unsigned, unsigned, float *) = real<void (*)(unsigned, unsigned, float *)>("glGetFloati_v");
   const char *(*GetString)(unsigned) = real<const char *(*)(unsigned)>("glGetString");
 };
 
@@ -54,15 +60,14 @@ nlohmann::ordered_json number(double v) {
   return v;
 }
 
-// One state's values, asked with `get` into a buffer filled with `pattern` first, so that
+// One state's values, asked by `get` into a buffer filled with `pattern` first, so that
 // how many the driver wrote shows (`written`); the first `count` of them, each converted.
-template <typename T, typename Convert>
-nlohmann::ordered_json values_of(void (*get)(unsigned, T *), unsigned pname, T pattern, int count, int &written,
-                                 Convert convert) {
+template <typename T, typename Get, typename Convert>
+nlohmann::ordered_json values_of(Get get, T pattern, int count, int &written, Convert convert) {
   constexpr int kRoom = 64;
   T v[kRoom];
   std::fill(v, v + kRoom, pattern);
-  get(pname, v);
+  get(v);
   written = 0;
   for (int i = 0; i < kRoom; ++i)
     if (std::memcmp(&v[i], &pattern, sizeof pattern) != 0) written = i + 1;
@@ -71,58 +76,82 @@ nlohmann::ordered_json values_of(void (*get)(unsigned, T *), unsigned pname, T p
   return values;
 }
 
-nlohmann::ordered_json ask(const Getters &gl, const spy_state_entry &s, int count, int &written) {
+// The state's `count` values, with glGet*v, or with glGet*i_v at `index` (>= 0).
+nlohmann::ordered_json ask(const Getters &gl, const spy_state_entry &s, int count, int index, int &written) {
   using json = nlohmann::ordered_json;
+  const unsigned pname = s.pname, at = static_cast<unsigned>(index);
   json values;
   switch (s.type) {
   case SPY_STATE_BOOL:
-    values = values_of<unsigned char>(gl.GetBooleanv, s.pname, 0xA5, count, written,
-                                      [](unsigned char v) { return json(v != 0); });
+    values = values_of<unsigned char>(
+        [&](unsigned char *v) { index < 0 ? gl.GetBooleanv(pname, v) : gl.GetBooleani_v(pname, at, v); }, 0xA5, count,
+        written, [](unsigned char v) { return json(v != 0); });
     break;
   case SPY_STATE_INT64:
-    values = values_of<int64_t>(gl.GetInteger64v, s.pname, INT64_C(0x5A5A5A5A5A5A5A5A), count, written,
-                                [](int64_t v) { return json(v); });
+    values = values_of<int64_t>(
+        [&](int64_t *v) { index < 0 ? gl.GetInteger64v(pname, v) : gl.GetInteger64i_v(pname, at, v); },
+        INT64_C(0x5A5A5A5A5A5A5A5A), count, written, [](int64_t v) { return json(v); });
     break;
   case SPY_STATE_FLOAT:
-    values = values_of<float>(gl.GetFloatv, s.pname, -12345.678f, count, written, number);
+    values = values_of<float>([&](float *v) { index < 0 ? gl.GetFloatv(pname, v) : gl.GetFloati_v(pname, at, v); },
+                              -12345.678f, count, written, number);
     break;
   default:  // int, enum, bitmask, name
-    values = values_of<int>(gl.GetIntegerv, s.pname, 0x5A5A5A5A, count, written, [&s](int v) {
-      const char *name = s.type == SPY_STATE_ENUM && v != 0 ? gl_enum_name(static_cast<uint32_t>(v)) : nullptr;
-      return name ? json(name) : json(v);
-    });
+    values = values_of<int>([&](int *v) { index < 0 ? gl.GetIntegerv(pname, v) : gl.GetIntegeri_v(pname, at, v); },
+                            0x5A5A5A5A, count, written, [&s](int v) {
+                              const char *name =
+                                  s.type == SPY_STATE_ENUM && v != 0 ? gl_enum_name(static_cast<uint32_t>(v)) : nullptr;
+                              return name ? json(name) : json(v);
+                            });
   }
   if (count == 1 && s.count == 1) return values[0];
   return values;
 }
 
-nlohmann::ordered_json context_state(const Getters &gl, nlohmann::ordered_json &mismatches) {
+// What one query answered, or {"error": name} where it raised an error (which is the
+// query's, never left for the program).
+nlohmann::ordered_json answer(const Getters &gl, const spy_state_entry &s, int count, int index,
+                              nlohmann::ordered_json &mismatches) {
+  int written = 0;
+  nlohmann::ordered_json values = ask(gl, s, count, index, written);
+  if (const unsigned error = gl.GetError()) return {{"error", error_name(error)}};
+  if (written != count) {
+    const std::string key = index < 0 ? std::string(s.name) : s.name + ("[" + std::to_string(index) + "]");
+    mismatches[key] = {{"table", count}, {"written", written}};
+  }
+  return values;
+}
+
+// The most indices asked of one indexed state (llvmpipe has 84 uniform buffer bindings).
+constexpr long kMaxIndices = 32;
+
+void context_state(const Getters &gl, nlohmann::ordered_json &state, nlohmann::ordered_json &indexed,
+                   nlohmann::ordered_json &mismatches) {
   using json = nlohmann::ordered_json;
-  json state = json::object();
   std::vector<long> single(spy_state_count, -1);  // each single int state's value, for counts
   for (unsigned i = 0; i < spy_state_count; ++i) {
     const spy_state_entry &s = spy_states[i];
     int count = s.count;
     if (count == 0) {
-      const long counted = s.count_state >= 0 ? single[static_cast<unsigned>(s.count_state)] : -1;
+      const long counted = single[static_cast<unsigned>(s.count_state)];
       if (counted < 0) {
         state[s.name] = {{"error", std::string("its count, ") + spy_states[s.count_state].name + ", is unknown"}};
         continue;
       }
       count = static_cast<int>(std::min<long>(counted, 64));
     }
-    int written = 0;
-    json values = ask(gl, s, count, written);
-    const unsigned error = gl.GetError();
-    if (error != 0) {
-      state[s.name] = {{"error", error_name(error)}};
-      continue;
-    }
-    if (s.count == 1 && s.type == SPY_STATE_INT) single[i] = values.get<long>();
-    state[s.name] = values;
-    if (written != count) mismatches[s.name] = {{"table", count}, {"written", written}};
+    state[s.name] = answer(gl, s, count, -1, mismatches);
+    if (s.count == 1 && s.type == SPY_STATE_INT && state[s.name].is_number()) single[i] = state[s.name].get<long>();
   }
-  return state;
+  for (unsigned i = 0; i < spy_state_count; ++i) {  // the limits are known now, wherever listed
+    const spy_state_entry &s = spy_states[i];
+    if (s.index_state < 0) continue;
+    const long indices = std::min(single[static_cast<unsigned>(s.index_state)], kMaxIndices);
+    json values = json::array();
+    for (long index = 0; index < indices; ++index)
+      values.push_back(answer(gl, s, s.count, static_cast<int>(index), mismatches));
+    indexed[s.name] = values;
+  }
 }
 
 void write_dump(unsigned command, const spy_arg *args, long number) {
@@ -146,8 +175,10 @@ void write_dump(unsigned command, const spy_arg *args, long number) {
     json pending = json::array();
     for (unsigned error : held_errors()) pending.push_back(error_name(error));
     dump["pending_errors"] = pending;
-    json mismatches = json::object();
-    dump["state"] = context_state(gl, mismatches);
+    json state = json::object(), indexed = json::object(), mismatches = json::object();
+    context_state(gl, state, indexed, mismatches);
+    dump["state"] = state;
+    dump["indexed"] = indexed;  // glGet*i_v: per viewport, draw buffer, binding point
     if (!mismatches.empty()) dump["count_mismatches"] = mismatches;
   } else {
     gl.GetError();  // glGetString's, without a context (if it set one)

@@ -579,11 +579,19 @@ def check_dump(r, dump, number, label):
             "GL_DEPTH_TEST": False, "GL_DEPTH_FUNC": "GL_LESS", "GL_PACK_ALIGNMENT": 4}
     for name, value in want.items():
         check(state[name] == value, f"{label}: {name} is {state[name]!r}, the program set {value!r}")
+    viewports = dump["indexed"]["GL_VIEWPORT"]
+    check(len(viewports) == min(state["GL_MAX_VIEWPORTS"], 32) and all(v == [1, 2, 30, 40] for v in viewports),
+          f"{label}: the indexed viewports are {viewports}, glViewport set all {state['GL_MAX_VIEWPORTS']}")
+    masks = dump["indexed"]["GL_COLOR_WRITEMASK"]
+    check(len(masks) == state["GL_MAX_DRAW_BUFFERS"] and all(m == [True] * 4 for m in masks),
+          f"{label}: the draw buffers' colour masks are {masks}")
     check(dump["pending_errors"] == ["GL_INVALID_ENUM"],
           f"{label}: pending errors {dump['pending_errors']}, the program left GL_INVALID_ENUM")
     check("count_mismatches" not in dump,
           f"{label}: the driver wrote other counts than the table's: {dump.get('count_mismatches')}")
     errors = [name for name, value in state.items() if isinstance(value, dict)]
+    errors += [f"{name}[{i}]" for name, values in dump["indexed"].items()
+               for i, value in enumerate(values) if isinstance(value, dict)]
     # A compatibility context answers every state of the table. A core one refuses only
     # state of the compatibility profile's (the table's last), at least glIsEnabled's
     # GL_TEXTURE_2D: Mesa 22 still answers the others (GL_MATRIX_MODE, ...) in core.
@@ -629,10 +637,12 @@ def case_state_dump(r):
         check_dump(r, strict_json(paths[second, ("--no-errors",)]), second, f"{platform} {profile}")
         diff = subprocess.run([r.args.launcher, "--diff", paths[second, ()], paths[second + 1, ()]],
                               capture_output=True, text=True, timeout=30)
+        # glViewport sets every viewport (GL 4.6, 13.6.1): the indexed ones change with it.
         named = [line.split(":")[0] for line in diff.stdout.splitlines()]
-        check(diff.returncode == 1 and named == ["state.GL_VIEWPORT"],
+        check(diff.returncode == 1 and named == ["indexed.GL_VIEWPORT", "state.GL_VIEWPORT"],
               f"{platform} {profile}: --diff across one glViewport: exit {diff.returncode}, named {named}")
-        before, after = (json.loads(side) for side in diff.stdout.split(":", 1)[1].split(" -> "))
+        state_line = diff.stdout.splitlines()[1]
+        before, after = (json.loads(side) for side in state_line.split(":", 1)[1].split(" -> "))
         check((before, after) == ([1, 2, 30, 40], [5, 6, 50, 60]), f"{platform} {profile}: --diff shows {diff.stdout!r}")
         same = subprocess.run([r.args.launcher, "--diff", paths[second, ()], paths[second, ("--no-errors",)]],
                               capture_output=True, text=True, timeout=30)
