@@ -288,7 +288,7 @@ static GLXContext glx_new_context(glx_api *g, x11_api *x, Display *d, GLXFBConfi
                                   const context_request *request, GLXContext share, const char *what,
                                   char *err, size_t n)
 {
-  GLXContext context;
+  GLXContext context = NULL;
   x_error_code = 0;
   if (!context_request_is_default(request)) {
     const char *ext = g->QueryExtensionsString(d, DefaultScreen(d));
@@ -314,17 +314,20 @@ static GLXContext glx_new_context(glx_api *g, x11_api *x, Display *d, GLXFBConfi
     x->Sync(d, False);
     if (!context || x_error_code) {
       glctx_set_err(err, n, "GLX: glXCreateContextAttribsARB failed for %s (X error %d)", what, x_error_code);
-      return NULL;
+      goto fail;
     }
   } else {
     context = g->CreateNewContext(d, cfg, GLX_RGBA_TYPE, share, True);
     x->Sync(d, False);
     if (!context || x_error_code) {
       glctx_set_err(err, n, "GLX: glXCreateNewContext failed (X error %d)", x_error_code);
-      return NULL;
+      goto fail;
     }
   }
   return context;
+fail:
+  if (context) g->DestroyContext(d, context); /* made, but with an error on the way */
+  return NULL;
 }
 
 static glctx *glx_create(const glctx_options *o, char *err, size_t n)

@@ -44,8 +44,9 @@ def parse_state_table(path, registry):
     entries, seen = [], {}
     for table in root.findall("table"):
         title = table.get("name")
-        if not title:
-            raise GenError("<table> has no name", file=display, line=table.line)
+        if not title or '"' in title or "\\" in title:
+            raise GenError("<table> needs a name without quotes or backslashes (it becomes a C string)",
+                           file=display, line=table.line)
         for node in table.findall("state"):
             entries.append(_entry(node, title, registry, seen, display))
             seen[entries[-1].name] = entries[-1]

@@ -65,14 +65,19 @@ class StateTableTest(unittest.TestCase):
         viewport = next(e for e in self.entries if e.name == "GL_VIEWPORT")
         self.assertEqual((viewport.count, viewport.indexed_by), (4, "GL_MAX_VIEWPORTS"))
 
-    def broken(self, body):
+    def broken(self, body, table="t"):
         with tempfile.TemporaryDirectory() as folder:
             path = os.path.join(folder, "gl_state.xml")
             with open(path, "w", encoding="utf-8") as f:
-                f.write(f'<states>\n  <table name="t">\n    {body}\n  </table>\n</states>\n')
+                f.write(f'<states>\n  <table name="{table}">\n    {body}\n  </table>\n</states>\n')
             with self.assertRaises(GenError) as caught:
                 parse_state_table(path, self.reg)
             return str(caught.exception)
+
+    def test_a_table_name_must_make_a_c_string(self):
+        message = self.broken('<state name="GL_VIEWPORT" type="float" count="4"/>', table="a \\ b")
+        self.assertIn("gl_state.xml:2", message)
+        self.assertIn("without quotes or backslashes", message)
 
     def test_broken_tables_are_refused_with_their_line(self):
         cases = [

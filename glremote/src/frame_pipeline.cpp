@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
@@ -97,6 +98,9 @@ class Pipeline : public FramePipeline {
     // Waits until no frame reads `renderbuffers` of `group`, the waiting ones dropped first
     // if `drop_waiting`.
     void wait_for_renderbuffers(const ShareGroup *group, const GLuint *renderbuffers, int count, bool drop_waiting) {
+        // Nobody would end the wait in a forked child (the thread is the parent's) or on the
+        // frame thread itself (exit() called there runs the program's exit handlers on it).
+        if (getpid() != owner_ || std::this_thread::get_id() == frame_thread_) return;
         auto uses = [&](const Frame &f) {
             return f.renderbuffer != 0 && f.group.get() == group &&
                    std::find(renderbuffers, renderbuffers + count, f.renderbuffer) != renderbuffers + count;
@@ -156,6 +160,7 @@ class Pipeline : public FramePipeline {
 
     void run() {
         mark_own_thread();
+        frame_thread_ = std::this_thread::get_id();
         std::shared_ptr<ShareGroup> current_group;
         std::unique_lock lock(lock_);
         for (;;) {
@@ -267,6 +272,7 @@ class Pipeline : public FramePipeline {
     bool stopping_ = false;
     pid_t owner_ = getpid();  // the process whose thread this is
     std::thread thread_;
+    std::atomic<std::thread::id> frame_thread_{};  // thread_'s id, which its detach at exit forgets
 };
 
 }  // namespace

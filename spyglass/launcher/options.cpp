@@ -83,8 +83,9 @@ void define_options(CLI::App &app, Options &opts) {
     add_flag(app, "--nested", opts.nested,
              "Also print the calls a GL library makes inside a traced call, marked '// nested'");
     add_value(app, "--dump-state-at", opts.dump_state_at,
-              "Before the program's call N (the trace's Nth line, counted across threads), write the GL state "
-              "its context answers to --state-output as JSON",
+              "Before the program's call N (counted from 1 across its threads in the order calls begin, "
+              "filtered ones too, a GL library's nested ones not), write the GL state its context answers to "
+              "--state-output as JSON",
               "N", kCallNumber);
     add_value(app, "--state-output", opts.state_output, "Where --dump-state-at writes (default: state.json)", "FILE",
               kNonEmptyPath);

@@ -43,6 +43,7 @@ EnvVars spyglass_environment(const Options &opts) {
         {"SPYGLASS_STATE_OUTPUT", launcher::absolute_path("--state-output", opts.state_output)},
         // The shim's own bookkeeping: empty starts a new traced session.
         {"SPYGLASS_OWNER_PID", ""},
+        {"SPYGLASS_DUMP_OWNER", ""},
         {"SPYGLASS_STARTED", ""},
     };
 }

@@ -63,6 +63,7 @@ void load_config() {
   c.dump_state_at = dump_at ? std::atol(dump_at) : 0;
   const char *state_output = std::getenv("SPYGLASS_STATE_OUTPUT");
   c.state_output = state_output && *state_output ? state_output : "state.json";
+  if (c.dump_state_at > 0) claim_dump_owner();
 }
 
 // Decided once per command, so a wrapper tests one byte per call.
@@ -97,6 +98,9 @@ void apply_states() {
       spy_state[i] &= static_cast<unsigned char>(~SPY_S_DEPTH);
 }
 
-void stop_tracing() { std::memset(spy_state, 0, spy_command_count); }
+// Every command passes through, but --dump-state-at still numbers the calls.
+void stop_tracing() {
+  for (unsigned i = 0; i < spy_command_count; ++i) spy_state[i] &= SPY_S_COUNT;
+}
 
 }  // namespace spy

@@ -23,7 +23,10 @@ namespace {
 std::atomic<bool> finished{false};
 pid_t image_pid;  // this process's; a vfork child runs on our memory with its own
 
-void after_fork_in_child() { image_pid = getpid(); }
+void after_fork_in_child() {
+  image_pid = getpid();
+  dump_after_fork_in_child();
+}
 
 void finish() { finish_trace(); }
 

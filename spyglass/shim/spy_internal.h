@@ -24,7 +24,7 @@ struct Config {
 const Config &config();
 void load_config();
 void apply_states();       // fills spy_state from the config
-void stop_tracing();       // --frames reached: every command passes through
+void stop_tracing();       // --frames reached: every command passes through (still numbered)
 
 // A line being built; wrappers format into a thread's own line, then commit it whole.
 struct Line {
@@ -91,6 +91,8 @@ int thread_number();  // the calling thread's number in the trace (1: the first)
 // threads in trace order, a GL library's nested calls left out) the state its context
 // answers, as JSON; at exit, a word if the program never made call N.
 void count_call(unsigned command, const spy_arg *args);
+void claim_dump_owner();  // at start: the first traced process writes the file itself
+void dump_after_fork_in_child();  // a forked child numbers its own calls from 1
 void report_unreached_dump();
 
 // signals.cpp: flush on the signals that end a process, keep the application's handlers

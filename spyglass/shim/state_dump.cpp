@@ -11,9 +11,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <vector>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -22,9 +25,21 @@
 namespace spy {
 namespace {
 
-constexpr unsigned kGlVendor = 0x1F00, kGlRenderer = 0x1F01, kGlVersion = 0x1F02;
+constexpr unsigned kGlVendor = 0x1F00, kGlRenderer = 0x1F01, kGlVersion = 0x1F02, kGlDebugOutput = 0x92E0;
 
 std::atomic<long> calls_made{0};
+
+// The first traced process (SPYGLASS_DUMP_OWNER) writes --state-output FILE; a forked or
+// exec'd child numbers its own calls from 1 and writes FILE.<pid>.
+bool dumping_process_is_owner() {
+  const char *owner = std::getenv("SPYGLASS_DUMP_OWNER");
+  return !owner || std::atol(owner) == static_cast<long>(getpid());
+}
+
+std::string dump_path() {
+  const std::string &base = config().state_output;
+  return dumping_process_is_owner() ? base : base + "." + std::to_string(getpid());
+}
 
 // A real GL function, never the wrapper: the dump's own calls are not traced.
 template <typename Fn>
@@ -46,6 +61,9 @@ struct Getters {
       real<void (*)(unsigned, unsigned, int64_t *)>("glGetInteger64i_v");
   void (*GetFloati_v)(unsigned, unsigned, float *) = real<void (*)(unsigned, unsigned, float *)>("glGetFloati_v");
   const char *(*GetString)(unsigned) = real<const char *(*)(unsigned)>("glGetString");
+  unsigned char (*IsEnabled)(unsigned) = real<unsigned char (*)(unsigned)>("glIsEnabled");
+  void (*Enable)(unsigned) = real<void (*)(unsigned)>("glEnable");
+  void (*Disable)(unsigned) = real<void (*)(unsigned)>("glDisable");
 };
 
 const char *error_name(unsigned error) {
@@ -64,12 +82,11 @@ nlohmann::ordered_json number(double v) {
 // how many the driver wrote shows (`written`); the first `count` of them, each converted.
 template <typename T, typename Get, typename Convert>
 nlohmann::ordered_json values_of(Get get, T pattern, int count, int &written, Convert convert) {
-  constexpr int kRoom = 64;
-  T v[kRoom];
-  std::fill(v, v + kRoom, pattern);
-  get(v);
+  const int room = count + 64;  // beyond the count, to see a driver write more
+  std::vector<T> v(static_cast<size_t>(room), pattern);
+  get(v.data());
   written = 0;
-  for (int i = 0; i < kRoom; ++i)
+  for (int i = 0; i < room; ++i)
     if (std::memcmp(&v[i], &pattern, sizeof pattern) != 0) written = i + 1;
   nlohmann::ordered_json values = nlohmann::ordered_json::array();
   for (int i = 0; i < count; ++i) values.push_back(convert(v[i]));
@@ -122,8 +139,9 @@ nlohmann::ordered_json answer(const Getters &gl, const spy_state_entry &s, int c
   return values;
 }
 
-// The most indices asked of one indexed state (llvmpipe has 84 uniform buffer bindings).
-constexpr long kMaxIndices = 32;
+// The most indices asked of one indexed state (llvmpipe has 84 uniform buffer bindings),
+// and the most values of one state counted by another (compressed texture formats).
+constexpr long kMaxIndices = 32, kMaxCounted = 4096;
 
 void context_state(const Getters &gl, nlohmann::ordered_json &state, nlohmann::ordered_json &indexed,
                    nlohmann::ordered_json &mismatches) {
@@ -138,7 +156,7 @@ void context_state(const Getters &gl, nlohmann::ordered_json &state, nlohmann::o
         state[s.name] = {{"error", std::string("its count, ") + spy_states[s.count_state].name + ", is unknown"}};
         continue;
       }
-      count = static_cast<int>(std::min<long>(counted, 64));
+      count = static_cast<int>(std::min<long>(counted, kMaxCounted));
     }
     state[s.name] = answer(gl, s, count, -1, mismatches);
     if (s.count == 1 && s.type == SPY_STATE_INT && state[s.name].is_number()) single[i] = state[s.name].get<long>();
@@ -176,7 +194,13 @@ void write_dump(unsigned command, const spy_arg *args, long number) {
     for (unsigned error : held_errors()) pending.push_back(error_name(error));
     dump["pending_errors"] = pending;
     json state = json::object(), indexed = json::object(), mismatches = json::object();
+    // The queries a context refuses raise errors, which its debug output would hand the
+    // program's callback: off while asking, if it was on.
+    const bool debug_output = gl.IsEnabled(kGlDebugOutput);
+    gl.GetError();  // a context without debug output refuses the name
+    if (debug_output) gl.Disable(kGlDebugOutput);
     context_state(gl, state, indexed, mismatches);
+    if (debug_output) gl.Enable(kGlDebugOutput);
     dump["state"] = state;
     dump["indexed"] = indexed;  // glGet*i_v: per viewport, draw buffer, binding point
     if (!mismatches.empty()) dump["count_mismatches"] = mismatches;
@@ -187,9 +211,9 @@ void write_dump(unsigned command, const spy_arg *args, long number) {
   }
   // From the stop until the state is in memory, before it is encoded and written.
   const double asked_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  const std::string &path = config().state_output;
+  const std::string path = dump_path();
   std::ofstream out(path);
-  out << dump.dump(1) << '\n';
+  out << dump.dump(1, ' ', false, json::error_handler_t::replace) << '\n';  // a string's bytes cut mid-character
   if (!out) {
     std::fprintf(stderr, "spyglass: error: --state-output %s: cannot be written\n", path.c_str());
     return;
@@ -202,12 +226,24 @@ void write_dump(unsigned command, const spy_arg *args, long number) {
 
 void count_call(unsigned command, const spy_arg *args) {
   const long number = calls_made.fetch_add(1, std::memory_order_relaxed) + 1;
-  if (number == config().dump_state_at) write_dump(command, args, number);
+  if (number != config().dump_state_at) return;
+  try {
+    write_dump(command, args, number);
+  } catch (const std::exception &e) {  // never into the program's GL call
+    std::fprintf(stderr, "spyglass: error: --dump-state-at %ld: %s\n", number, e.what());
+  }
+}
+
+void dump_after_fork_in_child() { calls_made.store(0); }
+
+void claim_dump_owner() {
+  const char *owner = std::getenv("SPYGLASS_DUMP_OWNER");
+  if (!owner || !*owner) setenv("SPYGLASS_DUMP_OWNER", std::to_string(getpid()).c_str(), 1);
 }
 
 void report_unreached_dump() {
   const long made = calls_made.load();
-  if (config().dump_state_at > made)
+  if (config().dump_state_at > made && dumping_process_is_owner())
     std::fprintf(stderr, "spyglass: --dump-state-at %ld: the program made %ld calls; no state was written\n",
                  config().dump_state_at, made);
 }

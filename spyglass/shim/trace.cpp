@@ -481,6 +481,12 @@ void spy_end(struct spy_call *call, const spy_arg *result) {
     ThreadState &t = thread_state;
     if (t.depth > 0)
       --t.depth;
+    // And glBegin/glEnd are still known, where the shim must ask GL nothing.
+    const unsigned char flags = spy_commands[call->command].flags;
+    if (!call->nested && (flags & SPY_F_BEGIN))
+      t.in_begin_end = true;
+    if (!call->nested && (flags & SPY_F_END))
+      t.in_begin_end = false;
     if (t.depth == 0 && ((spy_commands[call->command].flags & SPY_F_FRAME) || ends_osmesa_frame(call->command, result)))
       end_frame();
     return;

@@ -651,6 +651,26 @@ def case_state_dump(r):
               f"values, {len(errors)} refused by the context ({', '.join(errors) or 'none'}); "
               f"{re.search(r'asked in [0-9.]+ ms', stderr_of[second]).group(0)}")
 
+    # A forked child numbers its own calls and writes FILE.<pid>: each file holds the call its
+    # process's own record has at that place.
+    forked = os.path.join(r.work, "forked.json")
+    record_path = r.trace_path("fork-record.txt")
+    result = r.run([r.program("forker")], ["--dump-state-at", "4", "--state-output", forked],
+                   env=dict(os.environ, SPY_RECORD=record_path))
+    check(result.returncode == 0, f"forker: exit {result.returncode}: {result.stderr}")
+    calls_of = collections.defaultdict(list)
+    with open(record_path, encoding="utf-8") as f:
+        for line in f:
+            calls_of[int(line.split()[0])].append(line.split()[2])
+    files = {int(p.rsplit(".", 1)[1]): p for p in glob.glob(forked + ".*")}
+    check(len(files) == 1 and os.path.exists(forked), f"forker: dumps {sorted(files)} besides {forked}")
+    (child_pid, child_file), = files.items()
+    parent_pid = next(pid for pid in calls_of if pid != child_pid)
+    for pid, path in ((parent_pid, forked), (child_pid, child_file)):
+        dump = strict_json(path)
+        check(dump["call"]["number"] == 4 and dump["call"]["command"] == calls_of[pid][3],
+              f"forker: {path} is before {dump['call']}, the record's 4th call of {pid} is {calls_of[pid][3]}")
+
     beyond = os.path.join(r.work, "never.json")
     late, _ = r.trace([program], ["--dump-state-at", "100000", "--state-output", beyond])
     check(late.returncode == 0 and "--dump-state-at 100000: the program made" in late.stderr,
