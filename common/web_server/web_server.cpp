@@ -9,10 +9,12 @@
 #include <boost/beast/websocket.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <deque>
 #include <exception>
 #include <list>
 #include <optional>
+#include <random>
 #include <string_view>
 #include <thread>
 
@@ -390,6 +392,22 @@ void WebServer::Impl::left(StreamSession* s) {
     streams_.front()->set_steering(true);
     streams_.front()->send_text(handlers_.role(true));
   }
+}
+
+std::string random_token() {
+  std::random_device random;
+  std::string t;
+  char hex[9];
+  for (int i = 0; i < 4; ++i) {
+    std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(random()));
+    t += hex;
+  }
+  return t;
+}
+
+std::string page_url(const std::string& bind, uint16_t port, const std::string& token) {
+  const std::string host = bind.find(':') != std::string::npos ? "[" + bind + "]" : bind;
+  return "http://" + host + ":" + std::to_string(port) + "/" + (token.empty() ? "" : "?token=" + token);
 }
 
 WebServer::WebServer(const WebServerConfig& config, std::string page, WebServerHandlers handlers)

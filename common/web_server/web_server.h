@@ -67,6 +67,12 @@ struct WebServerHandlers {
   std::function<ClientReply(const std::string& text, bool steering)> message;
 };
 
+// 128 random bits as 32 hex digits: a page's token.
+std::string random_token();
+// The URL a browser opens: http://BIND:PORT/?token=TOKEN (an IPv6 address in brackets; no
+// query without a token).
+std::string page_url(const std::string& bind, uint16_t port, const std::string& token);
+
 class WebServer {
  public:
   // Binds and starts listening; throws AddressError("--bind"/"--port", ...)

@@ -93,6 +93,24 @@ void define_options(CLI::App &app, Options &opts) {
         ->type_name("A.json B.json")
         ->expected(2)
         ->check(kNonEmptyPath);
+    CLI::Option *ui = as_flag(app.add_flag(
+        "--ui", opts.ui,
+        "Debug PROGRAM live in the browser: each process that makes a GL context current serves a page (pause, "
+        "step, breakpoints, its GL state and framebuffer) and prints its URL"));
+    as_flag(app.add_flag("--pause-at-start", opts.pause_at_start,
+                         "--ui: stop each process at its first GL call after its server starts, until the page "
+                         "continues it (to set breakpoints first)"))
+        ->needs(ui);
+    app.add_option("--port", opts.port, "--ui: the TCP port of the first traced process (default 0: any free one)")
+        ->type_name("N")
+        ->check(CLI::Range(0, 65535))
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
+        ->needs(ui);
+    app.add_option("--bind", opts.bind, "--ui: the address to listen on (default 127.0.0.1; 0.0.0.0 exposes it)")
+        ->type_name("ADDR")
+        ->check(kNonEmptyPath)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
+        ->needs(ui);
     add_value(app, "--shim", opts.shim, "Preload this libspyglass.so instead of the one found", "PATH", kNonEmptyPath);
 }
 

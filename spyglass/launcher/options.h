@@ -27,6 +27,10 @@ struct Options {
     unsigned long dump_state_at = 0;  // 0: none
     std::string state_output = "state.json";
     std::vector<std::string> diff;    // --diff A B: no program is run
+    bool ui = false;                  // --ui: the debugger in the browser
+    bool pause_at_start = false;      // --pause-at-start
+    unsigned port = 0;                // --port: 0, any free one
+    std::string bind = "127.0.0.1";  // --bind
     std::string shim;
     std::vector<std::string> command;  // PROGRAM ARGS...
 };

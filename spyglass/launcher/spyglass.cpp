@@ -14,6 +14,8 @@
 #include <iostream>
 #include <string>
 
+#include <unistd.h>
+
 #include "preload.h"
 #include "state_diff.h"
 
@@ -41,11 +43,24 @@ EnvVars spyglass_environment(const Options &opts) {
         {"SPYGLASS_NESTED", flag(opts.nested)},
         {"SPYGLASS_DUMP_STATE_AT", std::to_string(opts.dump_state_at)},
         {"SPYGLASS_STATE_OUTPUT", launcher::absolute_path("--state-output", opts.state_output)},
+        {"SPYGLASS_UI", flag(opts.ui)},
+        {"SPYGLASS_UI_PORT", std::to_string(opts.port)},
+        {"SPYGLASS_UI_PAUSE_AT_START", flag(opts.pause_at_start)},
+        {"SPYGLASS_UI_BIND", opts.bind},
         // The shim's own bookkeeping: empty starts a new traced session.
         {"SPYGLASS_OWNER_PID", ""},
         {"SPYGLASS_DUMP_OWNER", ""},
+        {"SPYGLASS_UI_OWNER", ""},
         {"SPYGLASS_STARTED", ""},
     };
+}
+
+// The debugger's server library, which the shim loads under --ui: the one beside the shim.
+std::string ui_library_beside(const std::string &shim) {
+    const size_t slash = shim.rfind('/');
+    const std::string library = (slash == std::string::npos ? std::string(".") : shim.substr(0, slash)) + "/libspyglass_ui.so";
+    if (access(library.c_str(), R_OK) != 0) throw LauncherError("--ui: " + library + " (beside the shim) cannot be read");
+    return launcher::absolute_path("--ui", library);
 }
 
 }  // namespace
@@ -61,6 +76,7 @@ int main(int argc, char **argv) {
             "--shim", opts->shim, "SPYGLASS_SHIM", argv[0],
             {"libspyglass.so", "../shim/libspyglass.so", "../lib/libspyglass.so", "../lib/x86_64-linux-gnu/libspyglass.so"});
         environment.emplace_back("LD_PRELOAD", launcher::preload_list(shim, std::getenv("LD_PRELOAD")));
+        environment.emplace_back("SPYGLASS_UI_LIBRARY", opts->ui ? ui_library_beside(shim) : std::string{});
         launcher::exec_program(opts->command, environment);
     } catch (const LauncherError &e) {
         std::cerr << "spyglass: error: " << e.what() << '\n';

@@ -1,6 +1,7 @@
 // The launcher's options, as SPYGLASS_* environment variables, and what they
 // mean for each command: printed, counted, checked, or a breakpoint.
 #include <fnmatch.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -64,6 +65,18 @@ void load_config() {
   const char *state_output = std::getenv("SPYGLASS_STATE_OUTPUT");
   c.state_output = state_output && *state_output ? state_output : "state.json";
   if (c.dump_state_at > 0) claim_dump_owner();
+  c.ui = flag("SPYGLASS_UI", false);
+  c.ui_pause_at_start = flag("SPYGLASS_UI_PAUSE_AT_START", false);
+  const char *bind = std::getenv("SPYGLASS_UI_BIND");
+  c.ui_bind = bind && *bind ? bind : "127.0.0.1";
+  const char *port = std::getenv("SPYGLASS_UI_PORT");
+  c.ui_port = port ? static_cast<unsigned>(std::atol(port)) : 0;
+  const char *library = std::getenv("SPYGLASS_UI_LIBRARY");
+  c.ui_library = library ? library : "";
+  if (c.ui) {  // --port is the first traced process's
+    const char *owner = std::getenv("SPYGLASS_UI_OWNER");
+    if (!owner || !*owner) setenv("SPYGLASS_UI_OWNER", std::to_string(getpid()).c_str(), 1);
+  }
 }
 
 // Decided once per command, so a wrapper tests one byte per call.
@@ -96,11 +109,16 @@ void apply_states() {
   if (!any_chosen)  // nothing is printed or counted: no call needs to be seen
     for (unsigned i = 0; i < spy_command_count; ++i)
       spy_state[i] &= static_cast<unsigned char>(~SPY_S_DEPTH);
+  if (c.ui)
+    for (unsigned i = 0; i < spy_command_count; ++i) spy_state[i] |= debugger_watch_bits(i);
 }
 
-// Every command passes through, but --dump-state-at still numbers the calls.
+// Every command passes through, but --dump-state-at still numbers the calls and the
+// debugger still looks at what it looks at.
 void stop_tracing() {
-  for (unsigned i = 0; i < spy_command_count; ++i) spy_state[i] &= SPY_S_COUNT;
+  for (unsigned i = 0; i < spy_command_count; ++i)
+    spy_state[i] = static_cast<unsigned char>((spy_state[i] & (SPY_S_COUNT | SPY_S_UI)) |
+                                              (the_config.ui ? debugger_watch_bits(i) : 0));
 }
 
 }  // namespace spy

@@ -26,9 +26,15 @@ pid_t image_pid;  // this process's; a vfork child runs on our memory with its o
 void after_fork_in_child() {
   image_pid = getpid();
   dump_after_fork_in_child();
+  debugger_after_fork_in_child();
 }
 
-void finish() { finish_trace(); }
+// A normal exit: the debugger's server closes its connections first (after a fatal signal
+// or _exit the kernel closes them).
+void finish() {
+  debugger_finish();
+  finish_trace();
+}
 
 // With --no-follow, programs this one executes do not load the shim.
 void strip_self_from(std::string &preload) {

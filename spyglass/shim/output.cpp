@@ -194,9 +194,17 @@ void open_output() {
 // buffer was written out first.
 std::atomic<bool> writing_for_signal{false};
 
+namespace {
+std::atomic<LineTap> line_tap{nullptr};
+}  // namespace
+
+void set_line_tap(LineTap tap) { line_tap.store(tap); }
+
 void write_line(const Line &line) {
   if (writing_for_signal.load(std::memory_order_relaxed))
     return write_all(line.text, line.size);
+  if (const LineTap tap = line_tap.load(std::memory_order_relaxed))
+    tap(line.text, line.size);  // before the lock: the tap takes a lock of its own
   OutputLock held;
   append_locked(line.text, line.size);
 }

@@ -47,6 +47,10 @@ extern "C" uint64_t spy_missing_function() {
 
 }  // namespace
 
+bool is_missing_function(const void *function) {
+  return function == reinterpret_cast<const void *>(&spy_missing_function);
+}
+
 void *real_getter(unsigned ns) {
   static void *cache[4];
   static bool looked[4];

@@ -20,6 +20,10 @@ struct Config {
   long frames = 0;     // 0: unlimited
   long dump_state_at = 0;    // --dump-state-at: the call whose state is written (0: none)
   std::string state_output;  // --state-output
+  bool ui = false;           // --ui: the debugger (debugger.cpp) and its server
+  bool ui_pause_at_start = false;
+  std::string ui_bind, ui_library;
+  unsigned ui_port = 0;
 };
 const Config &config();
 void load_config();
@@ -95,6 +99,33 @@ void claim_dump_owner();  // at start: the first traced process writes the file 
 void dump_after_fork_in_child();  // a forked child numbers its own calls from 1
 void report_unreached_dump();
 
+// debugger.cpp: --ui, the live debugger. Its web server (libspyglass_ui.so) starts when the
+// process first makes a context current, and prints its URL.
+// The commands it must always see under --ui (spy_state bits for apply_states): making a
+// context current (the server starts), and what ends a frame (frame breakpoints).
+unsigned char debugger_watch_bits(unsigned command);
+// Before a call it looks at (SPY_S_UI): stops the calling thread there if it should.
+void debugger_before_call(unsigned command, const spy_arg *args);
+// After it: `error` is the call's GL error (0: none, or not asked).
+void debugger_after_call(unsigned command, const spy_arg *args, const spy_arg *result, unsigned error);
+bool debugger_wants_errors();  // an error breakpoint is set: every GL call's error is asked
+void debugger_frame_ended(long frame);
+void debugger_after_fork_in_child();
+void debugger_finish();  // at exit: the server closes
+// The trace's lines as they are written, for the page's call list (null: none).
+using LineTap = void (*)(const char *text, size_t size);
+void set_line_tap(LineTap tap);
+bool is_drawing(unsigned command);  // glDraw*, glClear, glBegin, ...: what a frame draws with
+long frames_ended();
+// The program's frames of the calling thread's stack, outermost last, the shim's left out.
+struct StackFrame {
+  std::string object;  // the file's base name
+  uintptr_t offset;    // into the object, for addr2line -e OBJECT
+  std::string symbol;  // where dladdr knows one
+  uintptr_t symbol_offset;
+};
+std::vector<StackFrame> program_stack();
+
 // signals.cpp: flush on the signals that end a process, keep the application's handlers
 void install_signal_handlers();
 
@@ -107,6 +138,8 @@ void finish_trace();
 // resolve.cpp
 void *real_getter(unsigned ns);   // the real OSMesa/EGL/GLX getter, or null
 int find_command(const char *name);  // index in spy_commands, or -1
+// What spy_resolve gives for a function no loaded library provides (it says so when called).
+bool is_missing_function(const void *function);
 // Whether `address` lies in a GL interposer preloaded with the shim: an object that exports
 // spyglass_gl_interposer (glremote). Its calls are not the program's; its GL functions stand
 // in for the GL library's.

@@ -57,6 +57,8 @@ struct spy_command {
   struct spy_param result;
   unsigned char ns;    /* enum spy_namespace */
   unsigned char flags; /* enum spy_command_flag */
+  const char *const *param_names; /* gl.xml's, for the debugger's conditions */
+  int alias;           /* the command gl.xml says this one aliases, -1: none */
 };
 
 struct spy_enum {
@@ -85,7 +87,8 @@ extern const unsigned spy_gl_enum_count;
 /* SPY_S_DEPTH: neither printed nor counted, but seen, so that the calls a
    library makes inside it are known as the library's (with --filter). */
 enum spy_state_bit { SPY_S_PRINT = 1, SPY_S_STATS = 2, SPY_S_ERRORS = 4, SPY_S_BREAK = 8, SPY_S_DEPTH = 16,
-                     SPY_S_COUNT = 64 /* numbered, for --dump-state-at */ };
+                     SPY_S_COUNT = 64 /* numbered, for --dump-state-at */,
+                     SPY_S_UI = 128 /* --ui: the debugger looks at it (a breakpoint, a step, a pause) */ };
 /* A call's state when an object that exports spyglass_gl_interposer made it (glremote):
  * not the program's call at all, not even seen (the thread is not counted as the program's). */
 #define SPY_S_UNTRACED 32

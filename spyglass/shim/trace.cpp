@@ -188,43 +188,40 @@ void breakpoint(const char *why, unsigned command, const spy_arg *args) {
 }
 
 void put_stack(Line &line) {
-  void *frames[24];
-  int n = backtrace(frames, 24);
-  Dl_info self;
-  dladdr(reinterpret_cast<void *>(&put_stack), &self);
   line.put(" [");
   if (config().deterministic) {
     line.put(" <stack> ]");
     return;
   }
-  for (int i = 0; i < n; ++i) {
-    Dl_info info;
-    if (!dladdr(frames[i], &info) || info.dli_fbase == self.dli_fbase)
-      continue;  // the shim's own frames
-    uintptr_t offset = reinterpret_cast<uintptr_t>(frames[i]) - reinterpret_cast<uintptr_t>(info.dli_fbase);
+  for (const StackFrame &frame : program_stack()) {
     line.put(' ');
-    if (config().symbolize && info.dli_sname) {
-      line.put(info.dli_sname);
+    if (config().symbolize && !frame.symbol.empty()) {
+      line.put(frame.symbol.c_str());
       line.put('+');
-      line.put_hex(reinterpret_cast<uintptr_t>(frames[i]) - reinterpret_cast<uintptr_t>(info.dli_saddr));
+      line.put_hex(frame.symbol_offset);
     } else {
-      // Offsets into the object, which addr2line -e OBJECT resolves.
-      line.put_hex(offset);
+      line.put_hex(frame.offset);  // an offset into the object, which addr2line -e OBJECT resolves
     }
-    const char *base = info.dli_fname ? std::strrchr(info.dli_fname, '/') : nullptr;
     line.put('(');
-    line.put(base ? base + 1 : (info.dli_fname ? info.dli_fname : "?"));
+    line.put(frame.object.c_str());
     line.put(')');
   }
   line.put(" ]");
 }
 
-void check_error(ThreadState &t, unsigned command, const spy_arg *args) {
-  unsigned error = real_gl_get_error();
-  if (error == 0)
-    return;
-  if (t.npending < kMaxPending)
+// The error GL holds after the program's call, kept for the program's own glGetError.
+unsigned take_call_error(ThreadState &t) {
+  const unsigned error = real_gl_get_error();
+  if (error != 0 && t.npending < kMaxPending)
     t.pending[t.npending++] = error;  // handed back by the glGetError wrapper
+  return error;
+}
+
+// The call's error, reported in the trace after the call's line.
+unsigned check_error(ThreadState &t, unsigned command, const spy_arg *args) {
+  const unsigned error = take_call_error(t);
+  if (error == 0)
+    return 0;
   Line &line = t.lines[add_line(t)].text;  // after the call's line
   t.lines[t.nlines - 1].open = false;
   line.put("Error: ");
@@ -240,12 +237,15 @@ void check_error(ThreadState &t, unsigned command, const spy_arg *args) {
       write_pending_lines(t);  // the debugger's stop shows the call and its error
     breakpoint("error", command, args);
   }
+  return error;
 }
 
 // OSMesa has no swap: once OSMesaMakeCurrent has made a context current, a
 // frame ends at the glFinish or glFlush that follows drawing.
 std::atomic<bool> osmesa_current{false};
 std::atomic<bool> drawn_since_frame{false};
+
+}  // namespace
 
 // Commands that draw into the framebuffer (glClear but not glClearColor).
 bool is_drawing(unsigned command) {
@@ -263,6 +263,8 @@ bool is_drawing(unsigned command) {
   }();
   return drawing[command];
 }
+
+namespace {
 
 bool ends_osmesa_frame(unsigned command, const spy_arg *result) {
   static const int make_current = find_command("OSMesaMakeCurrent");
@@ -293,6 +295,8 @@ void end_frame() {
   }
   if (config().frames > 0 && frame >= config().frames)
     stop_tracing();
+  if (config().ui)
+    debugger_frame_ended(frame);
 }
 
 }  // namespace
@@ -318,6 +322,27 @@ std::vector<unsigned> held_errors() {
 }
 
 int thread_number() { return current().id; }
+
+long frames_ended() { return frame_count.load(std::memory_order_relaxed); }
+
+std::vector<StackFrame> program_stack() {
+  void *frames[24];
+  const int n = backtrace(frames, 24);
+  Dl_info self;
+  dladdr(reinterpret_cast<void *>(&program_stack), &self);
+  std::vector<StackFrame> stack;
+  for (int i = 0; i < n; ++i) {
+    Dl_info info;
+    if (!dladdr(frames[i], &info) || info.dli_fbase == self.dli_fbase)
+      continue;  // the shim's own frames
+    const auto at = reinterpret_cast<uintptr_t>(frames[i]);
+    const char *base = info.dli_fname ? std::strrchr(info.dli_fname, '/') : nullptr;
+    stack.push_back({base ? base + 1 : (info.dli_fname ? info.dli_fname : "?"),
+                     at - reinterpret_cast<uintptr_t>(info.dli_fbase), info.dli_sname ? info.dli_sname : "",
+                     info.dli_sname ? at - reinterpret_cast<uintptr_t>(info.dli_saddr) : 0});
+  }
+  return stack;
+}
 
 
 uint64_t ticks() { return __rdtsc(); }
@@ -463,6 +488,8 @@ void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, con
     return;
   call->args = args;
   call->line = -1;
+  if (state & SPY_S_UI)
+    debugger_before_call(command, args);
   if (state & SPY_S_BREAK)
     breakpoint("--break", command, args);
   if (state & SPY_S_PRINT) {
@@ -517,11 +544,16 @@ void spy_end(struct spy_call *call, const spy_arg *result) {
   // Asking glGetError between glBegin and glEnd is itself an error. Inside
   // another call (the program's debug callback) the error is the outer call's,
   // which is checked when it returns.
-  if ((state & SPY_S_ERRORS) && c.ns == SPY_NS_GL && !t.in_begin_end && t.depth == 0 &&
-      !(c.flags & SPY_F_NO_ERROR_CHECK))
-    check_error(t, command, call->args);
+  const bool may_ask_error = c.ns == SPY_NS_GL && !t.in_begin_end && t.depth == 0 && !(c.flags & SPY_F_NO_ERROR_CHECK);
+  unsigned error = 0;
+  if ((state & SPY_S_ERRORS) && may_ask_error)
+    error = check_error(t, command, call->args);
+  else if ((state & SPY_S_UI) && may_ask_error && debugger_wants_errors())
+    error = take_call_error(t);  // for the debugger's error breakpoint, not printed
   if (t.depth == 0)
     write_pending_lines(t);
+  if (state & SPY_S_UI)
+    debugger_after_call(command, call->args, result, error);
   if ((c.flags & SPY_F_FRAME) || ends_osmesa_frame(command, result))
     end_frame();
 }

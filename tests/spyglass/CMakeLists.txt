@@ -22,6 +22,19 @@ foreach(case IN LISTS spy_cases)
 endforeach()
 set_tests_properties(spyglass.osmesa_golden PROPERTIES LABELS golden)
 
+# --ui: the debugger's protocol on all three platforms, each profile (an Xvfb of its own for GLX).
+add_test(NAME spyglass.ui
+  COMMAND ${WITH_XVFB} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ui_test.py
+          --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs
+          --work ${CMAKE_CURRENT_BINARY_DIR}/work/ui)
+set_tests_properties(spyglass.ui PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The page in headless Chromium, the same six cases; a screenshot of one stop is an artifact.
+add_test(NAME spyglass.ui_browser
+  COMMAND ${WITH_XVFB} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ui_browser_test.py
+          --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs
+          --artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+set_tests_properties(spyglass.ui_browser PROPERTIES LABELS "unit;browser" TIMEOUT 300)
+
 # cmake --build build --target update-golden-traces rewrites them after a deliberate change.
 add_custom_target(update-golden-traces
   COMMAND ${spy_runner} --update osmesa_golden

@@ -11,27 +11,16 @@ It saves a screenshot, viewer.png, in ARTIFACT_DIR.
 """
 import hashlib
 import os
-import shutil
 import sys
-import tempfile
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "browser"))
+import headless_browser  # noqa: E402
 import viewer_client  # noqa: E402
 
 MPIRUN = VOLREN = ARTIFACTS = None
-CHROMEDRIVER = "/usr/bin/chromedriver"
 SCENE = ["--synthetic", "marschner-lobb", "--synthetic-size", "48", "--size", "256x256", "--view", "30,20"]
-
-
-def missing_tools():
-    try:
-        import selenium  # noqa: F401
-    except ImportError:
-        return "python3-selenium"
-    if not os.path.exists(CHROMEDRIVER) or not shutil.which("chromium"):
-        return "chromium and chromium-driver"
-    return None
 
 
 class BrowserTest(unittest.TestCase):
@@ -47,22 +36,12 @@ class BrowserTest(unittest.TestCase):
 
     @classmethod
     def start_browser(cls):
-        from selenium import webdriver
-        from selenium.webdriver.chrome.service import Service
-
-        options = webdriver.ChromeOptions()
-        cls.profile = tempfile.TemporaryDirectory(prefix="volren-chromium-")
-        for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                    "--window-size=800,800", f"--user-data-dir={cls.profile.name}"):
-            options.add_argument(arg)
-        options.binary_location = shutil.which("chromium")
-        cls.driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
-        cls.driver.set_page_load_timeout(60)
+        cls.browser = headless_browser.Browser("volren-chromium-")
+        cls.driver = cls.browser.driver
 
     @classmethod
     def tearDownClass(cls):
-        cls.driver.quit()
-        cls.profile.cleanup()
+        cls.browser.quit()
         # mpirun's own status after a signal says nothing of volren's.
         _, err = cls.server.stop()
         if "stopped serving" not in err:
@@ -140,7 +119,7 @@ class BrowserTest(unittest.TestCase):
 if __name__ == "__main__":
     MPIRUN, VOLREN, ARTIFACTS = sys.argv[1], sys.argv[2], sys.argv[3]
     del sys.argv[1:4]
-    missing = missing_tools()
+    missing = headless_browser.missing_tools()
     if missing:
         sys.exit(f"browser_test: error: {missing} not installed (scripts/install-deps.sh installs them)")
     unittest.main(verbosity=2)

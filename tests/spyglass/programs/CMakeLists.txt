@@ -41,6 +41,7 @@ spy_program(egl_surfaceless ${SPY_LIBEGL} ${SPY_LIBGL})
 # dispatch through Mesa's shared libglapi), libGL's do nothing under OSMesa.
 spy_program(uniform_loop ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
 spy_program(state_scene ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
+spy_program(ui_scene ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
 spy_program(no_gl)
 spy_program(signals PkgConfig::OSMESA)
 spy_program(cancel PkgConfig::OSMESA Threads::Threads)

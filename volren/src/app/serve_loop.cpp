@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -136,19 +135,7 @@ std::string serve_token(const ServeOptions& s) {
       throw InputError("VOLREN_TOKEN", "expected 8..128 characters of A-Z a-z 0-9 - _ . ~");
     return t;
   }
-  std::random_device random;
-  std::string t;
-  char hex[9];
-  for (int i = 0; i < 4; ++i) {
-    std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(random()));
-    t += hex;
-  }
-  return t;
-}
-
-std::string viewer_url(const ServeOptions& s, uint16_t port, const std::string& token) {
-  const std::string host = s.bind.find(':') != std::string::npos ? "[" + s.bind + "]" : s.bind;
-  return "http://" + host + ":" + std::to_string(port) + "/" + (token.empty() ? "" : "?token=" + token);
+  return web::random_token();
 }
 
 // The viewer's web server; an address it cannot use is a bad --bind or --port.
@@ -193,7 +180,7 @@ int lead(const Options& o, FramePipeline& pipeline, MpiSession* mpi, const Prese
   const std::unique_ptr<web::WebServer> server = start_server(config, handlers);
   const RankVolume& rv = pipeline.volume();
   std::printf("volren: serving %s on %d rank%s at %s%s (SIGINT or SIGTERM stops)\n", rv.scene.description.c_str(),
-              pipeline.ranks(), pipeline.ranks() > 1 ? "s" : "", viewer_url(o.serve, server->port(), config.token).c_str(),
+              pipeline.ranks(), pipeline.ranks() > 1 ? "s" : "", web::page_url(o.serve.bind, server->port(), config.token).c_str(),
               o.serve.bind == "0.0.0.0" || o.serve.bind == "::" ? ", every interface" : "");
   std::fflush(stdout);
 

@@ -1,0 +1,675 @@
+// --ui: the live debugger's side in the traced process.
+//
+// Breakpoints, pauses and steps set SPY_S_UI on the commands they need to see, so with none
+// set the wrappers' cost is today's. A thread that should stop stops in its own GL call, on
+// its own thread and context: it asks its context for the state and the colour buffer
+// (gl_state.h), publishes the view and waits until the page continues or steps it. Other
+// threads go on unless paused too. The page talks to the web server of libspyglass_ui.so
+// (../ui/ui_server.h), which this file loads when the process first makes a context current;
+// what each message means, and what is checked of it, is here.
+#include <dlfcn.h>
+#include <fnmatch.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <regex>
+#include <thread>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "gl_state.h"
+#include "spy_internal.h"
+#include "ui_server.h"
+
+namespace spy {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+constexpr size_t kMaxBreakpoints = 64, kMaxConditions = 8, kMaxGlob = 200, kCallListLines = 200;
+constexpr auto kCallListPeriod = std::chrono::milliseconds(200);  // the page's call list, while running
+
+// --- breakpoints ---------------------------------------------------------------------------
+
+// `param op value`: gl.xml's parameter name; the value a number or an enum's name.
+struct Condition {
+  std::string param, op;
+  long double value;
+};
+
+struct Breakpoint {
+  int id = 0;
+  std::string function;  // a glob; empty for the error and frame breakpoints
+  bool on_error = false;
+  long frame = 0;        // stops at the first call of frame N
+  std::string condition_text;
+  std::vector<Condition> conditions;
+  long hits_wanted = 0;  // stops on the N-th hit only; 0: on every hit
+  long hits = 0;
+  std::vector<bool> commands;  // a function breakpoint's: the matches and their aliases
+};
+
+class ProtocolError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+int alias_root(unsigned command) {
+  int c = static_cast<int>(command);
+  for (int hops = 0; hops < 8 && spy_commands[c].alias >= 0; ++hops) c = spy_commands[c].alias;
+  return c;
+}
+
+// The commands a glob names, and every command gl.xml makes an alias of one of them (or of
+// what they alias): glDrawArraysEXT stops a breakpoint on glDrawArrays, and the other way.
+std::vector<bool> commands_matching(const std::string &glob) {
+  std::vector<bool> roots(spy_command_count), matched(spy_command_count);
+  for (unsigned i = 0; i < spy_command_count; ++i)
+    if (fnmatch(glob.c_str(), spy_commands[i].name, 0) == 0) roots[static_cast<unsigned>(alias_root(i))] = true;
+  bool any = false;
+  for (unsigned i = 0; i < spy_command_count; ++i)
+    any |= matched[i] = roots[static_cast<unsigned>(alias_root(i))];
+  if (!any) throw ProtocolError("no GL, GLX, EGL or OSMesa function matches '" + glob + "'");
+  return matched;
+}
+
+int param_index(unsigned command, const std::string &name) {
+  const spy_command &c = spy_commands[command];
+  for (unsigned i = 0; i < c.nparams; ++i)
+    if (name == c.param_names[i]) return static_cast<int>(i);
+  return -1;
+}
+
+bool enum_value(const std::string &name, long double &value) {
+  for (unsigned i = 0; i < spy_gl_enum_count; ++i)
+    if (name == spy_gl_enums[i].name) return value = spy_gl_enums[i].value, true;
+  for (unsigned g = 0; g < spy_group_count; ++g)
+    for (unsigned i = 0; i < spy_groups[g].count; ++i) {
+      const spy_enum &e = spy_enum_entries[spy_groups[g].first + i];
+      if (name == e.name) return value = e.value, true;
+    }
+  return false;
+}
+
+std::vector<Condition> parse_conditions(const std::string &text, const std::vector<bool> &commands) {
+  static const std::regex term(R"(\s*([A-Za-z_][A-Za-z0-9_]*)\s*(==|!=|<=|>=|<|>)\s*(\S+)\s*)");
+  std::vector<Condition> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = std::min(text.find("&&", start), text.size());
+    const std::string part = text.substr(start, end - start);
+    std::smatch m;
+    if (!std::regex_match(part, m, term))
+      throw ProtocolError("condition '" + part + "': expected PARAM OP VALUE, OP one of == != < <= > >=");
+    Condition c{m[1], m[2], 0};
+    const std::string value = m[3];
+    char *rest = nullptr;
+    c.value = std::strtold(value.c_str(), &rest);
+    if (rest == value.c_str() || *rest || !std::isfinite(c.value)) {
+      if (!enum_value(value, c.value))
+        throw ProtocolError("condition '" + part + "': '" + value + "' is neither a number nor an enum's name");
+    }
+    bool known = false;
+    for (unsigned i = 0; i < spy_command_count && !known; ++i) known = commands[i] && param_index(i, c.param) >= 0;
+    if (!known) throw ProtocolError("condition '" + part + "': no function it stops on has a parameter '" + c.param + "'");
+    out.push_back(c);
+    if (out.size() > kMaxConditions) throw ProtocolError("at most 8 conditions joined by &&");
+    start = end + 2;
+  }
+  return out;
+}
+
+long double arg_value(const spy_param &p, const spy_arg &a) {
+  switch (p.kind) {
+  case SPY_K_FLOAT:
+  case SPY_K_DOUBLE: return a.d;
+  case SPY_K_INT:
+  case SPY_K_ENUM_SOFT: return static_cast<long double>(a.i);
+  default: return static_cast<long double>(a.u);
+  }
+}
+
+// A command without a condition's parameter never satisfies it.
+bool conditions_hold(const Breakpoint &b, unsigned command, const spy_arg *args) {
+  for (const Condition &c : b.conditions) {
+    const int i = param_index(command, c.param);
+    if (i < 0) return false;
+    const long double v = arg_value(spy_commands[command].params[i], args[i]);
+    const bool holds = c.op == "==" ? v == c.value : c.op == "!=" ? v != c.value : c.op == "<" ? v < c.value
+                     : c.op == "<=" ? v <= c.value : c.op == ">"  ? v > c.value : v >= c.value;
+    if (!holds) return false;
+  }
+  return true;
+}
+
+json breakpoint_json(const Breakpoint &b) {
+  json j = {{"id", b.id}};
+  if (!b.function.empty()) j["function"] = b.function;
+  if (b.on_error) j["error"] = true;
+  if (b.frame) j["frame"] = b.frame;
+  if (!b.condition_text.empty()) j["condition"] = b.condition_text;
+  if (b.hits_wanted) j["hits_wanted"] = b.hits_wanted;
+  j["hits"] = b.hits;
+  return j;
+}
+
+// --- what a stop shows -------------------------------------------------------------------
+
+std::string hex(uintptr_t v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "0x%llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+std::string formatted(const spy_param &p, unsigned ns, const spy_arg *args, unsigned index) {
+  Line line;
+  format_value(line, p, ns, args, index);
+  return std::string(line.text, line.size);
+}
+
+struct StopView {
+  std::string reason;
+  json call;  // name, text, args, backtrace
+  json gl;    // ask_context_state()
+  ColourImage image;
+  double asked_ms = 0;
+};
+
+// A stop before the call, or after it (an error breakpoint: the call raised it).
+StopView look_at_stop(std::string reason, unsigned command, const spy_arg *args, bool after, const spy_arg *result) {
+  StopView view;
+  view.reason = std::move(reason);
+  const spy_command &c = spy_commands[command];
+  Line text;
+  format_call(text, command, args);
+  if (result) format_result(text, command, *result);
+  json arguments = json::array();
+  for (unsigned i = 0; i < c.nparams; ++i)
+    arguments.push_back({{"name", c.param_names[i]}, {"value", formatted(c.params[i], c.ns, args, i)}});
+  json backtrace = json::array();
+  for (const StackFrame &f : program_stack()) {
+    json frame = {{"object", f.object}, {"offset", hex(f.offset)}};
+    if (!f.symbol.empty()) frame["symbol"] = f.symbol + "+" + hex(f.symbol_offset);
+    backtrace.push_back(frame);
+  }
+  view.call = {{"name", c.name}, {"text", std::string(text.text, text.size)}, {"when", after ? "after" : "before"},
+               {"args", arguments}, {"backtrace", backtrace}};
+  // From the stop until the state and the pixels are in memory (acceptance's figure).
+  const auto started = std::chrono::steady_clock::now();
+  view.gl = ask_context_state();
+  view.image = read_colour_image();
+  view.asked_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  return view;
+}
+
+// --- the debugger --------------------------------------------------------------------------
+
+enum class Resume { wait, run, step_call, step_draw, step_frame };
+
+struct ThreadRow {
+  std::string context;  // the last one it made current
+  std::unique_ptr<StopView> stop;  // while stopped
+  Resume resume = Resume::run;
+  Resume stepping = Resume::run;  // what it steps to, once resumed
+  long step_frame = 0;            // step_frame: stops at the first call of this frame
+  std::string stop_next;          // a frame breakpoint's reason to stop at its next call
+};
+
+class Debugger {
+ public:
+  ~Debugger() = delete;  // lives as long as the process (a forked child gets a new one)
+
+  void made_current(unsigned command, const spy_arg *args, const spy_arg *result) {
+    const int ctx = param_index(command, "ctx");
+    const bool ok = result && result->u;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      rows_[thread_number()].context = ok && ctx >= 0 && args[ctx].u ? hex(args[ctx].u) : "";
+    }
+    if (ok) start_server();
+    publish();
+  }
+
+  void before_call(unsigned command, const spy_arg *args) {
+    std::string reason;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      reason = stop_reason_locked(thread_number(), command, args);
+    }
+    if (!reason.empty()) stop(std::move(reason), command, args, false, nullptr);
+  }
+
+  void after_error(unsigned command, const spy_arg *args, const spy_arg *result, unsigned error) {
+    std::string reason;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      for (Breakpoint &b : breakpoints_)
+        if (b.on_error && (++b.hits == b.hits_wanted || b.hits_wanted == 0)) {
+          const char *name = gl_enum_name(error);
+          reason = std::string("raised ") + (name ? name : hex(error)) + " (breakpoint " + std::to_string(b.id) + ")";
+          break;
+        }
+    }
+    if (!reason.empty()) stop(std::move(reason), command, args, true, result);
+  }
+
+  bool wants_errors() const { return wants_errors_.load(std::memory_order_relaxed); }
+
+  void frame_ended(long frame) {
+    bool changed = false;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      for (const Breakpoint &b : breakpoints_)
+        if (b.frame == frame + 1) {
+          rows_[thread_number()].stop_next = "frame " + std::to_string(b.frame) + " begins (breakpoint " +
+                                             std::to_string(b.id) + ")";
+          changed = true;
+        }
+      if (changed) refresh_bits_locked();
+    }
+    dirty_.store(true);
+  }
+
+  // A trace line, into a ring of fixed slots: no allocation on the tracing thread.
+  void add_line(const char *text, size_t size) {
+    if (size && text[size - 1] == '\n') --size;
+    std::lock_guard<std::mutex> lock(lines_m_);
+    CallLine &slot = lines_[lines_written_++ % lines_.size()];
+    slot.size = std::min(size, sizeof slot.text);
+    std::memcpy(slot.text, text, slot.size);
+    dirty_.store(true, std::memory_order_relaxed);
+  }
+
+  // At exit. A thread still stopped stays stopped: the process ends around it.
+  void finish() {
+    if (getpid() != pid_) return;  // a vfork child on the parent's memory
+    std::unique_lock<std::mutex> lock(m_);
+    if (!server_) return;
+    finishing_ = true;
+    lock.unlock();
+    wake_.notify_all();
+    if (publisher_.joinable()) publisher_.join();
+    set_line_tap(nullptr);
+    lock.lock();
+    spy_ui::Server *server = std::exchange(server_, nullptr);
+    lock.unlock();
+    delete server;  // closes the connections; a message in flight finds no server
+  }
+
+ private:
+  std::string stop_reason_locked(int thread, unsigned command, const spy_arg *args) {
+    ThreadRow &row = rows_[thread];
+    if (!row.stop_next.empty()) return std::exchange(row.stop_next, {});
+    if (pause_all_) return "paused";
+    switch (row.stepping) {
+    case Resume::step_call: return "stepped to the next call";
+    case Resume::step_draw:
+      if (is_drawing(command)) return "stepped to the next draw call";
+      break;
+    case Resume::step_frame:
+      if (frames_ended() + 1 >= row.step_frame) return "stepped to frame " + std::to_string(row.step_frame);
+      break;
+    default: break;
+    }
+    for (Breakpoint &b : breakpoints_) {
+      if (b.commands.empty() || !b.commands[command] || !conditions_hold(b, command, args)) continue;
+      ++b.hits;
+      dirty_.store(true);
+      if (b.hits_wanted == 0 || b.hits == b.hits_wanted)
+        return "breakpoint " + std::to_string(b.id) + " (" + b.function +
+               (b.condition_text.empty() ? "" : " if " + b.condition_text) +
+               (b.hits_wanted ? ", hit " + std::to_string(b.hits) : "") + ")";
+    }
+    return "";
+  }
+
+  // The calling thread stops here until the page resumes it.
+  void stop(std::string reason, unsigned command, const spy_arg *args, bool after, const spy_arg *result) {
+    auto view = std::make_unique<StopView>(look_at_stop(std::move(reason), command, args, after, result));
+    const int thread = thread_number();
+    std::unique_lock<std::mutex> lock(m_);
+    if (!server_) return;  // no page to resume it
+    ThreadRow &row = rows_[thread];
+    row.stop = std::move(view);
+    row.resume = Resume::wait;
+    row.stepping = Resume::run;
+    if (focus_ == 0 || !rows_[focus_].stop) focus_ = thread;
+    publish_locked();
+    resumed_.wait(lock, [&] { return row.resume != Resume::wait; });
+    row.stepping = row.resume;
+    row.step_frame = frames_ended() + 2;  // the one after the frame in progress
+    row.stop.reset();
+    if (focus_ == thread) {
+      focus_ = 0;
+      for (auto &[id, other] : rows_)
+        if (other.stop) focus_ = id;
+    }
+    refresh_bits_locked();
+    publish_locked();
+  }
+
+  // Every command the page needs to see gets SPY_S_UI: all of them while a thread steps or
+  // the program is to pause; else those a function breakpoint names, and every GL one when
+  // an error breakpoint must see each call's error. The rest keep the wrappers' fast path.
+  void refresh_bits_locked() {
+    bool all = pause_all_, errors = false;
+    for (const auto &[id, row] : rows_) all |= row.stepping != Resume::run || !row.stop_next.empty();
+    std::vector<bool> some(spy_command_count);
+    for (const Breakpoint &b : breakpoints_) {
+      errors |= b.on_error;
+      for (unsigned i = 0; i < b.commands.size(); ++i) some[i] = some[i] || b.commands[i];
+    }
+    wants_errors_.store(errors);
+    for (unsigned i = 0; i < spy_command_count; ++i) {
+      const bool want = all || some[i] || (errors && spy_commands[i].ns == SPY_NS_GL) ||
+                        (debugger_watch_bits(i) & SPY_S_UI);
+      spy_state[i] = static_cast<unsigned char>((spy_state[i] & ~SPY_S_UI) | (want ? SPY_S_UI : 0));
+    }
+  }
+
+  // --- the page's messages (on the server's thread) ---
+
+  json handle(const json &m, bool steering) {
+    if (!m.is_object() || !m.contains("op") || !m["op"].is_string())
+      throw ProtocolError("a message is a JSON object with an \"op\"");
+    const std::string op = m["op"];
+    if (!steering) throw ProtocolError("another client steers; this one watches");
+    std::lock_guard<std::mutex> lock(m_);
+    json reply = {{"type", "ok"}, {"op", op}};
+    if (op == "pause") {
+      pause_all_ = true;
+      bool any_stopped = false;
+      for (const auto &[id, row] : rows_) any_stopped |= row.stop != nullptr;
+      if (!any_stopped) reply["waiting"] = "waiting for the next GL call";
+    } else if (op == "continue") {
+      pause_all_ = false;
+      for (ThreadRow *row : stopped_rows_locked(m, false)) row->resume = Resume::run;
+    } else if (op == "step") {
+      const std::string to = text_field(m, "to");
+      const Resume how = to == "call" ? Resume::step_call : to == "draw" ? Resume::step_draw
+                       : to == "frame" ? Resume::step_frame : Resume::wait;
+      if (how == Resume::wait) throw ProtocolError("\"to\" is call, draw or frame");
+      pause_all_ = false;
+      for (ThreadRow *row : stopped_rows_locked(m, true)) row->resume = how;
+    } else if (op == "break") {
+      reply["id"] = add_breakpoint_locked(m);
+    } else if (op == "delete") {
+      const long id = integer_field(m, "id", 1, 1L << 30);
+      const auto before = breakpoints_.size();
+      breakpoints_.erase(std::remove_if(breakpoints_.begin(), breakpoints_.end(),
+                                        [id](const Breakpoint &b) { return b.id == id; }),
+                         breakpoints_.end());
+      if (breakpoints_.size() == before) throw ProtocolError("no breakpoint " + std::to_string(id));
+    } else if (op == "focus") {
+      const long thread = integer_field(m, "thread", 1, 1L << 30);
+      if (!rows_.count(static_cast<int>(thread)) || !rows_[static_cast<int>(thread)].stop)
+        throw ProtocolError("thread " + std::to_string(thread) + " is not stopped");
+      focus_ = static_cast<int>(thread);
+    } else {
+      throw ProtocolError("unknown op '" + op + "'");
+    }
+    refresh_bits_locked();
+    resumed_.notify_all();
+    publish_locked();
+    return reply;
+  }
+
+  static std::string text_field(const json &m, const char *key) {
+    if (!m.contains(key) || !m[key].is_string()) throw ProtocolError(std::string("\"") + key + "\" must be a string");
+    return m[key];
+  }
+
+  static long integer_field(const json &m, const char *key, long lo, long hi) {
+    if (!m.contains(key) || !m[key].is_number_integer() || m[key].get<long>() < lo || m[key].get<long>() > hi)
+      throw ProtocolError(std::string("\"") + key + "\" must be an integer from " + std::to_string(lo) + " to " +
+                          std::to_string(hi));
+    return m[key];
+  }
+
+  // The rows a continue or step names: "thread" (stopped), else the focused one (a step)
+  // or every stopped one (a continue).
+  std::vector<ThreadRow *> stopped_rows_locked(const json &m, bool step) {
+    std::vector<ThreadRow *> rows;
+    if (m.contains("thread")) {
+      const long thread = integer_field(m, "thread", 1, 1L << 30);
+      auto it = rows_.find(static_cast<int>(thread));
+      if (it == rows_.end() || !it->second.stop)
+        throw ProtocolError("thread " + std::to_string(thread) + " is not stopped");
+      rows.push_back(&it->second);
+    } else if (step) {
+      if (focus_ == 0 || !rows_[focus_].stop) throw ProtocolError("no thread is stopped");
+      rows.push_back(&rows_[focus_]);
+    } else {
+      for (auto &[id, row] : rows_)
+        if (row.stop) rows.push_back(&row);
+    }
+    return rows;
+  }
+
+  int add_breakpoint_locked(const json &m) {
+    if (breakpoints_.size() >= kMaxBreakpoints) throw ProtocolError("at most 64 breakpoints");
+    Breakpoint b;
+    const int kinds = m.contains("function") + m.contains("error") + m.contains("frame");
+    if (kinds != 1) throw ProtocolError("a breakpoint has one of \"function\", \"error\" or \"frame\"");
+    if (m.contains("function")) {
+      b.function = text_field(m, "function");
+      if (b.function.empty() || b.function.size() > kMaxGlob) throw ProtocolError("\"function\" is a glob of 1 to 200 characters");
+      b.commands = commands_matching(b.function);
+      if (m.contains("condition")) {
+        b.condition_text = text_field(m, "condition");
+        if (!b.condition_text.empty()) b.conditions = parse_conditions(b.condition_text, b.commands);
+      }
+    } else if (m.contains("error")) {
+      if (m["error"] != true) throw ProtocolError("\"error\" must be true");
+      b.on_error = true;
+    } else {
+      b.frame = integer_field(m, "frame", 1, 1000000000);
+      if (b.frame == 1 && frames_ended() == 0) pause_all_ = true;  // frame 1 begins with the next call
+    }
+    if (m.contains("condition") && b.function.empty()) throw ProtocolError("only a function breakpoint has a condition");
+    if (m.contains("hits")) b.hits_wanted = integer_field(m, "hits", 1, 1000000000);
+    b.id = next_id_++;
+    breakpoints_.push_back(std::move(b));
+    return breakpoints_.back().id;
+  }
+
+  // --- the view every client sees ---
+
+  void publish() {
+    std::lock_guard<std::mutex> lock(m_);
+    publish_locked();
+  }
+
+  void publish_locked() {
+    if (!server_) return;
+    json threads = json::array();
+    bool any_stopped = false;
+    for (const auto &[id, row] : rows_) {
+      json t = {{"id", id}, {"state", row.stop ? "stopped" : "running"}, {"context", row.context}};
+      if (row.stop) t["reason"] = row.stop->reason, t["call"] = row.stop->call["text"];
+      any_stopped |= row.stop != nullptr;
+      threads.push_back(t);
+    }
+    json breakpoints = json::array();
+    for (const Breakpoint &b : breakpoints_) breakpoints.push_back(breakpoint_json(b));
+    json calls = json::array();
+    {
+      std::lock_guard<std::mutex> lines_lock(lines_m_);
+      const size_t n = std::min(lines_written_, lines_.size());
+      for (size_t i = lines_written_ - n; i < lines_written_; ++i) {
+        const CallLine &slot = lines_[i % lines_.size()];
+        calls.push_back(std::string(slot.text, slot.size));
+      }
+    }
+    dirty_.store(false, std::memory_order_relaxed);
+    json view = {{"type", "view"}, {"seq", ++seq_}, {"pid", static_cast<long>(pid_)},
+                 {"frame", frames_ended() + 1}, {"paused", pause_all_},
+                 {"waiting", pause_all_ && !any_stopped}, {"threads", threads},
+                 {"breakpoints", breakpoints}, {"calls", calls}, {"stop", nullptr}};
+    std::string image;
+    if (focus_ && rows_[focus_].stop) {
+      const StopView &s = *rows_[focus_].stop;
+      json picture = {{"buffer", s.image.buffer}};
+      if (s.image.error.empty())
+        picture.update({{"width", s.image.width}, {"height", s.image.height}, {"format", "rgba8, bottom row first"}});
+      else
+        picture["error"] = s.image.error;
+      view["stop"] = {{"thread", focus_}, {"reason", s.reason}, {"call", s.call}, {"asked_ms", s.asked_ms},
+                      {"gl", s.gl}, {"image", picture}};
+      image = s.image.pixels;
+    }
+    server_->publish(view.dump(-1, ' ', false, json::error_handler_t::replace), std::move(image));
+  }
+
+  // The call list while the program runs: at most every kCallListPeriod, when it changed.
+  void publish_calls() {
+    std::unique_lock<std::mutex> lock(m_);
+    while (!finishing_) {
+      wake_.wait_for(lock, kCallListPeriod);
+      if (!finishing_ && dirty_.load(std::memory_order_relaxed)) publish_locked();
+    }
+  }
+
+  void start_server() {
+    std::unique_lock<std::mutex> lock(m_);
+    if (server_ || tried_) return;
+    tried_ = true;
+    const Config &c = config();
+    void *library = dlopen(c.ui_library.c_str(), RTLD_NOW | RTLD_LOCAL);
+    const auto open = library ? reinterpret_cast<spy_ui::OpenFunction>(dlsym(library, spy_ui::kOpenSymbol)) : nullptr;
+    if (!open) fail("--ui: cannot load " + c.ui_library + ": " + (library ? "no " + std::string(spy_ui::kOpenSymbol) : dlerror()));
+    web::WebServerHandlers handlers;
+    handlers.hello = [this](bool steering) {
+      return json{{"type", "hello"}, {"protocol", 1}, {"pid", static_cast<long>(pid_)}, {"steering", steering}}.dump();
+    };
+    handlers.role = [](bool steering) { return json{{"type", "role"}, {"steering", steering}}.dump(); };
+    handlers.message = [this](const std::string &text, bool steering) -> web::ClientReply {
+      json reply;
+      try {
+        reply = handle(json::parse(text), steering);
+      } catch (const std::exception &e) {  // ProtocolError and JSON's own: the client is told, not dropped
+        reply = {{"type", "error"}, {"error", e.what()}};
+      }
+      return {web::ClientReply::Action::notice, reply.dump(-1, ' ', false, json::error_handler_t::replace)};
+    };
+    web::WebServerConfig server_config;
+    server_config.name = "spyglass";
+    server_config.bind = c.ui_bind;
+    server_config.max_clients = 8;
+    server_config.max_message_bytes = 4096;
+    // --port is the first traced process's; another one (a child, an MPI rank) takes any port.
+    const char *owner = std::getenv("SPYGLASS_UI_OWNER");
+    const bool first = !owner || std::atol(owner) == static_cast<long>(pid_);
+    server_config.port = static_cast<uint16_t>(first ? c.ui_port : 0);
+    std::string error;
+    server_ = open(server_config, handlers, error);
+    if (!server_ && !first) {
+      server_config.port = 0;
+      server_ = open(server_config, handlers, error);
+    }
+    if (!server_) fail(error);
+    if (c.ui_pause_at_start) {
+      pause_all_ = true;  // its next call stops
+      refresh_bits_locked();
+    }
+    set_line_tap([](const char *text, size_t size) { the().add_line(text, size); });
+    publisher_ = std::thread([this] { publish_calls(); });
+    std::fprintf(stderr, "spyglass: debugger for pid %ld at %s\n", static_cast<long>(pid_), server_->url().c_str());
+    std::fflush(stderr);
+  }
+
+  [[noreturn]] static void fail(const std::string &error) {
+    std::fprintf(stderr, "spyglass: error: %s\n", error.c_str());
+    _exit(2);
+  }
+
+ public:
+  static Debugger &the() {
+    static Debugger *const first = current_ = new Debugger;  // made once, whichever thread asks first
+    (void)first;
+    return *current_.load();
+  }
+  static void renew_after_fork() { current_ = new Debugger; }  // the old one's locks may be held
+
+ private:
+  Debugger() = default;
+  static inline std::atomic<Debugger *> current_{nullptr};
+
+  const pid_t pid_ = getpid();
+  std::mutex m_;
+  std::condition_variable resumed_, wake_;
+  std::map<int, ThreadRow> rows_;  // by the trace's thread number
+  std::vector<Breakpoint> breakpoints_;
+  int next_id_ = 1, focus_ = 0;
+  bool pause_all_ = false, finishing_ = false, tried_ = false;
+  long seq_ = 0;
+  std::atomic<bool> wants_errors_{false}, dirty_{false};
+  struct CallLine {
+    char text[160];
+    size_t size;
+  };
+  std::mutex lines_m_;  // apart: the trace writes lines while m_ may be held
+  std::array<CallLine, kCallListLines> lines_;
+  size_t lines_written_ = 0;
+  spy_ui::Server *server_ = nullptr;
+  std::thread publisher_;
+};
+
+bool makes_current(unsigned command) {
+  static const std::vector<bool> table = [] {
+    std::vector<bool> t(spy_command_count);
+    for (const char *name : {"glXMakeCurrent", "glXMakeContextCurrent", "glXMakeCurrentReadSGI", "eglMakeCurrent",
+                             "OSMesaMakeCurrent"})
+      if (const int i = find_command(name); i >= 0) t[static_cast<unsigned>(i)] = true;
+    return t;
+  }();
+  return table[command];
+}
+
+}  // namespace
+
+unsigned char debugger_watch_bits(unsigned command) {
+  if (makes_current(command)) return SPY_S_UI;  // the server starts; the thread's row knows its context
+  const spy_command &c = spy_commands[command];
+  const bool ends_frames = (c.flags & SPY_F_FRAME) || is_drawing(command) || std::strcmp(c.name, "glFinish") == 0 ||
+                           std::strcmp(c.name, "glFlush") == 0;
+  return ends_frames ? SPY_S_DEPTH : 0;  // frames are counted (OSMesa's end at glFinish after drawing)
+}
+
+void debugger_before_call(unsigned command, const spy_arg *args) {
+  if (!makes_current(command)) Debugger::the().before_call(command, args);
+}
+
+void debugger_after_call(unsigned command, const spy_arg *args, const spy_arg *result, unsigned error) {
+  if (makes_current(command)) return Debugger::the().made_current(command, args, result);
+  if (error) Debugger::the().after_error(command, args, result, error);
+}
+
+bool debugger_wants_errors() { return config().ui && Debugger::the().wants_errors(); }
+
+void debugger_frame_ended(long frame) { Debugger::the().frame_ended(frame); }
+
+void debugger_after_fork_in_child() {
+  if (!config().ui) return;
+  set_line_tap(nullptr);
+  Debugger::renew_after_fork();
+  for (unsigned i = 0; i < spy_command_count; ++i)  // the parent's breakpoints are the parent's
+    spy_state[i] = static_cast<unsigned char>((spy_state[i] & ~SPY_S_UI) | (debugger_watch_bits(i) & SPY_S_UI));
+}
+
+void debugger_finish() {
+  if (config().ui) Debugger::the().finish();
+}
+
+}  // namespace spy
