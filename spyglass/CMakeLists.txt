@@ -13,7 +13,9 @@ set(SPYGLASS_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/shim/output.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/resolve.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shim/special.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/trace.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/shim/signal_stack.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/state_dump.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/shim/gl_state.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/debugger.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shim/gl_state.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/gl_images.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shim/gl_program.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shim/gl_objects.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shim/debugger.cpp
   "${gen}/spy_wrappers.c" "${gen}/spy_enums.c" "${gen}/spy_states.c" CACHE INTERNAL "")
 set(SPYGLASS_GENERATED_DIR "${gen}" CACHE INTERNAL "")
 # The shim's headers, and the UI library's interface (headers only: the shim never links it).

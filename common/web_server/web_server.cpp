@@ -8,6 +8,8 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include <fcntl.h>
+
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -34,6 +36,7 @@ constexpr size_t kMaxRequestHeader = 8192;
 
 struct Frame {
   std::string description, image;
+  uint64_t order;  // in the order publish() was called
 };
 using FramePtr = std::shared_ptr<const Frame>;
 
@@ -65,6 +68,10 @@ bool same_secret(std::string_view a, std::string_view b) {
   return diff == 0;
 }
 
+// Asio opens sockets without FD_CLOEXEC: a program that execs (a traced one, under spyglass
+// --ui) must not hand its listening socket or its clients' connections to the new image.
+void close_on_exec(int fd) { fcntl(fd, F_SETFD, fcntl(fd, F_GETFD) | FD_CLOEXEC); }
+
 using Request = http::request<http::string_body>;
 
 http::response<http::string_body> plain_response(const std::string& server, const Request& req, http::status status,
@@ -95,6 +102,7 @@ class WebServer::Impl {
     if (ec || endpoints.empty()) throw AddressError("--bind", "cannot resolve '" + config.bind + "': " + ec.message());
     const tcp::endpoint endpoint = endpoints.begin()->endpoint();
     acceptor_.open(endpoint.protocol(), ec);
+    if (!ec) close_on_exec(acceptor_.native_handle());
     if (!ec) acceptor_.set_option(net::socket_base::reuse_address(true), ec);
     if (!ec) acceptor_.bind(endpoint, ec);
     if (!ec) acceptor_.listen(net::socket_base::max_listen_connections, ec);
@@ -361,6 +369,7 @@ void WebServer::Impl::accept() {
     if (!ec && connections_ >= config_.max_connections) {
       s.close(ec);  // full: this one goes at once
     } else if (!ec) {
+      close_on_exec(s.native_handle());
       // A frame is two messages: without this, Nagle's algorithm holds the
       // image back until the description's ACK, which is delayed (40 ms).
       s.set_option(tcp::no_delay(true), ec);
@@ -371,8 +380,12 @@ void WebServer::Impl::accept() {
   });
 }
 
+// Posted handlers may run in another order than publish() was called: one posted from the
+// server's own thread (a message handler's) waits in its private queue until the handler
+// returns, behind those other threads posted meanwhile. The newest by call order wins.
 void WebServer::Impl::publish(FramePtr frame) {
   net::post(ioc_, [this, frame] {
+    if (last_frame_ && frame->order < last_frame_->order) return;
     last_frame_ = frame;
     for (auto& s : streams_) s->offer(frame);
   });
@@ -420,7 +433,8 @@ WebServer::~WebServer() { impl_->stop(); }
 uint16_t WebServer::port() const { return impl_->port(); }
 
 void WebServer::publish(std::string description, std::string image) {
-  impl_->publish(std::make_shared<const Frame>(Frame{std::move(description), std::move(image)}));
+  const uint64_t order = published_.fetch_add(1, std::memory_order_relaxed);
+  impl_->publish(std::make_shared<const Frame>(Frame{std::move(description), std::move(image), order}));
 }
 
 }  // namespace web

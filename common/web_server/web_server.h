@@ -17,6 +17,7 @@
 // The server runs on its own thread; publish() may be called from any.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -84,12 +85,14 @@ class WebServer {
 
   uint16_t port() const;  // the port bound
   // Sends a frame to every client: its description (text), then its image
-  // (binary). New clients get the last frame published.
+  // (binary). New clients get the last frame published: the last publish() called, from
+  // whichever thread.
   void publish(std::string description, std::string image);
 
  private:
   class Impl;
   std::unique_ptr<Impl> impl_;
+  std::atomic<uint64_t> published_{0};  // publish() calls, to keep their order
 };
 
 }  // namespace web

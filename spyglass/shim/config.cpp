@@ -116,9 +116,11 @@ void apply_states() {
 // Every command passes through, but --dump-state-at still numbers the calls and the
 // debugger still looks at what it looks at.
 void stop_tracing() {
-  for (unsigned i = 0; i < spy_command_count; ++i)
-    spy_state[i] = static_cast<unsigned char>((spy_state[i] & (SPY_S_COUNT | SPY_S_UI)) |
-                                              (the_config.ui ? debugger_watch_bits(i) : 0));
+  // Atomically: the debugger's server thread sets and clears SPY_S_UI meanwhile.
+  for (unsigned i = 0; i < spy_command_count; ++i) {
+    __atomic_fetch_and(&spy_state[i], static_cast<unsigned char>(SPY_S_COUNT | SPY_S_UI), __ATOMIC_RELAXED);
+    if (the_config.ui) __atomic_fetch_or(&spy_state[i], debugger_watch_bits(i), __ATOMIC_RELAXED);
+  }
 }
 
 }  // namespace spy

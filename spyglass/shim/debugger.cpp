@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -28,6 +29,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gl_images.h"
+#include "gl_objects.h"
+#include "gl_program.h"
 #include "gl_state.h"
 #include "spy_internal.h"
 #include "ui_server.h"
@@ -39,6 +43,15 @@ using json = nlohmann::ordered_json;
 
 constexpr size_t kMaxBreakpoints = 64, kMaxConditions = 8, kMaxGlob = 200, kCallListLines = 200;
 constexpr auto kCallListPeriod = std::chrono::milliseconds(200);  // the page's call list, while running
+constexpr const char *kPaused = "paused";
+
+// Sets or clears SPY_S_UI of a command; atomically, as stop_tracing changes other bits.
+void set_ui_bit(unsigned command, bool on) {
+  if (on)
+    __atomic_fetch_or(&spy_state[command], static_cast<unsigned char>(SPY_S_UI), __ATOMIC_RELAXED);
+  else
+    __atomic_fetch_and(&spy_state[command], static_cast<unsigned char>(~SPY_S_UI), __ATOMIC_RELAXED);
+}
 
 // --- breakpoints ---------------------------------------------------------------------------
 
@@ -179,12 +192,25 @@ std::string formatted(const spy_param &p, unsigned ns, const spy_arg *args, unsi
 }
 
 struct StopView {
+  long id = 0;  // counts the process's stops from 1
   std::string reason;
-  json call;  // name, text, args, backtrace
-  json gl;    // ask_context_state()
-  ColourImage image;
+  json call;     // name, text, args, backtrace
+  json gl;       // ask_context_state()
+  json objects;  // the program, the texture units, the share group's textures and buffers
+  Image image;   // the one shown: the colour buffer first, then what the page asks for
+  json buffer;   // the buffer the page asked for last
   double asked_ms = 0;
 };
+
+json tracked_objects() {
+  json textures = json::array(), buffers = json::array();
+  for (const TrackedTexture &t : current_textures()) {
+    const char *target = t.target ? gl_enum_name(t.target) : nullptr;
+    textures.push_back({{"name", t.name}, {"target", target ? target : t.target ? hex(t.target) : "none yet"}});
+  }
+  for (unsigned name : current_buffers()) buffers.push_back(name);
+  return {{"program", ask_program()}, {"units", ask_texture_units()}, {"textures", textures}, {"buffers", buffers}};
+}
 
 // A stop before the call, or after it (an error breakpoint: the call raised it).
 StopView look_at_stop(std::string reason, unsigned command, const spy_arg *args, bool after, const spy_arg *result) {
@@ -208,7 +234,8 @@ StopView look_at_stop(std::string reason, unsigned command, const spy_arg *args,
   // From the stop until the state and the pixels are in memory (acceptance's figure).
   const auto started = std::chrono::steady_clock::now();
   view.gl = ask_context_state();
-  view.image = read_colour_image();
+  view.image = read_framebuffer(Buffer::colour);
+  if (view.gl["context"] != nullptr) view.objects = tracked_objects();
   view.asked_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return view;
 }
@@ -224,7 +251,21 @@ struct ThreadRow {
   Resume stepping = Resume::run;  // what it steps to, once resumed
   long step_frame = 0;            // step_frame: stops at the first call of this frame
   std::string stop_next;          // a frame breakpoint's reason to stop at its next call
+  std::deque<json> requests;      // while stopped: what the page asks to be shown, in order
 };
+
+// What a "show" request asks for, read on the stopped thread: an image or a buffer.
+void show(StopView &view, const json &request) {
+  const std::string what = request["what"];
+  if (what == "buffer") {
+    view.buffer = read_buffer(request["name"]);
+  } else if (what == "texture") {
+    view.image = read_texture(request["name"], request.value("level", 0), request.value("layer", 0));
+  } else {
+    view.image = read_framebuffer(what == "depth" ? Buffer::depth : what == "stencil" ? Buffer::stencil : Buffer::colour,
+                                  request.value("attachment", 0));
+  }
+}
 
 class Debugger {
  public:
@@ -242,6 +283,7 @@ class Debugger {
   }
 
   void before_call(unsigned command, const spy_arg *args) {
+    if (!active_.load(std::memory_order_relaxed)) return;  // no breakpoint, step or pause: nothing to stop for
     std::string reason;
     {
       std::lock_guard<std::mutex> lock(m_);
@@ -254,12 +296,15 @@ class Debugger {
     std::string reason;
     {
       std::lock_guard<std::mutex> lock(m_);
-      for (Breakpoint &b : breakpoints_)
-        if (b.on_error && (++b.hits == b.hits_wanted || b.hits_wanted == 0)) {
+      for (Breakpoint &b : breakpoints_) {
+        if (!b.on_error) continue;
+        ++b.hits;  // every error breakpoint counts it, whichever stops
+        dirty_.store(true);
+        if (reason.empty() && (b.hits_wanted == 0 || b.hits == b.hits_wanted)) {
           const char *name = gl_enum_name(error);
           reason = std::string("raised ") + (name ? name : hex(error)) + " (breakpoint " + std::to_string(b.id) + ")";
-          break;
         }
+      }
     }
     if (!reason.empty()) stop(std::move(reason), command, args, true, result);
   }
@@ -303,15 +348,30 @@ class Debugger {
     set_line_tap(nullptr);
     lock.lock();
     spy_ui::Server *server = std::exchange(server_, nullptr);
+    pause_all_ = false;
+    active_.store(false);  // from here on, no call stops or is looked at
+    for (unsigned i = 0; i < spy_command_count; ++i) set_ui_bit(i, debugger_watch_bits(i) & SPY_S_UI);
     lock.unlock();
     delete server;  // closes the connections; a message in flight finds no server
   }
 
  private:
+  // Why the thread stops before this call ("": it does not). Every function breakpoint on
+  // the call counts its hit, whatever stops the thread.
   std::string stop_reason_locked(int thread, unsigned command, const spy_arg *args) {
+    std::string hit;
+    for (Breakpoint &b : breakpoints_) {
+      if (b.commands.empty() || !b.commands[command] || !conditions_hold(b, command, args)) continue;
+      ++b.hits;
+      dirty_.store(true);
+      if (hit.empty() && (b.hits_wanted == 0 || b.hits == b.hits_wanted))
+        hit = "breakpoint " + std::to_string(b.id) + " (" + b.function +
+              (b.condition_text.empty() ? "" : " if " + b.condition_text) +
+              (b.hits_wanted ? ", hit " + std::to_string(b.hits) : "") + ")";
+    }
     ThreadRow &row = rows_[thread];
     if (!row.stop_next.empty()) return std::exchange(row.stop_next, {});
-    if (pause_all_) return "paused";
+    if (pause_all_) return kPaused;
     switch (row.stepping) {
     case Resume::step_call: return "stepped to the next call";
     case Resume::step_draw:
@@ -322,31 +382,38 @@ class Debugger {
       break;
     default: break;
     }
-    for (Breakpoint &b : breakpoints_) {
-      if (b.commands.empty() || !b.commands[command] || !conditions_hold(b, command, args)) continue;
-      ++b.hits;
-      dirty_.store(true);
-      if (b.hits_wanted == 0 || b.hits == b.hits_wanted)
-        return "breakpoint " + std::to_string(b.id) + " (" + b.function +
-               (b.condition_text.empty() ? "" : " if " + b.condition_text) +
-               (b.hits_wanted ? ", hit " + std::to_string(b.hits) : "") + ")";
-    }
-    return "";
+    return hit;
   }
 
   // The calling thread stops here until the page resumes it.
   void stop(std::string reason, unsigned command, const spy_arg *args, bool after, const spy_arg *result) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (!server_) return;  // no page to resume it (the process is ending)
+    }
+    const bool paused = reason == kPaused;
     auto view = std::make_unique<StopView>(look_at_stop(std::move(reason), command, args, after, result));
     const int thread = thread_number();
     std::unique_lock<std::mutex> lock(m_);
-    if (!server_) return;  // no page to resume it
+    if (!server_) return;
+    if (paused && !pause_all_) return;  // continued while it was looking
     ThreadRow &row = rows_[thread];
+    view->id = ++stops_;
     row.stop = std::move(view);
     row.resume = Resume::wait;
     row.stepping = Resume::run;
     if (focus_ == 0 || !rows_[focus_].stop) focus_ = thread;
     publish_locked();
-    resumed_.wait(lock, [&] { return row.resume != Resume::wait; });
+    for (;;) {
+      resumed_.wait(lock, [&] { return row.resume != Resume::wait || !row.requests.empty(); });
+      if (row.requests.empty()) break;
+      const json request = std::move(row.requests.front());
+      row.requests.pop_front();
+      lock.unlock();
+      show(*row.stop, request);  // on this thread, in its context; the page waits for it
+      lock.lock();
+      publish_locked();
+    }
     row.stepping = row.resume;
     row.step_frame = frames_ended() + 2;  // the one after the frame in progress
     row.stop.reset();
@@ -371,10 +438,11 @@ class Debugger {
       for (unsigned i = 0; i < b.commands.size(); ++i) some[i] = some[i] || b.commands[i];
     }
     wants_errors_.store(errors);
+    active_.store(all || !breakpoints_.empty());
     for (unsigned i = 0; i < spy_command_count; ++i) {
       const bool want = all || some[i] || (errors && spy_commands[i].ns == SPY_NS_GL) ||
                         (debugger_watch_bits(i) & SPY_S_UI);
-      spy_state[i] = static_cast<unsigned char>((spy_state[i] & ~SPY_S_UI) | (want ? SPY_S_UI : 0));
+      set_ui_bit(i, want);
     }
   }
 
@@ -411,6 +479,8 @@ class Debugger {
                                         [id](const Breakpoint &b) { return b.id == id; }),
                          breakpoints_.end());
       if (breakpoints_.size() == before) throw ProtocolError("no breakpoint " + std::to_string(id));
+    } else if (op == "show") {
+      reply["queued"] = queue_show_locked(m);
     } else if (op == "focus") {
       const long thread = integer_field(m, "thread", 1, 1L << 30);
       if (!rows_.count(static_cast<int>(thread)) || !rows_[static_cast<int>(thread)].stop)
@@ -457,6 +527,25 @@ class Debugger {
     return rows;
   }
 
+  // A request for the focused stopped thread (or "thread") to read an image or a buffer.
+  std::string queue_show_locked(const json &m) {
+    const std::string what = text_field(m, "what");
+    json request = {{"what", what}};
+    if (what == "texture" || what == "buffer") request["name"] = integer_field(m, "name", 1, UINT32_MAX);
+    if (what == "texture") {
+      if (m.contains("level")) request["level"] = integer_field(m, "level", 0, 30);
+      if (m.contains("layer")) request["layer"] = integer_field(m, "layer", 0, 65535);
+    } else if (what == "colour") {
+      if (m.contains("attachment")) request["attachment"] = integer_field(m, "attachment", 0, 31);
+    } else if (what != "depth" && what != "stencil" && what != "buffer") {
+      throw ProtocolError("\"what\" is colour, depth, stencil, texture or buffer");
+    }
+    ThreadRow *row = stopped_rows_locked(m, true).front();
+    if (row->requests.size() >= 16) throw ProtocolError("16 requests are waiting already");
+    row->requests.push_back(request);
+    return what;
+  }
+
   int add_breakpoint_locked(const json &m) {
     if (breakpoints_.size() >= kMaxBreakpoints) throw ProtocolError("at most 64 breakpoints");
     Breakpoint b;
@@ -478,6 +567,7 @@ class Debugger {
       if (b.frame == 1 && frames_ended() == 0) pause_all_ = true;  // frame 1 begins with the next call
     }
     if (m.contains("condition") && b.function.empty()) throw ProtocolError("only a function breakpoint has a condition");
+    if (m.contains("hits") && b.frame) throw ProtocolError("a frame breakpoint has no hit count");
     if (m.contains("hits")) b.hits_wanted = integer_field(m, "hits", 1, 1000000000);
     b.id = next_id_++;
     breakpoints_.push_back(std::move(b));
@@ -520,13 +610,8 @@ class Debugger {
     std::string image;
     if (focus_ && rows_[focus_].stop) {
       const StopView &s = *rows_[focus_].stop;
-      json picture = {{"buffer", s.image.buffer}};
-      if (s.image.error.empty())
-        picture.update({{"width", s.image.width}, {"height", s.image.height}, {"format", "rgba8, bottom row first"}});
-      else
-        picture["error"] = s.image.error;
-      view["stop"] = {{"thread", focus_}, {"reason", s.reason}, {"call", s.call}, {"asked_ms", s.asked_ms},
-                      {"gl", s.gl}, {"image", picture}};
+      view["stop"] = {{"id", s.id}, {"thread", focus_}, {"reason", s.reason}, {"call", s.call}, {"asked_ms", s.asked_ms},
+                      {"gl", s.gl}, {"objects", s.objects}, {"image", s.image.info}, {"buffer", s.buffer}};
       image = s.image.pixels;
     }
     server_->publish(view.dump(-1, ' ', false, json::error_handler_t::replace), std::move(image));
@@ -579,6 +664,8 @@ class Debugger {
       server_ = open(server_config, handlers, error);
     }
     if (!server_) fail(error);
+    // Registered after the library's own static destructors, so it runs before them.
+    std::atexit([] { debugger_finish(); });
     if (c.ui_pause_at_start) {
       pause_all_ = true;  // its next call stops
       refresh_bits_locked();
@@ -613,8 +700,8 @@ class Debugger {
   std::vector<Breakpoint> breakpoints_;
   int next_id_ = 1, focus_ = 0;
   bool pause_all_ = false, finishing_ = false, tried_ = false;
-  long seq_ = 0;
-  std::atomic<bool> wants_errors_{false}, dirty_{false};
+  long seq_ = 0, stops_ = 0;
+  std::atomic<bool> wants_errors_{false}, dirty_{false}, active_{false};
   struct CallLine {
     char text[160];
     size_t size;
@@ -640,7 +727,9 @@ bool makes_current(unsigned command) {
 }  // namespace
 
 unsigned char debugger_watch_bits(unsigned command) {
-  if (makes_current(command)) return SPY_S_UI;  // the server starts; the thread's row knows its context
+  // Making a context current starts the server and names the thread's context; the textures
+  // and buffers GL cannot list are kept from their calls.
+  if (makes_current(command) || objects_watch(command)) return SPY_S_UI;
   const spy_command &c = spy_commands[command];
   const bool ends_frames = (c.flags & SPY_F_FRAME) || is_drawing(command) || std::strcmp(c.name, "glFinish") == 0 ||
                            std::strcmp(c.name, "glFlush") == 0;
@@ -652,6 +741,7 @@ void debugger_before_call(unsigned command, const spy_arg *args) {
 }
 
 void debugger_after_call(unsigned command, const spy_arg *args, const spy_arg *result, unsigned error) {
+  if (objects_watch(command)) objects_after_call(command, args, result);
   if (makes_current(command)) return Debugger::the().made_current(command, args, result);
   if (error) Debugger::the().after_error(command, args, result, error);
 }
@@ -665,7 +755,7 @@ void debugger_after_fork_in_child() {
   set_line_tap(nullptr);
   Debugger::renew_after_fork();
   for (unsigned i = 0; i < spy_command_count; ++i)  // the parent's breakpoints are the parent's
-    spy_state[i] = static_cast<unsigned char>((spy_state[i] & ~SPY_S_UI) | (debugger_watch_bits(i) & SPY_S_UI));
+    set_ui_bit(i, debugger_watch_bits(i) & SPY_S_UI);
 }
 
 void debugger_finish() {

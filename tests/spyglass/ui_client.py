@@ -94,6 +94,7 @@ class Client:
         self.hello = self._next_text()
         self.view = None
         self.image = b""
+        self.last_stop = 0
 
     def _next_text(self):
         while True:
@@ -132,12 +133,15 @@ class Client:
         raise TimeoutError(f"timed out waiting for {what}; the last view: {json.dumps(self.view)[:2000]}")
 
     def wait_stop(self, timeout=60, **expected):
-        """A stop still to come whose call has these values (name=...). A stop always
-        follows the reply to the message that resumed the thread before it."""
+        """The next stop (one this client has not waited for yet: the view of a stop is
+        published again as long as it lasts) whose call has these values (name=...)."""
         def matches(v):
             stop = v.get("stop")
-            return stop is not None and all(stop["call"].get(k) == want for k, want in expected.items())
-        return self.wait_view(matches, timeout, f"a stop at {expected}", current=False)["stop"]
+            return (stop is not None and stop["id"] > self.last_stop
+                    and all(stop["call"].get(k) == want for k, want in expected.items()))
+        stop = self.wait_view(matches, timeout, f"a stop at {expected}")["stop"]
+        self.last_stop = stop["id"]
+        return stop
 
     def close(self):
         self.ws.close()

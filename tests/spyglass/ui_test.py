@@ -17,6 +17,8 @@ What the program prints of its own read-backs (its errors, pack state, pixels) a
 deterministic trace are byte-identical to a run without the debugger. Bad messages get an
 error reply, and a client without the token is refused.
 """
+import hashlib
+import json
 import os
 import shutil
 import subprocess
@@ -74,6 +76,8 @@ def run_scene(args, platform, profile):
             reply = client.request(bad)
             check(reply["type"] == "error" and why in reply["error"], f"{label}: {bad} got {reply}")
 
+        check_objects(label, client, direct.stdout)
+
         error_bp = client.request({"op": "break", "error": True})
         check(error_bp["type"] == "ok", f"{label}: error breakpoint: {error_bp}")
         client.request({"op": "continue"})
@@ -120,11 +124,92 @@ def run_scene(args, platform, profile):
         check(a.read() == b.read(), f"{label}: the deterministic trace differs with --ui and stops taken")
 
 
+def printed(stdout, prefix):
+    """What the program printed after `prefix` on the line that starts with it."""
+    for line in stdout.splitlines():
+        if line.startswith(prefix):
+            return line[len(prefix):]
+    raise Failure(f"the program printed no line starting {prefix!r}")
+
+
+def check_objects(label, client, stdout):
+    """At the glBindFramebuffer(GL_FRAMEBUFFER, 0) that ends make_objects(), the page's
+    images, buffer and program view hold what the program made, as it printed them."""
+    bp = client.request({"op": "break", "function": "glBindFramebuffer", "condition": "framebuffer == 0", "hits": 1})
+    check(bp["type"] == "ok", f"{label}: {bp}")
+    client.request({"op": "continue"})
+    stop = client.wait_stop(name="glBindFramebuffer")
+    client.request({"op": "delete", "id": bp["id"]})
+    framebuffer = int(printed(stdout, "framebuffer ").split(":")[0])
+    check(stop["gl"]["state"]["GL_DRAW_FRAMEBUFFER_BINDING"] == framebuffer,
+          f"{label}: the draw framebuffer is {stop['gl']['state']['GL_DRAW_FRAMEBUFFER_BINDING']}")
+    check(client.image == bytes([51, 102, 204, 255]) * (SIZE * SIZE),
+          f"{label}: framebuffer {framebuffer}'s colour attachment: {stop['image']}, {client.image[:8].hex()}...")
+
+    def shown(request, done):
+        """The stop once the view shows what `request` asked for (`done` of the stop says so)."""
+        reply = client.request({"op": "show", **request})
+        check(reply["type"] == "ok", f"{label}: show {request}: {reply}")
+        return client.wait_view(lambda v: v["stop"] is not None and done(v["stop"]), current=False,
+                                what=f"the view after show {request}")["stop"]
+
+    def source_has(text):
+        return lambda stop: text in stop["image"].get("source", "")
+
+    depth = float(printed(stdout, f"framebuffer {framebuffer}: colour 51 102 204 255, depth "))
+    shown_depth = shown({"what": "depth"}, source_has("GL_DEPTH_ATTACHMENT"))
+    grey = round(depth * 255)
+    check(client.image == bytes([grey, grey, grey, 255]) * (SIZE * SIZE)
+          and abs(shown_depth["image"]["range"][0] - depth) < 1e-7,
+          f"{label}: the depth attachment shows as {shown_depth['image']}, {client.image[:8].hex()}...; "
+          f"the program read {depth}")
+
+    texture, texels = printed(stdout, "texture ").split(":")
+    objects = shown_depth["objects"]
+    listed = {t["name"]: t["target"] for t in objects["textures"]}
+    check(listed.get(int(texture)) == "GL_TEXTURE_2D", f"{label}: the textures listed: {listed}")
+    shown_texture = shown({"what": "texture", "name": int(texture)}, source_has(f"texture {texture} "))
+    check(client.image == bytes.fromhex(texels) and shown_texture["image"]["width"] == 4,
+          f"{label}: texture {texture} shows {shown_texture['image']}: {client.image[:64].hex()}, made {texels}")
+
+    buffer, values = printed(stdout, "buffer ").split(":")
+    check(int(buffer) in objects["buffers"], f"{label}: the buffers listed: {objects['buffers']}")
+    content = shown({"what": "buffer", "name": int(buffer)},
+                    lambda stop: (stop["buffer"] or {}).get("name") == int(buffer))["buffer"]
+    pairs = [float(v) for v in values.split()]
+    check(content["layout"]["from"] == "vertex attribute 0" and content["layout"]["size"] == 2
+          and content["values"] == [pairs[i:i + 2] for i in range(0, len(pairs), 2)],
+          f"{label}: buffer {buffer} shows {content}, the program put {pairs}")
+
+    # The program's next two calls only ask (glGetIntegerv): the whole glGet table, indexed
+    # state and pending errors at the second are what they were at the first, after that
+    # stop's own asking and the images, buffer and texture shown at this one.
+    def table(at):
+        return hashlib.sha256(json.dumps([at["gl"]["state"], at["gl"]["indexed"], at["gl"]["pending_errors"]],
+                                         sort_keys=True).encode()).hexdigest()
+    client.request({"op": "step", "to": "call"})
+    first = client.wait_stop(name="glGetIntegerv")
+    client.request({"op": "step", "to": "call"})
+    second = client.wait_stop(name="glGetIntegerv")
+    check(first["call"]["text"] != second["call"]["text"] and table(first) == table(second),
+          f"{label}: the state changed across a stop: {first['call']['text']} -> {second['call']['text']}")
+
+    program = objects["program"]
+    sources = {s["type"]: s["source"] for s in program["shaders"]}
+    for kind, name in (("vertex shader", "GL_VERTEX_SHADER"), ("fragment shader", "GL_FRAGMENT_SHADER")):
+        made = printed(stdout, kind + ":").replace("\\n", "\n")
+        check(sources.get(name) == made, f"{label}: the {kind}'s source shows as {sources.get(name)!r}, made {made!r}")
+    check(program["link_status"] is True, f"{label}: the program view: {program}")
+    print(f"{label}: framebuffer {framebuffer}'s colour and depth, texture {texture}, buffer {buffer} and both "
+          f"shaders' sources shown as the program made them")
+
+
 def check_stop_state(label, stop, frame):
     gl = stop["gl"]
     check(gl["context"] is not None, f"{label}: no context at the stop: {gl.get('why')}")
     state = gl["state"]
-    check(gl["pending_errors"] == ["GL_INVALID_ENUM"], f"{label}: pending {gl['pending_errors']}")
+    want_pending = ["GL_INVALID_ENUM"] if frame % 2 else []  # odd frames leave one for the program
+    check(gl["pending_errors"] == want_pending, f"{label}: pending {gl['pending_errors']}")
     check(state["GL_VIEWPORT"] == [0, 0, SIZE, SIZE], f"{label}: GL_VIEWPORT {state['GL_VIEWPORT']}")
     want = [frame * 10 % 256 / 255, 64 / 255, 128 / 255, 1.0]
     got = state["GL_COLOR_CLEAR_VALUE"]

@@ -3,12 +3,14 @@
  * on a 64 x 64 context of the platform and profile asked (spy_contexts.h).
  *
  * Frame f (from 1): glViewport(0, 0, 64, 64), glClearColor((f * 10 % 256) / 255, 64 / 255,
- * 128 / 255, 1), glClear, glEnable(0xBAD) (GL_INVALID_ENUM, for the program itself to read),
+ * 128 / 255, 1), glClear, in odd frames glEnable(0xBAD) (GL_INVALID_ENUM, for the program
+ * itself to read),
  * glDrawArrays(GL_POINTS, 0, f) of a point at the centre in red, and the frame's end
  * (glFinish, eglSwapBuffers or glXSwapBuffers). So a stop before frame f's glDrawArrays sees
  * every pixel in the clear colour, and `count == f` names the frame.
  *
- * After each frame the program prints what it reads back itself: its first error, its
+ * First it makes the objects of make_objects() and prints what it put in them. After each
+ * frame the program prints what it reads back itself: its first error, its
  * GL_PACK_ALIGNMENT (set to 2 at the start) and two pixels (a corner, the centre). A debugger
  * that left anything behind at a stop changes these lines.
  */
@@ -39,6 +41,113 @@ static GLuint shader(GLenum type, const char *source) {
   return s;
 }
 
+/* Prints a shader's source on one line, its newlines as \n. */
+static void print_source(const char *what, const char *source) {
+  printf("%s:", what);
+  for (const char *c = source; *c; ++c)
+    fputs(*c == '\n' ? "\\n" : (char[]){*c, 0}, stdout);
+  putchar('\n');
+}
+
+/*
+ * The objects a stop shows, each printed as the program made it: a 4x4 texture made with
+ * glCreateTextures and never bound, a framebuffer object with a colour and a depth
+ * renderbuffer, cleared (its depth as the program reads it back), and a vertex buffer that
+ * attribute 0 reads as pairs of floats. The framebuffer stays bound until the glBindFramebuffer
+ * of 0 that ends this, where a test stops to look at them.
+ */
+/* A GL function from the platform's getter: libOSMesa exports no GL 4.5 functions, and
+   libGL's would not reach an OSMesa context. */
+static void (*gl_function(const char *platform, const char *name))(void) {
+  void (*f)(void) = strcmp(platform, "egl") == 0   ? eglGetProcAddress(name)
+                    : strcmp(platform, "glx") == 0 ? glXGetProcAddressARB((const GLubyte *)name)
+                                                   : (void (*)(void))OSMesaGetProcAddress(name);
+  if (!f)
+    spy_die("no %s", name);
+  return f;
+}
+
+static void make_objects(const char *platform, int core) {
+  unsigned char texels[4 * 4 * 4];
+  for (int i = 0; i < 16; ++i) {
+    texels[i * 4 + 0] = (unsigned char)(i * 16);
+    texels[i * 4 + 1] = (unsigned char)(255 - i * 16);
+    texels[i * 4 + 2] = (unsigned char)(i * 3);
+    texels[i * 4 + 3] = 255;
+  }
+  GLuint texture = 0;
+  if (core) {  /* GL 4.5's direct state access: never bound */
+    PFNGLCREATETEXTURESPROC create = (PFNGLCREATETEXTURESPROC)gl_function(platform, "glCreateTextures");
+    PFNGLTEXTURESTORAGE2DPROC storage = (PFNGLTEXTURESTORAGE2DPROC)gl_function(platform, "glTextureStorage2D");
+    PFNGLTEXTURESUBIMAGE2DPROC upload = (PFNGLTEXTURESUBIMAGE2DPROC)gl_function(platform, "glTextureSubImage2D");
+    create(GL_TEXTURE_2D, 1, &texture);
+    storage(texture, 1, GL_RGBA8, 4, 4);
+    upload(texture, 0, 0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  } else {  /* GL 2.1: bound to be made, then unbound */
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  printf("texture %u:", texture);
+  for (int i = 0; i < 64; ++i)
+    printf("%02x", texels[i]);
+  putchar('\n');
+
+  GLuint framebuffer = 0, renderbuffers[2] = {0, 0};
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glGenRenderbuffers(2, renderbuffers);
+  glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers[0]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, SIZE, SIZE);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers[0]);
+  glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers[1]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, SIZE, SIZE);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, renderbuffers[1]);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    spy_die("the framebuffer object is not complete");
+  glClearColor(51.0f / 255.0f, 102.0f / 255.0f, 204.0f / 255.0f, 1.0f);
+  glClearDepth(0.25);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  float depth = -1.0f;
+  glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  printf("framebuffer %u: colour 51 102 204 255, depth %.9f\n", framebuffer, depth);
+
+  static const float vertices[8] = {0.5f, -0.25f, 1.0f, 2.0f, -3.5f, 4.0f, 0.125f, 8.0f};
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, sizeof vertices, vertices, GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), NULL);
+  glEnableVertexAttribArray(0);
+  printf("buffer %u:", buffer);
+  for (int i = 0; i < 8; ++i)
+    printf(" %g", vertices[i]);
+  putchar('\n');
+  /* A pixel pack buffer and a row length of its own across the stop: a debugger reading
+     pixels must put both back. */
+  GLuint pack = 0;
+  glGenBuffers(1, &pack);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, pack);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 7);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  GLint bound = -1, row_length = -1;
+  glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &bound);
+  glGetIntegerv(GL_PACK_ROW_LENGTH, &row_length);
+  printf("pixel pack buffer %s, row length %d\n", (GLuint)bound == pack ? "kept" : "changed", row_length);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+}
+
+/* Core: the program's own debug output, printed; a debugger's refused queries must not
+   reach it. */
+static void APIENTRY on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
+                                      const GLchar *message, const void *user) {
+  (void)source; (void)severity; (void)length; (void)message; (void)user;
+  printf("debug message: type 0x%04x id %u\n", type, id);
+}
+
 static void end_frame(const char *platform) {
   if (strcmp(platform, "egl") == 0)
     eglSwapBuffers(spy_surface.egl_display, spy_surface.egl_surface);
@@ -60,9 +169,17 @@ int main(int argc, char **argv) {
   glAttachShader(program, shader(GL_FRAGMENT_SHADER, core ? fragment_core : fragment_compat));
   glLinkProgram(program);
   glUseProgram(program);
+  print_source("vertex shader", core ? vertex_core : vertex_compat);
+  print_source("fragment shader", core ? fragment_core : fragment_compat);
   GLuint vao = 0;
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
+  if (core) {
+    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    glDebugMessageCallback(on_debug_message, NULL);
+    glEnable(GL_DEBUG_OUTPUT);
+  }
+  make_objects(platform, core);
   if (!core)
     glEnable(GL_VERTEX_PROGRAM_POINT_SIZE);
   glPixelStorei(GL_PACK_ALIGNMENT, 2);
@@ -71,9 +188,12 @@ int main(int argc, char **argv) {
     glViewport(0, 0, SIZE, SIZE);
     glClearColor((float)(f * 10 % 256) / 255.0f, 64.0f / 255.0f, 128.0f / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(0xBAD);
+    if (f % 2)  /* odd frames leave an error for the program to read; even ones none */
+      glEnable(0xBAD);
     glDrawArrays(GL_POINTS, 0, (GLsizei)f);
-    GLenum error = glGetError();
+    GLenum error = glGetError(), more;
+    while ((more = glGetError()) != GL_NO_ERROR)  /* any error beyond its own is printed too */
+      printf("frame %ld: another error 0x%04x\n", f, more);
     GLint alignment = 0;
     glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
     unsigned char corner[4] = {0}, centre[4] = {0};
