@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""ns per glUniform1f call: native, under spyglass (excluded, stats, full trace), and apitrace.
+"""ns per glUniform1f call: native, under spyglass (excluded, stats, full trace, --ui), and apitrace.
 
-Each setting runs --runs times; the table shows the median ns/call and the cost over the
-native run of the same platform, measured in the same invocation. Figures are printed,
+The settings run in turn, --runs rounds of each (alternately, so a slower stretch of the
+machine falls on all of them); the table shows the median ns/call and the cost over the
+native run of the same platform. Below it, what --ui costs with no breakpoint set: ns per
+call over the all-excluded setting, and the ratio to the text trace. Figures are printed,
 never judged; the run fails only when a program fails.
 """
 import argparse
@@ -36,7 +38,7 @@ def main():
     args = p.parse_args()
 
     apitrace = shutil.which("apitrace")
-    rows = []
+    rows, ui_costs = [], []
     with x_display() as env, tempfile.TemporaryDirectory() as tmp:
         trace = os.path.join(tmp, "trace.txt")
         settings = [
@@ -45,6 +47,9 @@ def main():
             ("spyglass --stats", [args.launcher, "--stats", "--no-trace", "--no-errors",
                                   "--output", trace, "--"]),
             ("spyglass, text trace", [args.launcher, "--output", trace, "--"]),
+            # The debugger's server runs, with no breakpoint, step or pause set.
+            ("--ui, all excluded", [args.launcher, "--ui", "--exclude", "*", "--"]),
+            ("--ui, text trace", [args.launcher, "--ui", "--output", trace, "--"]),
         ]
         if apitrace:
             settings.append(("apitrace trace", [apitrace, "trace", "--output",
@@ -52,21 +57,26 @@ def main():
         for platform in ("osmesa", "glx"):
             if platform == "glx" and "DISPLAY" not in env:
                 continue
-            native = None
-            for name, prefix in settings:
-                # apitrace cannot trace OSMesa: its pointers bypass it.
-                if name.startswith("apitrace") and platform == "osmesa":
-                    continue
-                runs = [ns_per_call(prefix + [args.program, str(args.calls), platform], env)
-                        for _ in range(args.runs)]
-                value = statistics.median(runs)
-                native = value if native is None else native
-                rows.append((platform, name, value, value - native))
+            chosen = [(name, prefix) for name, prefix in settings
+                      # apitrace cannot trace OSMesa: its pointers bypass it.
+                      if not (name.startswith("apitrace") and platform == "osmesa")]
+            runs = {name: [] for name, _ in chosen}
+            for _ in range(args.runs):
+                for name, prefix in chosen:
+                    runs[name].append(ns_per_call(prefix + [args.program, str(args.calls), platform], env))
+            median = {name: statistics.median(values) for name, values in runs.items()}
+            for name, _ in chosen:
+                rows.append((platform, name, median[name], median[name] - median["native"]))
+            ui_costs.append((platform, median["--ui, all excluded"] - median["spyglass, all excluded"],
+                             median["--ui, text trace"] / median["spyglass, text trace"]))
 
     print(f"glUniform1f, ns per call (median of {args.runs} runs of {args.calls} calls)")
     print(f"{'platform':8} {'setting':24} {'ns/call':>9} {'over native':>12}")
     for platform, name, value, over in rows:
         print(f"{platform:8} {name:24} {value:9.1f} {over:12.1f}")
+    for platform, over_excluded, over_trace in ui_costs:
+        print(f"{platform}: --ui with nothing set costs {over_excluded:+.1f} ns per call over all excluded "
+              f"(target: at most 5) and {over_trace:.3f} x the text trace (target: at most 1.05)")
     return 0
 
 

@@ -12,7 +12,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -41,7 +40,8 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr size_t kMaxBreakpoints = 64, kMaxConditions = 8, kMaxGlob = 200, kCallListLines = 200;
+constexpr size_t kMaxBreakpoints = 64, kMaxConditions = 8, kMaxGlob = 200, kCallListLines = 200,
+                 kCallListBytes = 16 * 1024;
 constexpr auto kCallListPeriod = std::chrono::milliseconds(200);  // the page's call list, while running
 constexpr const char *kPaused = "paused";
 
@@ -326,16 +326,6 @@ class Debugger {
     dirty_.store(true);
   }
 
-  // A trace line, into a ring of fixed slots: no allocation on the tracing thread.
-  void add_line(const char *text, size_t size) {
-    if (size && text[size - 1] == '\n') --size;
-    std::lock_guard<std::mutex> lock(lines_m_);
-    CallLine &slot = lines_[lines_written_++ % lines_.size()];
-    slot.size = std::min(size, sizeof slot.text);
-    std::memcpy(slot.text, text, slot.size);
-    dirty_.store(true, std::memory_order_relaxed);
-  }
-
   // At exit. A thread still stopped stays stopped: the process ends around it.
   void finish() {
     if (getpid() != pid_) return;  // a vfork child on the parent's memory
@@ -345,7 +335,6 @@ class Debugger {
     lock.unlock();
     wake_.notify_all();
     if (publisher_.joinable()) publisher_.join();
-    set_line_tap(nullptr);
     lock.lock();
     spy_ui::Server *server = std::exchange(server_, nullptr);
     pause_all_ = false;
@@ -593,15 +582,7 @@ class Debugger {
     }
     json breakpoints = json::array();
     for (const Breakpoint &b : breakpoints_) breakpoints.push_back(breakpoint_json(b));
-    json calls = json::array();
-    {
-      std::lock_guard<std::mutex> lines_lock(lines_m_);
-      const size_t n = std::min(lines_written_, lines_.size());
-      for (size_t i = lines_written_ - n; i < lines_written_; ++i) {
-        const CallLine &slot = lines_[i % lines_.size()];
-        calls.push_back(std::string(slot.text, slot.size));
-      }
-    }
+    json calls = call_list();
     dirty_.store(false, std::memory_order_relaxed);
     json view = {{"type", "view"}, {"seq", ++seq_}, {"pid", static_cast<long>(pid_)},
                  {"frame", frames_ended() + 1}, {"paused", pause_all_},
@@ -617,12 +598,34 @@ class Debugger {
     server_->publish(view.dump(-1, ' ', false, json::error_handler_t::replace), std::move(image));
   }
 
-  // The call list while the program runs: at most every kCallListPeriod, when it changed.
+  // The trace's last lines (whole ones only).
+  static json call_list() {
+    const std::string text = recent_trace(kCallListBytes, nullptr);
+    std::vector<std::string> lines;
+    size_t start = text.find('\n');  // the first may be cut
+    while (start != std::string::npos && start + 1 < text.size()) {
+      const size_t end = text.find('\n', start + 1);
+      if (end == std::string::npos) break;
+      lines.push_back(text.substr(start + 1, end - start - 1));
+      start = end;
+    }
+    json calls = json::array();
+    for (size_t i = lines.size() > kCallListLines ? lines.size() - kCallListLines : 0; i < lines.size(); ++i)
+      calls.push_back(lines[i]);
+    return calls;
+  }
+
+  // The call list while the program runs: at most every kCallListPeriod, when the trace
+  // grew (or a breakpoint counted a hit).
   void publish_calls() {
     std::unique_lock<std::mutex> lock(m_);
+    uint64_t seen = 0;
     while (!finishing_) {
       wake_.wait_for(lock, kCallListPeriod);
-      if (!finishing_ && dirty_.load(std::memory_order_relaxed)) publish_locked();
+      uint64_t traced = 0;
+      recent_trace(0, &traced);
+      if (!finishing_ && (traced != seen || dirty_.load(std::memory_order_relaxed))) publish_locked();
+      seen = traced;
     }
   }
 
@@ -670,7 +673,7 @@ class Debugger {
       pause_all_ = true;  // its next call stops
       refresh_bits_locked();
     }
-    set_line_tap([](const char *text, size_t size) { the().add_line(text, size); });
+    keep_recent_trace();
     publisher_ = std::thread([this] { publish_calls(); });
     std::fprintf(stderr, "spyglass: debugger for pid %ld at %s\n", static_cast<long>(pid_), server_->url().c_str());
     std::fflush(stderr);
@@ -702,13 +705,6 @@ class Debugger {
   bool pause_all_ = false, finishing_ = false, tried_ = false;
   long seq_ = 0, stops_ = 0;
   std::atomic<bool> wants_errors_{false}, dirty_{false}, active_{false};
-  struct CallLine {
-    char text[160];
-    size_t size;
-  };
-  std::mutex lines_m_;  // apart: the trace writes lines while m_ may be held
-  std::array<CallLine, kCallListLines> lines_;
-  size_t lines_written_ = 0;
   spy_ui::Server *server_ = nullptr;
   std::thread publisher_;
 };
@@ -752,7 +748,6 @@ void debugger_frame_ended(long frame) { Debugger::the().frame_ended(frame); }
 
 void debugger_after_fork_in_child() {
   if (!config().ui) return;
-  set_line_tap(nullptr);
   Debugger::renew_after_fork();
   for (unsigned i = 0; i < spy_command_count; ++i)  // the parent's breakpoints are the parent's
     set_ui_bit(i, debugger_watch_bits(i) & SPY_S_UI);

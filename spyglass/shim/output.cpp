@@ -106,12 +106,25 @@ void write_all(const char *data, size_t n) {
   }
 }
 
+// The debugger's call list (keep_recent_trace): the end of what was last written out, so that
+// the trace's last lines are at hand after a flush too, at one copy per flush, none per line.
+constexpr size_t kRecentSize = 16 * 1024;
+char recent[kRecentSize];
+size_t recent_used = 0;
+bool keeping_recent = false;
+uint64_t bytes_traced = 0;
+
 void flush_locked() {
+  if (keeping_recent && used) {
+    recent_used = std::min(used, kRecentSize);
+    std::memcpy(recent, buffer + used - recent_used, recent_used);
+  }
   write_all(buffer, used);
   used = 0;
 }
 
 void append_locked(const char *data, size_t n) {
+  bytes_traced += n;
   if (used + n > kBufferSize)
     flush_locked();
   if (n > kBufferSize) {
@@ -194,17 +207,23 @@ void open_output() {
 // buffer was written out first.
 std::atomic<bool> writing_for_signal{false};
 
-namespace {
-std::atomic<LineTap> line_tap{nullptr};
-}  // namespace
+void keep_recent_trace() {
+  OutputLock held;
+  keeping_recent = true;
+}
 
-void set_line_tap(LineTap tap) { line_tap.store(tap); }
+std::string recent_trace(size_t max_bytes, uint64_t *total) {
+  OutputLock held;
+  if (total) *total = bytes_traced;
+  std::string text;
+  if (used < max_bytes) text.assign(recent, recent_used);
+  text.append(buffer, used);
+  return text.size() > max_bytes ? text.substr(text.size() - max_bytes) : text;
+}
 
 void write_line(const Line &line) {
   if (writing_for_signal.load(std::memory_order_relaxed))
     return write_all(line.text, line.size);
-  if (const LineTap tap = line_tap.load(std::memory_order_relaxed))
-    tap(line.text, line.size);  // before the lock: the tap takes a lock of its own
   OutputLock held;
   append_locked(line.text, line.size);
 }

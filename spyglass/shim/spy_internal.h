@@ -112,9 +112,10 @@ bool debugger_wants_errors();  // an error breakpoint is set: every GL call's er
 void debugger_frame_ended(long frame);
 void debugger_after_fork_in_child();
 void debugger_finish();  // at exit: the server closes
-// The trace's lines as they are written, for the page's call list (null: none).
-using LineTap = void (*)(const char *text, size_t size);
-void set_line_tap(LineTap tap);
+// For the page's call list: from now on the trace's end is kept across flushes, and the
+// last `max_bytes` of it (written out or not), with how many bytes were ever traced.
+void keep_recent_trace();
+std::string recent_trace(size_t max_bytes, uint64_t *total);
 bool is_drawing(unsigned command);  // glDraw*, glClear, glBegin, ...: what a frame draws with
 long frames_ended();
 // The program's frames of the calling thread's stack, outermost last, the shim's left out.
