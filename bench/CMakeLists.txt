@@ -3,6 +3,7 @@
 add_custom_target(bench)
 add_subdirectory(glewinit)
 add_subdirectory(trace_overhead)
+add_subdirectory(ui_stop)
 add_subdirectory(volren_peer)
 add_subdirectory(over_kernels)
 add_subdirectory(composite)

@@ -21,9 +21,10 @@ void add_flag(CLI::App &app, const std::string &name, bool &value, const std::st
 
 // One value per option; given twice, the last one counts.
 template <typename T>
-void add_value(CLI::App &app, const std::string &name, T &value, const std::string &help, const std::string &type,
-               const CLI::Validator &check) {
-    app.add_option(name, value, help)->type_name(type)->check(check)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+CLI::Option *add_value(CLI::App &app, const std::string &name, T &value, const std::string &help, const std::string &type,
+                       const CLI::Validator &check) {
+    return app.add_option(name, value, help)->type_name(type)->check(check)->multi_option_policy(
+        CLI::MultiOptionPolicy::TakeLast);
 }
 
 extern const CLI::Validator kNonEmptyPath;

@@ -101,6 +101,11 @@ void define_options(CLI::App &app, Options &opts) {
                          "--ui: stop each process at its first GL call after its server starts, until the page "
                          "continues it (to set breakpoints first)"))
         ->needs(ui);
+    add_value(app, "--pause-at-call", opts.pause_at_call,
+              "--ui: stop before the program's call N (numbered as --dump-state-at numbers them), until the page "
+              "continues it; every call is then seen, so the program runs slower until then",
+              "N", kCallNumber)
+        ->needs(ui);
     app.add_option("--port", opts.port, "--ui: the TCP port of the first traced process (default 0: any free one)")
         ->type_name("N")
         ->check(CLI::Range(0, 65535))

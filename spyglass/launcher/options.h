@@ -29,6 +29,7 @@ struct Options {
     std::vector<std::string> diff;    // --diff A B: no program is run
     bool ui = false;                  // --ui: the debugger in the browser
     bool pause_at_start = false;      // --pause-at-start
+    unsigned long pause_at_call = 0;         // --pause-at-call N (0: none)
     unsigned port = 0;                // --port: 0, any free one
     std::string bind = "127.0.0.1";  // --bind
     std::string shim;

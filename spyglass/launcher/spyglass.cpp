@@ -46,11 +46,10 @@ EnvVars spyglass_environment(const Options &opts) {
         {"SPYGLASS_UI", flag(opts.ui)},
         {"SPYGLASS_UI_PORT", std::to_string(opts.port)},
         {"SPYGLASS_UI_PAUSE_AT_START", flag(opts.pause_at_start)},
+        {"SPYGLASS_UI_PAUSE_AT_CALL", std::to_string(opts.pause_at_call)},
         {"SPYGLASS_UI_BIND", opts.bind},
         // The shim's own bookkeeping: empty starts a new traced session.
         {"SPYGLASS_OWNER_PID", ""},
-        {"SPYGLASS_DUMP_OWNER", ""},
-        {"SPYGLASS_UI_OWNER", ""},
         {"SPYGLASS_STARTED", ""},
     };
 }

@@ -64,19 +64,24 @@ void load_config() {
   c.dump_state_at = dump_at ? std::atol(dump_at) : 0;
   const char *state_output = std::getenv("SPYGLASS_STATE_OUTPUT");
   c.state_output = state_output && *state_output ? state_output : "state.json";
-  if (c.dump_state_at > 0) claim_dump_owner();
   c.ui = flag("SPYGLASS_UI", false);
   c.ui_pause_at_start = flag("SPYGLASS_UI_PAUSE_AT_START", false);
+  const char *pause_at = std::getenv("SPYGLASS_UI_PAUSE_AT_CALL");
+  c.ui_pause_at_call = c.ui && pause_at ? std::atol(pause_at) : 0;
   const char *bind = std::getenv("SPYGLASS_UI_BIND");
   c.ui_bind = bind && *bind ? bind : "127.0.0.1";
   const char *port = std::getenv("SPYGLASS_UI_PORT");
   c.ui_port = port ? static_cast<unsigned>(std::atol(port)) : 0;
   const char *library = std::getenv("SPYGLASS_UI_LIBRARY");
   c.ui_library = library ? library : "";
-  if (c.ui) {  // --port is the first traced process's
-    const char *owner = std::getenv("SPYGLASS_UI_OWNER");
-    if (!owner || !*owner) setenv("SPYGLASS_UI_OWNER", std::to_string(getpid()).c_str(), 1);
-  }
+  // The first traced process claims the session; its children (forked, exec'd) see its pid.
+  const char *owner = std::getenv("SPYGLASS_OWNER_PID");
+  if (!owner || !*owner) setenv("SPYGLASS_OWNER_PID", std::to_string(getpid()).c_str(), 1);
+}
+
+bool first_traced_process() {
+  const char *owner = std::getenv("SPYGLASS_OWNER_PID");
+  return !owner || std::atol(owner) == static_cast<long>(getpid());
 }
 
 // Decided once per command, so a wrapper tests one byte per call.
@@ -101,7 +106,7 @@ void apply_states() {
     // calls inside it is not taken for the program's (below, when any is chosen).
     if (!chosen)
       state |= SPY_S_DEPTH;
-    if (c.dump_state_at > 0)  // every call numbered, printed or not
+    if (c.numbers_calls())  // every call numbered, printed or not
       state |= SPY_S_COUNT;
     any_chosen |= (chosen && (state & ~(SPY_S_DEPTH | SPY_S_BREAK | SPY_S_COUNT))) || (state & SPY_S_COUNT);
     spy_state[i] = state;

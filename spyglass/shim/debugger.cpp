@@ -231,6 +231,7 @@ StopView look_at_stop(std::string reason, unsigned command, const spy_arg *args,
   }
   view.call = {{"name", c.name}, {"text", std::string(text.text, text.size)}, {"when", after ? "after" : "before"},
                {"args", arguments}, {"backtrace", backtrace}};
+  if (config().numbers_calls()) view.call["number"] = this_threads_call_number();
   // From the stop until the state and the pixels are in memory (acceptance's figure).
   const auto started = std::chrono::steady_clock::now();
   view.gl = ask_context_state();
@@ -307,6 +308,13 @@ class Debugger {
       }
     }
     if (!reason.empty()) stop(std::move(reason), command, args, true, result);
+  }
+
+  // --pause-at-call: this call is the one; the server starts here if no context was made
+  // current yet.
+  void pause_at_call(unsigned command, const spy_arg *args, long number) {
+    start_server();
+    stop("call " + std::to_string(number) + " (--pause-at-call)", command, args, false, nullptr);
   }
 
   bool wants_errors() const { return wants_errors_.load(std::memory_order_relaxed); }
@@ -657,8 +665,7 @@ class Debugger {
     server_config.max_clients = 8;
     server_config.max_message_bytes = 4096;
     // --port is the first traced process's; another one (a child, an MPI rank) takes any port.
-    const char *owner = std::getenv("SPYGLASS_UI_OWNER");
-    const bool first = !owner || std::atol(owner) == static_cast<long>(pid_);
+    const bool first = first_traced_process();
     server_config.port = static_cast<uint16_t>(first ? c.ui_port : 0);
     std::string error;
     server_ = open(server_config, handlers, error);
@@ -745,6 +752,10 @@ void debugger_after_call(unsigned command, const spy_arg *args, const spy_arg *r
 bool debugger_wants_errors() { return config().ui && Debugger::the().wants_errors(); }
 
 void debugger_frame_ended(long frame) { Debugger::the().frame_ended(frame); }
+
+void debugger_pause_at_call(unsigned command, const spy_arg *args, long number) {
+  Debugger::the().pause_at_call(command, args, number);
+}
 
 void debugger_after_fork_in_child() {
   if (!config().ui) return;

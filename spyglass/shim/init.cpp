@@ -78,7 +78,7 @@ void finish_trace() {
   close_open_line_for_signal(0);  // an exit from inside a call (a callback's)
   if (config().stats)
     print_stats();
-  report_unreached_dump();
+  report_unreached_calls();
   flush_output();
 }
 

@@ -149,13 +149,7 @@ std::string with_rank(std::string path) {
 // pid writes FILE.<pid>, so no two processes share a file.
 std::string path_for_this_process() {
   const std::string base = with_rank(config().output);
-  const char *owner = std::getenv("SPYGLASS_OWNER_PID");
-  long pid = static_cast<long>(getpid());
-  if (!owner || !*owner) {
-    setenv("SPYGLASS_OWNER_PID", std::to_string(pid).c_str(), 1);
-    return base;
-  }
-  return std::atol(owner) == pid ? base : base + "." + std::to_string(pid);
+  return first_traced_process() ? base : base + "." + std::to_string(getpid());
 }
 
 void open_path(bool truncate) {

@@ -22,11 +22,17 @@ struct Config {
   std::string state_output;  // --state-output
   bool ui = false;           // --ui: the debugger (debugger.cpp) and its server
   bool ui_pause_at_start = false;
+  long ui_pause_at_call = 0;  // --pause-at-call: the call the debugger stops before (0: none)
   std::string ui_bind, ui_library;
   unsigned ui_port = 0;
+  bool numbers_calls() const { return dump_state_at > 0 || ui_pause_at_call > 0; }
 };
 const Config &config();
 void load_config();
+// Whether this is the session's first traced process (an exec'd image keeps its pid): it
+// writes --output FILE, --state-output FILE and takes --port; any other one FILE.<pid> and
+// any free port.
+bool first_traced_process();
 void apply_states();       // fills spy_state from the config
 void stop_tracing();       // --frames reached: every command passes through (still numbered)
 
@@ -91,13 +97,14 @@ bool hold_program_errors();
 std::vector<unsigned> held_errors();
 int thread_number();  // the calling thread's number in the trace (1: the first)
 
-// state_dump.cpp: --dump-state-at N: before the program's call N (counted from 1 across
-// threads in trace order, a GL library's nested calls left out) the state its context
-// answers, as JSON; at exit, a word if the program never made call N.
+// state_dump.cpp: the program's calls numbered from 1 across threads in trace order (a GL
+// library's nested calls left out), under --dump-state-at or --pause-at-call only. Before
+// call N, --dump-state-at N writes the state its context answers as JSON, and at exit a
+// word if the program never made call N; --pause-at-call N stops it in the debugger.
 void count_call(unsigned command, const spy_arg *args);
-void claim_dump_owner();  // at start: the first traced process writes the file itself
+long this_threads_call_number();  // of the calling thread's last numbered call (0: none)
 void dump_after_fork_in_child();  // a forked child numbers its own calls from 1
-void report_unreached_dump();
+void report_unreached_calls();  // at exit: --dump-state-at or --pause-at-call beyond the last call
 
 // debugger.cpp: --ui, the live debugger. Its web server (libspyglass_ui.so) starts when the
 // process first makes a context current, and prints its URL.
@@ -110,6 +117,7 @@ void debugger_before_call(unsigned command, const spy_arg *args);
 void debugger_after_call(unsigned command, const spy_arg *args, const spy_arg *result, unsigned error);
 bool debugger_wants_errors();  // an error breakpoint is set: every GL call's error is asked
 void debugger_frame_ended(long frame);
+void debugger_pause_at_call(unsigned command, const spy_arg *args, long number);  // --pause-at-call
 void debugger_after_fork_in_child();
 void debugger_finish();  // at exit: the server closes
 // For the page's call list: from now on the trace's end is kept across flushes, and the

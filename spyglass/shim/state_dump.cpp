@@ -19,17 +19,12 @@ namespace spy {
 namespace {
 
 std::atomic<long> calls_made{0};
+thread_local long last_number = 0;  // the calling thread's
 
-// The first traced process (SPYGLASS_DUMP_OWNER) writes --state-output FILE; a forked or
-// exec'd child numbers its own calls from 1 and writes FILE.<pid>.
-bool dumping_process_is_owner() {
-  const char *owner = std::getenv("SPYGLASS_DUMP_OWNER");
-  return !owner || std::atol(owner) == static_cast<long>(getpid());
-}
-
+// A forked or exec'd child numbers its own calls from 1 and writes FILE.<pid>.
 std::string dump_path() {
   const std::string &base = config().state_output;
-  return dumping_process_is_owner() ? base : base + "." + std::to_string(getpid());
+  return first_traced_process() ? base : base + "." + std::to_string(getpid());
 }
 
 void write_dump(unsigned command, const spy_arg *args, long number) {
@@ -59,7 +54,8 @@ void write_dump(unsigned command, const spy_arg *args, long number) {
 }  // namespace
 
 void count_call(unsigned command, const spy_arg *args) {
-  const long number = calls_made.fetch_add(1, std::memory_order_relaxed) + 1;
+  const long number = last_number = calls_made.fetch_add(1, std::memory_order_relaxed) + 1;
+  if (number == config().ui_pause_at_call) debugger_pause_at_call(command, args, number);
   if (number != config().dump_state_at) return;
   try {
     write_dump(command, args, number);
@@ -68,18 +64,19 @@ void count_call(unsigned command, const spy_arg *args) {
   }
 }
 
-void dump_after_fork_in_child() { calls_made.store(0); }
+long this_threads_call_number() { return last_number; }
 
-void claim_dump_owner() {
-  const char *owner = std::getenv("SPYGLASS_DUMP_OWNER");
-  if (!owner || !*owner) setenv("SPYGLASS_DUMP_OWNER", std::to_string(getpid()).c_str(), 1);
-}
+void dump_after_fork_in_child() { calls_made.store(0), last_number = 0; }
 
-void report_unreached_dump() {
+void report_unreached_calls() {
   const long made = calls_made.load();
-  if (config().dump_state_at > made && dumping_process_is_owner())
+  if (!first_traced_process()) return;
+  if (config().dump_state_at > made)
     std::fprintf(stderr, "spyglass: --dump-state-at %ld: the program made %ld calls; no state was written\n",
                  config().dump_state_at, made);
+  if (config().ui_pause_at_call > made)
+    std::fprintf(stderr, "spyglass: --pause-at-call %ld: the program made %ld calls; it never stopped there\n",
+                 config().ui_pause_at_call, made);
 }
 
 }  // namespace spy

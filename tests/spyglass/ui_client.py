@@ -16,13 +16,14 @@ PLATFORMS = ("osmesa", "egl", "glx")
 PROFILES = ("compat", "core")
 
 
-def test_arguments(doc, folder):
-    """A test's command line: --launcher, --programs, its --FOLDER and --platform (repeatable;
-    default all three). args.cases: each (platform, profile) to run."""
+def test_arguments(doc, *folders):
+    """A test's command line: --launcher, --programs, its --FOLDER for each of folders and
+    --platform (repeatable; default all three). args.cases: each (platform, profile) to run."""
     p = argparse.ArgumentParser(description=doc.splitlines()[0])
     p.add_argument("--launcher", required=True)
     p.add_argument("--programs", required=True)
-    p.add_argument(f"--{folder}", required=True)
+    for folder in folders:
+        p.add_argument(f"--{folder}", required=True)
     p.add_argument("--platform", action="append", choices=PLATFORMS)
     args = p.parse_args()
     args.cases = [(platform, profile) for platform in args.platform or PLATFORMS for profile in PROFILES]
@@ -84,6 +85,21 @@ class Traced:
         if self.proc.poll() is None:
             self.proc.kill()
         self.proc.wait(30)
+
+
+def debug(launcher, options, argv, steer, timeout=60):
+    """Runs ARGV under `spyglass --ui OPTIONS`, lets steer(client) drive its debugger, then
+    continues it to its end: (exit status, stdout, stderr)."""
+    traced = Traced(launcher, options, argv)
+    try:
+        client = traced.connect()
+        steer(client)
+        client.request({"op": "continue"})
+        status, out = traced.wait(timeout)
+        client.close()
+        return status, out, traced.stderr()
+    finally:
+        traced.kill()
 
 
 class Client:

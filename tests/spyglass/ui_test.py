@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """spyglass --ui: the debugger's protocol, against the program's own calls and read-backs.
 
-ui_test.py --launcher PATH --programs DIR --work DIR [--platform P ...]
+ui_test.py --launcher PATH --programs DIR --work DIR --golden DIR [--platform P ...]
 
 For each platform (osmesa, egl, glx; glx needs $DISPLAY) and profile (compat 2.1, core 4.5),
 spy_ui_scene runs under `spyglass --ui --pause-at-start`. The test, as a client of the
@@ -16,10 +16,18 @@ debugger's WebSocket:
 What the program prints of its own read-backs (its errors, pack state, pixels) and its
 deterministic trace are byte-identical to a run without the debugger. Bad messages get an
 error reply, and a client without the token is refused.
+
+Once, on OSMesa:
+  - the golden trace of osmesa_calls (tests/golden/) is byte-identical under --ui with stops
+    taken: at its first call, after the error it raises, inside glBegin/glEnd, on a hit count;
+  - --pause-at-call N stops before the trace's N-th call line of a run without the debugger
+    (N = 1, before any context exists, too), a frame breakpoint stops at the first call of
+    that frame, and a call the program never makes is reported at its exit.
 """
 import hashlib
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -219,6 +227,91 @@ def check_stop_state(label, stop, frame):
           f"{label}: GL_CURRENT_PROGRAM {state['GL_CURRENT_PROGRAM']}")
 
 
+def check_golden_trace(args):
+    import ui_client
+    program = os.path.join(args.programs, "spy_osmesa_calls")
+    direct = subprocess.run([program], capture_output=True, text=True, timeout=60)
+    check(direct.returncode == 0, f"osmesa_calls alone: {direct.stderr}")
+    trace = os.path.join(args.work, "osmesa_calls.trace")
+    reasons = []
+
+    def steer(client):
+        reasons.append(client.wait_stop()["reason"])
+        for message in ({"op": "break", "error": True}, {"op": "break", "function": "glVertex2f"},
+                        {"op": "break", "function": "glPopAttrib", "hits": 2}):
+            check(client.request(message)["type"] == "ok", f"osmesa_calls: {message}")
+        for name in ("glVertex2f", "glPopAttrib", "glEnable"):
+            client.request({"op": "continue"})
+            reasons.append(client.wait_stop(name=name)["reason"])
+        client.request({"op": "step", "to": "call"})  # to the glGetError that reads the error back
+        reasons.append(client.wait_stop(name="glGetError")["reason"])
+
+    status, out, err = ui_client.debug(args.launcher, ["--pause-at-start", "--deterministic", "--output", trace],
+                                       [program], steer)
+    check(status == 0 and out == direct.stdout, f"osmesa_calls under --ui: exit {status}, printed\n{out}---\n"
+                                                f"{direct.stdout}{err}")
+    with open(trace) as got, open(os.path.join(args.golden, "osmesa_calls.trace")) as want:
+        check(got.read() == want.read(), f"osmesa_calls's trace under --ui with stops taken differs from the golden "
+                                         f"one: diff {trace} tests/golden/osmesa_calls.trace")
+    print(f"osmesa_calls: the golden trace, with stops taken: {'; '.join(reasons)}")
+
+
+def numbered_calls(trace_path):
+    """The trace's call lines (not its Error: lines or its "// frame N end" notes), the first
+    being call 1."""
+    with open(trace_path) as f:
+        return [line.rstrip("\n") for line in f if re.match(r"[A-Za-z_]\w*\(", line)]
+
+
+def check_call_numbers(args):
+    import ui_client
+    scene = [os.path.join(args.programs, "spy_ui_scene"), "osmesa", "compat", "3"]
+    plain_trace, ui_trace = (os.path.join(args.work, name) for name in ("numbered-plain.txt", "numbered-ui.txt"))
+    plain = subprocess.run([args.launcher, "--deterministic", "--output", plain_trace, "--", *scene],
+                           capture_output=True, text=True, timeout=60)
+    check(plain.returncode == 0, f"ui_scene traced: {plain.stderr}")
+    calls = numbered_calls(plain_trace)
+    second_draw = [i for i, line in enumerate(calls, 1) if line.startswith("glDrawArrays(")][1]
+    frame_3 = [i for i, line in enumerate(calls, 1) if line.startswith("glViewport(")][2]
+
+    def to_frame_3(client):
+        stop = client.wait_stop()
+        check(stop["call"].get("number") == second_draw and calls[second_draw - 1].startswith(stop["call"]["text"]),
+              f"--pause-at-call {second_draw} stopped at call {stop['call'].get('number')}, "
+              f"{stop['call']['text']}; the trace's call {second_draw} is {calls[second_draw - 1]}")
+        check(stop["reason"] == f"call {second_draw} (--pause-at-call)", f"the reason: {stop['reason']}")
+        check_stop_state("--pause-at-call", stop, frame=2)
+        check(client.request({"op": "break", "frame": 3})["type"] == "ok", "the frame breakpoint")
+        client.request({"op": "continue"})
+        frame_stop = client.wait_stop()
+        check(frame_stop["call"].get("number") == frame_3 and client.view["frame"] == 3 and
+              frame_stop["reason"].startswith("frame 3 begins"),
+              f"the frame 3 breakpoint stopped at call {frame_stop['call'].get('number')} "
+              f"({frame_stop['call']['text']}, frame {client.view['frame']}: {frame_stop['reason']}); "
+              f"frame 3 begins at call {frame_3}")
+
+    status, _, err = ui_client.debug(args.launcher, ["--pause-at-call", str(second_draw), "--deterministic",
+                                                     "--output", ui_trace], scene, to_frame_3)
+    check(status == 0, f"--pause-at-call: exit {status}: {err}")
+    with open(plain_trace) as want, open(ui_trace) as got:
+        check(got.read() == want.read(), "the trace differs with --pause-at-call and a frame breakpoint")
+
+    def before_any_context(client):
+        stop = client.wait_stop()
+        check(stop["call"]["name"] == calls[0].split("(")[0] and stop["gl"]["context"] is None,
+              f"--pause-at-call 1 stopped at {stop['call']['text']} with the context {stop['gl']['context']}")
+
+    status, _, err = ui_client.debug(args.launcher, ["--pause-at-call", "1", "--no-trace"], scene, before_any_context)
+    check(status == 0, f"--pause-at-call 1: exit {status}: {err}")
+
+    never = subprocess.run([args.launcher, "--ui", "--no-trace", "--pause-at-call", "1000000", "--", *scene],
+                           capture_output=True, text=True, timeout=60)
+    want = f"spyglass: --pause-at-call 1000000: the program made {len(calls)} calls; it never stopped there"
+    check(never.returncode == 0 and want in never.stderr, f"--pause-at-call beyond the end: {never.stderr}")
+    print(f"--pause-at-call {second_draw} and 1, and a frame 3 breakpoint (call {frame_3}), stopped where the "
+          f"trace numbers them")
+
+
 def check_token(args):
     import ui_client
     import websocket
@@ -246,9 +339,12 @@ def main():
     except ImportError:
         print("ui_test: SKIPPED: needs python3-websocket")
         return 77
-    args = ui_client.test_arguments(__doc__, "work")
+    args = ui_client.test_arguments(__doc__, "work", "golden")
+    os.makedirs(args.work, exist_ok=True)
     try:
         check_token(args)
+        check_golden_trace(args)
+        check_call_numbers(args)
         for platform, profile in args.cases:
             run_scene(args, platform, profile)
     except (Failure, TimeoutError, RuntimeError) as e:

@@ -13,18 +13,23 @@ find_library(SPY_LIBOSMESA NAMES OSMesa REQUIRED)
 find_package(X11 REQUIRED)
 find_package(Threads REQUIRED)
 
-# spy_program(NAME LIBS...): builds NAME.c as spy_NAME, linking LIBS in the
+# spy_executable(TARGET SOURCE LIBS...): builds SOURCE as TARGET, linking LIBS in the
 # order given (the order in which the program's gl* symbols bind).
-function(spy_program name)
-  add_executable(spy_${name} ${name}.c)
-  target_link_libraries(spy_${name} PRIVATE ${ARGN})
-  target_compile_options(spy_${name} PRIVATE -Wall -Wextra)
+function(spy_executable target source)
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE ${ARGN})
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
   # They run with the shim preloaded, so they cannot carry an ASan runtime,
   # and some crash on purpose, which UBSan would stop first.
-  without_sanitizers(spy_${name})
+  without_sanitizers(${target})
   # ENABLE_EXPORTS (-rdynamic): dladdr, and so --symbolize, sees main and friends.
-  set_target_properties(spy_${name} PROPERTIES
+  set_target_properties(${target} PROPERTIES
     C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF ENABLE_EXPORTS ON)
+endfunction()
+
+# spy_program(NAME LIBS...): NAME.c as spy_NAME.
+function(spy_program name)
+  spy_executable(spy_${name} ${name}.c ${ARGN})
 endfunction()
 
 spy_program(osmesa_calls PkgConfig::OSMESA)
@@ -42,6 +47,9 @@ spy_program(egl_surfaceless ${SPY_LIBEGL} ${SPY_LIBGL})
 spy_program(uniform_loop ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
 spy_program(state_scene ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
 spy_program(ui_scene ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
+# The same scene at 256 x 256, for the debugger's benchmark (bench/ui_stop).
+spy_executable(spy_ui_scene_256 ui_scene.c ${SPY_LIBOSMESA} ${SPY_LIBGL} ${SPY_LIBEGL} X11::X11)
+target_compile_definitions(spy_ui_scene_256 PRIVATE SIZE=256)
 spy_program(no_gl)
 spy_program(signals PkgConfig::OSMESA)
 spy_program(cancel PkgConfig::OSMESA Threads::Threads)

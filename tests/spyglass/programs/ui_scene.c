@@ -1,13 +1,14 @@
 /*
  * ui_scene [osmesa|egl|glx] [compat|core] [FRAMES]: frames for the --ui debugger to stop in,
- * on a 64 x 64 context of the platform and profile asked (spy_contexts.h).
+ * on a SIZE x SIZE context (64, or as built: spy_ui_scene_256) of the platform and profile
+ * asked (spy_contexts.h).
  *
- * Frame f (from 1): glViewport(0, 0, 64, 64), glClearColor((f * 10 % 256) / 255, 64 / 255,
+ * Frame f (from 1): glViewport(0, 0, SIZE, SIZE), glClearColor((f * 10 % 256) / 255, 64 / 255,
  * 128 / 255, 1), glClear, in odd frames glEnable(0xBAD) (GL_INVALID_ENUM, for the program
  * itself to read),
- * glDrawArrays(GL_POINTS, 0, f) of a point at the centre in red, and the frame's end
+ * glDrawArrays(GL_POINTS, 0, (f - 1) % 4 + 1) of points at the centre in red, and the frame's end
  * (glFinish, eglSwapBuffers or glXSwapBuffers). So a stop before frame f's glDrawArrays sees
- * every pixel in the clear colour, and `count == f` names the frame.
+ * every pixel in the clear colour, and in frames 1 to 4 `count == f` names the frame.
  *
  * First it makes the objects of make_objects() and prints what it put in them. After each
  * frame the program prints what it reads back itself: its first error, its
@@ -18,7 +19,9 @@
 #define SPY_WITH_OSMESA
 #include "spy_common.h"
 
+#ifndef SIZE
 #define SIZE 64
+#endif
 #include "spy_contexts.h"
 
 #include <GL/glext.h>
@@ -190,7 +193,7 @@ int main(int argc, char **argv) {
     glClear(GL_COLOR_BUFFER_BIT);
     if (f % 2)  /* odd frames leave an error for the program to read; even ones none */
       glEnable(0xBAD);
-    glDrawArrays(GL_POINTS, 0, (GLsizei)f);
+    glDrawArrays(GL_POINTS, 0, (GLsizei)((f - 1) % 4 + 1));  /* within the buffer attribute 0 reads */
     GLenum error = glGetError(), more;
     while ((more = glGetError()) != GL_NO_ERROR)  /* any error beyond its own is printed too */
       printf("frame %ld: another error 0x%04x\n", f, more);
