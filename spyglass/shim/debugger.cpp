@@ -583,8 +583,9 @@ class Debugger {
     json threads = json::array();
     bool any_stopped = false;
     for (const auto &[id, row] : rows_) {
-      json t = {{"id", id}, {"state", row.stop ? "stopped" : "running"}, {"context", row.context}};
-      if (row.stop) t["reason"] = row.stop->reason, t["call"] = row.stop->call["text"];
+      const bool stopped = row.stop && row.resume == Resume::wait;  // a continued one runs already
+      json t = {{"id", id}, {"state", stopped ? "stopped" : "running"}, {"context", row.context}};
+      if (stopped) t["reason"] = row.stop->reason, t["call"] = row.stop->call["text"];
       any_stopped |= row.stop != nullptr;
       threads.push_back(t);
     }

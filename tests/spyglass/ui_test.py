@@ -22,7 +22,10 @@ Once, on OSMesa:
     taken: at its first call, after the error it raises, inside glBegin/glEnd, on a hit count;
   - --pause-at-call N stops before the trace's N-th call line of a run without the debugger
     (N = 1, before any context exists, too), a frame breakpoint stops at the first call of
-    that frame, and a call the program never makes is reported at its exit.
+    that frame, and a call the program never makes is reported at its exit;
+  - spy_threads: each thread its row; one continued runs while the other stays stopped; focus;
+  - spy_forker: the forked child serves its own debugger; a pause while the parent waits for it
+    says "waiting for the next GL call", and stops at that call.
 """
 import hashlib
 import json
@@ -312,6 +315,87 @@ def check_call_numbers(args):
           f"trace numbers them")
 
 
+def stopped_threads(view):
+    return [t["id"] for t in view["threads"] if t["state"] == "stopped"]
+
+
+def check_threads(args):
+    """Two threads, each with its context: both pause, each has its row; one continued runs
+    while the other stays stopped; focus picks whose stop is shown; a condition on glClearColor's
+    green (the program's thread index) stops the thread with index 1 only."""
+    import ui_client
+    program = os.path.join(args.programs, "spy_threads")
+    seen = {}
+
+    def steer(client):
+        view = client.wait_view(lambda v: len(stopped_threads(v)) == 2, what="both threads stopped")
+        rows = {t["id"]: t for t in view["threads"]}
+        # A thread the pause caught before its OSMesaMakeCurrent has no context yet.
+        contexts = [rows[i]["context"] for i in stopped_threads(view) if rows[i]["context"]]
+        check(len(set(contexts)) == len(contexts) >= 1, f"threads: the rows' contexts are {contexts}")
+        first = view["stop"]["thread"]
+        other = next(i for i in stopped_threads(view) if i != first)
+        check(client.request({"op": "focus", "thread": other})["type"] == "ok", "threads: focus")
+        client.wait_view(lambda v: v["stop"] and v["stop"]["thread"] == other, what=f"thread {other}'s stop shown")
+        check(client.request({"op": "break", "function": "glClearColor", "condition": "green == 1"})["type"] == "ok",
+              "threads: the breakpoint")
+        check(client.request({"op": "continue", "thread": first})["type"] == "ok", "threads: continue one")
+        # It runs on, or stops again at the breakpoint if its index is 1.
+        # (The server sends only the newest view to a slow client: a row, not a view, tells.)
+        view = client.wait_view(lambda v: any(t["id"] == first and (t["state"] == "running" or
+                                                                    t["reason"].startswith("breakpoint"))
+                                              for t in v["threads"]),
+                                what=f"thread {first} on its way", current=False)
+        check(other in stopped_threads(view), f"threads: thread {other} did not stay stopped: {view['threads']}")
+        client.request({"op": "continue"})
+        stop = client.wait_stop(name="glClearColor")
+        while "breakpoint" not in stop["reason"]:  # one still stopped by the pause
+            client.request({"op": "continue", "thread": stop["thread"]})
+            stop = client.wait_stop(name="glClearColor")
+        seen["green"] = {a["name"]: a["value"] for a in stop["call"]["args"]}["green"]
+        client.request({"op": "delete", "id": 1})
+
+    status, out, err = ui_client.debug(args.launcher, ["--pause-at-start", "--no-trace"], [program, "2", "50"], steer)
+    check(status == 0 and "total=100" in out, f"threads under --ui: exit {status}: {out}{err}")
+    check(seen["green"] == "1", f"threads: the condition green == 1 stopped a call with green {seen['green']}")
+    print("threads: two rows, one continued while the other stayed stopped, focus, a condition per thread")
+
+
+def check_forked_child(args):
+    """A forked child that makes its own context gets a server of its own (its own URL, its own
+    pid, --pause-at-start stopping it too); pausing the parent while it waits for the child
+    says it waits for the next GL call, and it stops at that call once the child is done."""
+    import ui_client
+    program = os.path.join(args.programs, "spy_forker")
+    traced = ui_client.Traced(args.launcher, ["--pause-at-start", "--no-trace"], [program])
+    try:
+        parent = traced.connect()
+        check(parent.wait_stop()["call"]["name"] == "glClearColor", "forker: the parent's first stop")
+        parent.request({"op": "continue"})
+        with traced._seen:
+            check(traced._seen.wait_for(lambda: len(traced.urls) == 2, 60), f"forker: one URL: {traced.stderr()}")
+        child_pid, host, port, token = traced.urls[1]
+        check(child_pid != traced.pid and port != traced.port, f"forker: the child's server {traced.urls}")
+        child = ui_client.Client(ui_client.websocket.create_connection(
+            f"ws://{host}:{port}/stream?token={token}", timeout=60))
+        check(child.hello["pid"] == child_pid, f"forker: the child's hello {child.hello}")
+        check(child.wait_stop()["call"]["name"] == "glClearDepth", "forker: the child's first stop")
+        reply = parent.request({"op": "pause"})
+        check(reply.get("waiting") == "waiting for the next GL call", f"forker: pause while it waits: {reply}")
+        parent.wait_view(lambda v: v["waiting"], what="the parent's view saying it waits")
+        child.request({"op": "continue"})
+        stop = parent.wait_stop(name="glClearStencil")
+        check(stop["reason"] == "paused", f"forker: the parent's pause stopped {stop['call']['text']}: {stop['reason']}")
+        parent.request({"op": "continue"})
+        status, out = traced.wait()
+        parent.close()
+        child.close()
+    finally:
+        traced.kill()
+    check(status == 0 and "child done" in out and "parent done" in out, f"forker under --ui: exit {status}: {out}")
+    print(f"forker: the child (pid {child_pid}) served its own debugger; the parent's pause waited for its next call")
+
+
 def check_token(args):
     import ui_client
     import websocket
@@ -345,6 +429,8 @@ def main():
         check_token(args)
         check_golden_trace(args)
         check_call_numbers(args)
+        check_threads(args)
+        check_forked_child(args)
         for platform, profile in args.cases:
             run_scene(args, platform, profile)
     except (Failure, TimeoutError, RuntimeError) as e:
