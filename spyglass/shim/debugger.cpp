@@ -97,13 +97,6 @@ std::vector<bool> commands_matching(const std::string &glob) {
   return matched;
 }
 
-int param_index(unsigned command, const std::string &name) {
-  const spy_command &c = spy_commands[command];
-  for (unsigned i = 0; i < c.nparams; ++i)
-    if (name == c.param_names[i]) return static_cast<int>(i);
-  return -1;
-}
-
 bool enum_value(const std::string &name, long double &value) {
   for (unsigned i = 0; i < spy_gl_enum_count; ++i)
     if (name == spy_gl_enums[i].name) return value = spy_gl_enums[i].value, true;
@@ -134,7 +127,7 @@ std::vector<Condition> parse_conditions(const std::string &text, const std::vect
         throw ProtocolError("condition '" + part + "': '" + value + "' is neither a number nor an enum's name");
     }
     bool known = false;
-    for (unsigned i = 0; i < spy_command_count && !known; ++i) known = commands[i] && param_index(i, c.param) >= 0;
+    for (unsigned i = 0; i < spy_command_count && !known; ++i) known = commands[i] && find_param(i, c.param.c_str()) >= 0;
     if (!known) throw ProtocolError("condition '" + part + "': no function it stops on has a parameter '" + c.param + "'");
     out.push_back(c);
     if (out.size() > kMaxConditions) throw ProtocolError("at most 8 conditions joined by &&");
@@ -156,7 +149,7 @@ long double arg_value(const spy_param &p, const spy_arg &a) {
 // A command without a condition's parameter never satisfies it.
 bool conditions_hold(const Breakpoint &b, unsigned command, const spy_arg *args) {
   for (const Condition &c : b.conditions) {
-    const int i = param_index(command, c.param);
+    const int i = find_param(command, c.param.c_str());
     if (i < 0) return false;
     const long double v = arg_value(spy_commands[command].params[i], args[i]);
     const bool holds = c.op == "==" ? v == c.value : c.op == "!=" ? v != c.value : c.op == "<" ? v < c.value
@@ -273,7 +266,7 @@ class Debugger {
   ~Debugger() = delete;  // lives as long as the process (a forked child gets a new one)
 
   void made_current(unsigned command, const spy_arg *args, const spy_arg *result) {
-    const int ctx = param_index(command, "ctx");
+    const int ctx = find_param(command, "ctx");
     const bool ok = result && result->u;
     {
       std::lock_guard<std::mutex> lock(m_);
@@ -717,27 +710,23 @@ class Debugger {
   std::thread publisher_;
 };
 
-bool makes_current(unsigned command) {
-  static const std::vector<bool> table = [] {
-    std::vector<bool> t(spy_command_count);
-    for (const char *name : {"glXMakeCurrent", "glXMakeContextCurrent", "glXMakeCurrentReadSGI", "eglMakeCurrent",
-                             "OSMesaMakeCurrent"})
-      if (const int i = find_command(name); i >= 0) t[static_cast<unsigned>(i)] = true;
-    return t;
-  }();
-  return table[command];
-}
-
 }  // namespace
 
 unsigned char debugger_watch_bits(unsigned command) {
   // Making a context current starts the server and names the thread's context; the textures
-  // and buffers GL cannot list are kept from their calls.
-  if (makes_current(command) || objects_watch(command)) return SPY_S_UI;
-  const spy_command &c = spy_commands[command];
-  const bool ends_frames = (c.flags & SPY_F_FRAME) || is_drawing(command) || std::strcmp(c.name, "glFinish") == 0 ||
-                           std::strcmp(c.name, "glFlush") == 0;
-  return ends_frames ? SPY_S_DEPTH : 0;  // frames are counted (OSMesa's end at glFinish after drawing)
+  // and buffers GL cannot list are kept from their calls; frames are counted (OSMesa's end at
+  // glFinish after drawing). Decided once per command.
+  static const std::vector<unsigned char> bits = [] {
+    std::vector<unsigned char> t(spy_command_count);
+    for (unsigned i = 0; i < spy_command_count; ++i) {
+      const spy_command &c = spy_commands[i];
+      const bool ends_frames = (c.flags & SPY_F_FRAME) || is_drawing(i) || std::strcmp(c.name, "glFinish") == 0 ||
+                               std::strcmp(c.name, "glFlush") == 0;
+      t[i] = makes_current(i) || objects_watch(i) ? SPY_S_UI : ends_frames ? SPY_S_DEPTH : 0;
+    }
+    return t;
+  }();
+  return bits[command];
 }
 
 void debugger_before_call(unsigned command, const spy_arg *args) {

@@ -35,7 +35,8 @@ const std::vector<Call> &calls() {
       {"OSMesaCreateContext", Call::create_context}, {"OSMesaCreateContextExt", Call::create_context},
       {"OSMesaCreateContextAttribs", Call::create_context},
       {"glXMakeCurrent", Call::make_current},    {"glXMakeContextCurrent", Call::make_current},
-      {"eglMakeCurrent", Call::make_current},    {"OSMesaMakeCurrent", Call::make_current},
+      {"glXMakeCurrentReadSGI", Call::make_current}, {"eglMakeCurrent", Call::make_current},
+      {"OSMesaMakeCurrent", Call::make_current},
       {"glXDestroyContext", Call::destroy_context}, {"eglDestroyContext", Call::destroy_context},
       {"OSMesaDestroyContext", Call::destroy_context}};
     std::vector<Call> t(spy_command_count, Call::none);
@@ -67,13 +68,6 @@ ShareGroup &current_group_locked() {
   return *group;
 }
 
-int param(unsigned command, const char *name) {
-  const spy_command &c = spy_commands[command];
-  for (unsigned i = 0; i < c.nparams; ++i)
-    if (std::strcmp(c.param_names[i], name) == 0) return static_cast<int>(i);
-  return -1;
-}
-
 // The share context's parameter: shareList, share_list, share_context, sharelist.
 int share_param(unsigned command) {
   const spy_command &c = spy_commands[command];
@@ -87,7 +81,7 @@ int share_param(unsigned command) {
 
 // The names an array argument holds after the call: n of them, where the program put them.
 std::vector<unsigned> names_in(unsigned command, const spy_arg *args, const char *array) {
-  const int n = param(command, "n"), at = param(command, array);
+  const int n = find_param(command, "n"), at = find_param(command, array);
   if (n < 0 || at < 0 || args[n].i <= 0 || args[n].i > (1 << 20) || !args[at].u) return {};
   const auto *names = reinterpret_cast<const unsigned *>(args[at].u);
   return std::vector<unsigned>(names, names + args[n].i);
@@ -98,19 +92,19 @@ constexpr int kEglWidth = 0x3057, kEglHeight = 0x3056;
 // Right after the program's own successful eglMakeCurrent, whose EGL_SUCCESS a query keeps.
 void note_surface(unsigned command, const spy_arg *args) {
   const std::string name = spy_commands[command].name;
-  const int ctx = param(command, "ctx");
+  const int ctx = find_param(command, "ctx");
   surface = {};
   if (ctx < 0 || !args[ctx].u) return;  // released
   if (name == "OSMesaMakeCurrent") {
     surface.platform = CurrentSurface::Platform::osmesa;
-    surface.width = static_cast<int>(args[param(command, "width")].i);
-    surface.height = static_cast<int>(args[param(command, "height")].i);
+    surface.width = static_cast<int>(args[find_param(command, "width")].i);
+    surface.height = static_cast<int>(args[find_param(command, "height")].i);
   } else if (name == "eglMakeCurrent") {
     using Query = unsigned (*)(void *, void *, int, int *);
     static const auto query = provided<Query>("eglQuerySurface");
     surface.platform = CurrentSurface::Platform::egl;
     surface.display = args[0].u;
-    surface.drawable = args[param(command, "read")].u;
+    surface.drawable = args[find_param(command, "read")].u;
     if (surface.drawable && query) {
       void *display = reinterpret_cast<void *>(surface.display), *read = reinterpret_cast<void *>(surface.drawable);
       query(display, read, kEglWidth, &surface.width);
@@ -119,8 +113,8 @@ void note_surface(unsigned command, const spy_arg *args) {
   } else {
     surface.platform = CurrentSurface::Platform::glx;
     surface.display = args[0].u;
-    const int read = param(command, "read");
-    surface.drawable = args[read >= 0 ? read : param(command, "drawable")].u;
+    const int read = find_param(command, "read");
+    surface.drawable = args[read >= 0 ? read : find_param(command, "drawable")].u;
   }
 }
 
@@ -128,10 +122,12 @@ void note_surface(unsigned command, const spy_arg *args) {
 
 bool objects_watch(unsigned command) { return calls()[command] != Call::none; }
 
+bool makes_current(unsigned command) { return calls()[command] == Call::make_current; }
+
 void objects_after_call(unsigned command, const spy_arg *args, const spy_arg *result) {
   const Call call = calls()[command];
   if (call == Call::make_current) {
-    const int ctx = param(command, "ctx");
+    const int ctx = find_param(command, "ctx");
     if (result && result->u && ctx >= 0) {
       current_context = args[ctx].u;
       note_surface(command, args);
@@ -148,13 +144,13 @@ void objects_after_call(unsigned command, const spy_arg *args, const spy_arg *re
     return;
   }
   case Call::destroy_context:
-    if (const int ctx = param(command, "ctx"); ctx >= 0) group_of.erase(args[ctx].u);
+    if (const int ctx = find_param(command, "ctx"); ctx >= 0) group_of.erase(args[ctx].u);
     return;
   case Call::gen_textures:
     for (unsigned name : names_in(command, args, "textures")) current_group_locked().textures[name] = 0;
     return;
   case Call::create_textures: {
-    const unsigned target = static_cast<unsigned>(args[param(command, "target")].u);
+    const unsigned target = static_cast<unsigned>(args[find_param(command, "target")].u);
     for (unsigned name : names_in(command, args, "textures")) current_group_locked().textures[name] = target;
     return;
   }

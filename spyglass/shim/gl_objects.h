@@ -12,6 +12,7 @@ namespace spy {
 
 // Whether the command is one it keeps track of (the debugger gives it SPY_S_UI under --ui).
 bool objects_watch(unsigned command);
+bool makes_current(unsigned command);  // glXMakeCurrent, eglMakeCurrent, ... and their aliases
 // After such a call returned: names made or deleted, a texture's target, a context made
 // (sharing with another or not), made current or destroyed.
 void objects_after_call(unsigned command, const spy_arg *args, const spy_arg *result);

@@ -63,6 +63,14 @@ void *real_getter(unsigned ns) {
   return cache[ns];
 }
 
+int find_param(unsigned command, const char *name) {
+  const spy_command &c = spy_commands[command];
+  for (unsigned i = 0; i < c.nparams; ++i)
+    if (std::strcmp(c.param_names[i], name) == 0)
+      return static_cast<int>(i);
+  return -1;
+}
+
 int find_command(const char *name) {
   unsigned lo = 0, hi = spy_command_count;
   while (lo < hi) {

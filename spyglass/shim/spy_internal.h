@@ -147,6 +147,7 @@ void finish_trace();
 // resolve.cpp
 void *real_getter(unsigned ns);   // the real OSMesa/EGL/GLX getter, or null
 int find_command(const char *name);  // index in spy_commands, or -1
+int find_param(unsigned command, const char *name);  // by gl.xml's name: its index, or -1
 // What spy_resolve gives for a function no loaded library provides (it says so when called).
 bool is_missing_function(const void *function);
 // Whether `address` lies in a GL interposer preloaded with the shim: an object that exports
