@@ -79,6 +79,12 @@ void load_config() {
   if (!owner || !*owner) setenv("SPYGLASS_OWNER_PID", std::to_string(getpid()).c_str(), 1);
 }
 
+long mpi_rank() {
+  const char *rank = std::getenv("OMPI_COMM_WORLD_RANK");
+  if (!rank || !*rank) rank = std::getenv("PMI_RANK");
+  return rank && *rank ? std::atol(rank) : -1;
+}
+
 bool first_traced_process() {
   const char *owner = std::getenv("SPYGLASS_OWNER_PID");
   return !owner || std::atol(owner) == static_cast<long>(getpid());

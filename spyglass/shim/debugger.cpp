@@ -658,8 +658,9 @@ class Debugger {
     server_config.bind = c.ui_bind;
     server_config.max_clients = 8;
     server_config.max_message_bytes = 4096;
-    // --port is the first traced process's; another one (a child, an MPI rank) takes any port.
-    const bool first = first_traced_process();
+    // --port is the first traced process's (rank 0's under MPI, where each rank is a first
+    // one); another one (a child, another rank) takes any port.
+    const bool first = first_traced_process() && mpi_rank() <= 0;
     server_config.port = static_cast<uint16_t>(first ? c.ui_port : 0);
     std::string error;
     server_ = open(server_config, handlers, error);

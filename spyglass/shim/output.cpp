@@ -140,9 +140,7 @@ void append_locked(const char *data, size_t n) {
 std::string with_rank(std::string path) {
   const size_t at = path.find("%r");
   if (at == std::string::npos) return path;
-  const char *rank = std::getenv("OMPI_COMM_WORLD_RANK");
-  if (!rank) rank = std::getenv("PMI_RANK");
-  return path.replace(at, 2, rank && *rank ? rank : "0");
+  return path.replace(at, 2, std::to_string(std::max(mpi_rank(), 0L)));
 }
 
 // The first traced process writes FILE; a forked or exec'd child of another

@@ -33,6 +33,7 @@ void load_config();
 // writes --output FILE, --state-output FILE and takes --port; any other one FILE.<pid> and
 // any free port.
 bool first_traced_process();
+long mpi_rank();  // Open MPI's or PMI's rank of this process; -1 outside MPI
 void apply_states();       // fills spy_state from the config
 void stop_tracing();       // --frames reached: every command passes through (still numbered)
 

@@ -94,7 +94,7 @@ def debug(launcher, options, argv, steer, timeout=60):
     try:
         client = traced.connect()
         steer(client)
-        client.request({"op": "continue"})
+        client.last_request({"op": "continue"})
         status, out = traced.wait(timeout)
         client.close()
         return status, out, traced.stderr()
@@ -135,6 +135,14 @@ class Client:
             if m["type"] in ("ok", "error"):
                 return m
         raise TimeoutError(f"no reply to {message}")
+
+    def last_request(self, message, timeout=60):
+        """Sends a message after which the program may end: its reply, or None where the
+        connection closed first (the process ended before its server sent the reply)."""
+        try:
+            return self.request(message, timeout)
+        except websocket.WebSocketConnectionClosedException:
+            return None
 
     def wait_view(self, predicate, timeout=60, what="a view", current=True):
         """The first view that satisfies predicate: the last one received (with current),

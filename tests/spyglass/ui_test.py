@@ -24,6 +24,7 @@ Once, on OSMesa:
     (N = 1, before any context exists, too), a frame breakpoint stops at the first call of
     that frame, and a call the program never makes is reported at its exit;
   - spy_threads: each thread its row; one continued runs while the other stays stopped; focus;
+  - mpirun -np 2: each rank serves its own, --port N is one rank's;
   - spy_forker: the forked child serves its own debugger; a pause while the parent waits for it
     says "waiting for the next GL call", and stops at that call.
 """
@@ -123,7 +124,8 @@ def run_scene(args, platform, profile):
         check(client.wait_stop(name="glClearColor")["reason"] == "stepped to the next call", f"{label}: step call")
         client.request({"op": "step", "to": "draw"})
         check(client.wait_stop(name="glClear")["reason"] == "stepped to the next draw call", f"{label}: step draw")
-        check(client.request({"op": "continue"})["type"] == "ok", f"{label}: continue")
+        reply = client.last_request({"op": "continue"})  # to the end
+        check(reply is None or reply["type"] == "ok", f"{label}: continue: {reply}")
         status, out = traced.wait()
         client.close()
     finally:
@@ -383,10 +385,10 @@ def check_forked_child(args):
         reply = parent.request({"op": "pause"})
         check(reply.get("waiting") == "waiting for the next GL call", f"forker: pause while it waits: {reply}")
         parent.wait_view(lambda v: v["waiting"], what="the parent's view saying it waits")
-        child.request({"op": "continue"})
+        child.last_request({"op": "continue"})  # it runs to its _exit
         stop = parent.wait_stop(name="glClearStencil")
         check(stop["reason"] == "paused", f"forker: the parent's pause stopped {stop['call']['text']}: {stop['reason']}")
-        parent.request({"op": "continue"})
+        parent.last_request({"op": "continue"})
         status, out = traced.wait()
         parent.close()
         child.close()
@@ -394,6 +396,28 @@ def check_forked_child(args):
         traced.kill()
     check(status == 0 and "child done" in out and "parent done" in out, f"forker under --ui: exit {status}: {out}")
     print(f"forker: the child (pid {child_pid}) served its own debugger; the parent's pause waited for its next call")
+
+
+def check_mpi_ranks(args):
+    """Under mpirun each rank serves its own debugger; --port N is rank 0's, the other takes any."""
+    import socket
+    import ui_client
+    mpirun = shutil.which("mpirun")
+    if not mpirun:
+        print("mpi ranks: SKIPPED: no mpirun")
+        return
+    with socket.socket() as probe:  # a port free a moment ago; rank 0 must take exactly it
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    run = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", args.launcher, "--ui",
+                          "--port", str(port), "--no-trace", "--", os.path.join(args.programs, "spy_ui_scene"),
+                          "osmesa", "compat", "1"], capture_output=True, text=True, timeout=120)
+    urls = [(int(m.group(1)), int(m.group(3))) for m in ui_client.URL.finditer(run.stderr)]
+    check(run.returncode == 0 and len(urls) == 2, f"mpirun -np 2 under --ui: exit {run.returncode}: {run.stderr}")
+    (pid_a, port_a), (pid_b, port_b) = urls
+    check(pid_a != pid_b and port in (port_a, port_b) and port_a != port_b,
+          f"the ranks' servers: {urls}, --port {port}")
+    print(f"mpi ranks: two servers, {urls}, --port {port} taken by one")
 
 
 def check_token(args):
@@ -410,7 +434,7 @@ def check_token(args):
                 check(e.status_code == 403, f"token {token!r}: status {e.status_code}")
         client = traced.connect()
         client.wait_stop()
-        client.request({"op": "continue"})
+        client.last_request({"op": "continue"})
         status, _ = traced.wait()
         check(status == 0, f"token check: exit {status}")
     finally:
@@ -431,6 +455,7 @@ def main():
         check_call_numbers(args)
         check_threads(args)
         check_forked_child(args)
+        check_mpi_ranks(args)
         for platform, profile in args.cases:
             run_scene(args, platform, profile)
     except (Failure, TimeoutError, RuntimeError) as e:
