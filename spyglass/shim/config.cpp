@@ -3,6 +3,8 @@
 #include <fnmatch.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 
@@ -90,14 +92,20 @@ bool first_traced_process() {
   return !owner || std::atol(owner) == static_cast<long>(getpid());
 }
 
-// Decided once per command, so a wrapper tests one byte per call.
-void apply_states() {
+namespace {
+
+std::atomic<bool> tracing_stopped{false};
+
+// The bits the options give each command, with these --filter and --exclude globs.
+std::vector<unsigned char> option_states(const std::vector<std::string> &filters,
+                                         const std::vector<std::string> &excludes) {
   const Config &c = the_config;
+  std::vector<unsigned char> states(spy_command_count);
   bool any_chosen = false;
   for (unsigned i = 0; i < spy_command_count; ++i) {
     const char *name = spy_commands[i].name;
     unsigned char state = 0;
-    bool chosen = (c.filters.empty() || matches_any(c.filters, name)) && !matches_any(c.excludes, name);
+    bool chosen = (filters.empty() || matches_any(filters, name)) && !matches_any(excludes, name);
     if (chosen) {
       if (c.trace)
         state |= SPY_S_PRINT;
@@ -115,18 +123,43 @@ void apply_states() {
     if (c.numbers_calls())  // every call numbered, printed or not
       state |= SPY_S_COUNT;
     any_chosen |= (chosen && (state & ~(SPY_S_DEPTH | SPY_S_BREAK | SPY_S_COUNT))) || (state & SPY_S_COUNT);
-    spy_state[i] = state;
+    states[i] = state;
   }
   if (!any_chosen)  // nothing is printed or counted: no call needs to be seen
-    for (unsigned i = 0; i < spy_command_count; ++i)
-      spy_state[i] &= static_cast<unsigned char>(~SPY_S_DEPTH);
+    for (unsigned char &state : states) state &= static_cast<unsigned char>(~SPY_S_DEPTH);
   if (c.ui)
-    for (unsigned i = 0; i < spy_command_count; ++i) spy_state[i] |= debugger_watch_bits(i);
+    for (unsigned i = 0; i < spy_command_count; ++i) states[i] |= debugger_watch_bits(i);
+  return states;
+}
+
+}  // namespace
+
+// Decided once per command, so a wrapper tests one byte per call.
+void apply_states() {
+  const std::vector<unsigned char> states = option_states(the_config.filters, the_config.excludes);
+  std::copy(states.begin(), states.end(), spy_state);
+}
+
+bool refilter(const std::vector<std::string> &filters, const std::vector<std::string> &excludes) {
+  if (tracing_stopped.load()) return false;
+  const std::vector<unsigned char> states = option_states(filters, excludes);
+  for (unsigned i = 0; i < spy_command_count; ++i) {
+    // What the debugger set (a breakpoint's SPY_S_UI) stays.
+    unsigned char old = __atomic_load_n(&spy_state[i], __ATOMIC_RELAXED);
+    while (!__atomic_compare_exchange_n(&spy_state[i], &old,
+                                        static_cast<unsigned char>(states[i] | (old & SPY_S_UI)), true,
+                                        __ATOMIC_RELAXED, __ATOMIC_RELAXED)) {
+    }
+  }
+  if (!tracing_stopped.load()) return true;
+  stop_tracing();  // --frames ended the trace meanwhile: it stays ended
+  return false;
 }
 
 // Every command passes through, but --dump-state-at still numbers the calls and the
 // debugger still looks at what it looks at.
 void stop_tracing() {
+  tracing_stopped.store(true);
   // Atomically: the debugger's server thread sets and clears SPY_S_UI meanwhile.
   for (unsigned i = 0; i < spy_command_count; ++i) {
     __atomic_fetch_and(&spy_state[i], static_cast<unsigned char>(SPY_S_COUNT | SPY_S_UI), __ATOMIC_RELAXED);

@@ -471,6 +471,11 @@ class Debugger {
       if (breakpoints_.size() == before) throw ProtocolError("no breakpoint " + std::to_string(id));
     } else if (op == "show") {
       reply["queued"] = queue_show_locked(m);
+    } else if (op == "filter") {
+      std::vector<std::string> filters = glob_list(m, "filter"), excludes = glob_list(m, "exclude");
+      if (!config().trace) throw ProtocolError("nothing is traced (--no-trace)");
+      if (!refilter(filters, excludes)) throw ProtocolError("the trace has ended (--frames)");
+      filters_ = std::move(filters), excludes_ = std::move(excludes);
     } else if (op == "focus") {
       const long thread = integer_field(m, "thread", 1, 1L << 30);
       if (!rows_.count(static_cast<int>(thread)) || !rows_[static_cast<int>(thread)].stop)
@@ -488,6 +493,20 @@ class Debugger {
   static std::string text_field(const json &m, const char *key) {
     if (!m.contains(key) || !m[key].is_string()) throw ProtocolError(std::string("\"") + key + "\" must be a string");
     return m[key];
+  }
+
+  // An optional list of up to 32 globs, each of 1 to 200 characters.
+  static std::vector<std::string> glob_list(const json &m, const char *key) {
+    std::vector<std::string> globs;
+    if (!m.contains(key)) return globs;
+    const std::string why = std::string("\"") + key + "\" is a list of up to 32 globs of 1 to 200 characters";
+    if (!m[key].is_array() || m[key].size() > 32) throw ProtocolError(why);
+    for (const json &glob : m[key]) {
+      if (!glob.is_string() || glob.get<std::string>().empty() || glob.get<std::string>().size() > kMaxGlob)
+        throw ProtocolError(why);
+      globs.push_back(glob);
+    }
+    return globs;
   }
 
   static long integer_field(const json &m, const char *key, long lo, long hi) {
@@ -589,7 +608,9 @@ class Debugger {
     json view = {{"type", "view"}, {"seq", ++seq_}, {"pid", static_cast<long>(pid_)},
                  {"frame", frames_ended() + 1}, {"paused", pause_all_},
                  {"waiting", pause_all_ && !any_stopped}, {"threads", threads},
-                 {"breakpoints", breakpoints}, {"calls", calls}, {"stop", nullptr}};
+                 {"breakpoints", breakpoints}, {"calls", calls},
+                 {"filters", {{"traced", config().trace}, {"filter", filters_}, {"exclude", excludes_}}},
+                 {"stop", nullptr}};
     std::string image;
     if (focus_ && rows_[focus_].stop) {
       const StopView &s = *rows_[focus_].stop;
@@ -703,6 +724,7 @@ class Debugger {
   std::condition_variable resumed_, wake_;
   std::map<int, ThreadRow> rows_;  // by the trace's thread number
   std::vector<Breakpoint> breakpoints_;
+  std::vector<std::string> filters_ = config().filters, excludes_ = config().excludes;  // the trace's now
   int next_id_ = 1, focus_ = 0;
   bool pause_all_ = false, finishing_ = false, tried_ = false;
   long seq_ = 0, stops_ = 0;

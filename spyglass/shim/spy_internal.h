@@ -36,6 +36,9 @@ bool first_traced_process();
 long mpi_rank();  // Open MPI's or PMI's rank of this process; -1 outside MPI
 void apply_states();       // fills spy_state from the config
 void stop_tracing();       // --frames reached: every command passes through (still numbered)
+// The page's filters (--ui): from now on these globs choose what is traced, as --filter and
+// --exclude do; false once --frames ended the trace (then nothing is printed any more).
+bool refilter(const std::vector<std::string> &filters, const std::vector<std::string> &excludes);
 
 // A line being built; wrappers format into a thread's own line, then commit it whole.
 struct Line {

@@ -23,6 +23,7 @@ Once, on OSMesa:
   - --pause-at-call N stops before the trace's N-th call line of a run without the debugger
     (N = 1, before any context exists, too), a frame breakpoint stops at the first call of
     that frame, and a call the program never makes is reported at its exit;
+  - the page's filters change what is traced from a stop on, as --exclude does;
   - spy_threads: each thread its row; one continued runs while the other stays stopped; focus;
   - mpirun -np 2: each rank serves its own, --port N is one rank's;
   - spy_forker: the forked child serves its own debugger; a pause while the parent waits for it
@@ -317,6 +318,41 @@ def check_call_numbers(args):
           f"trace numbers them")
 
 
+def check_live_filters(args):
+    """The page's filter op changes what is traced from the stop on, as --exclude would: the
+    trace holds every call before the stop and none of the excluded ones after it."""
+    import ui_client
+    scene = [os.path.join(args.programs, "spy_ui_scene"), "osmesa", "compat", "3"]
+    excluded = ["glReadPixels", "glGetError"]
+    traces = {name: os.path.join(args.work, f"filter-{name}.txt") for name in ("all", "excluded", "ui")}
+    for name, options in (("all", []), ("excluded", [f"--exclude={glob}" for glob in excluded])):
+        run = subprocess.run([args.launcher, "--deterministic", "--output", traces[name], *options, "--", *scene],
+                             capture_output=True, text=True, timeout=60)
+        check(run.returncode == 0, f"ui_scene traced: {run.stderr}")
+    every = [line.split("(")[0] for line in numbered_calls(traces["all"])]
+    check([n for n in every if n not in excluded] == [line.split("(")[0] for line in numbered_calls(traces["excluded"])],
+          "--exclude left out other calls than those named")
+    frame_2 = [i for i, name in enumerate(every, 1) if name == "glViewport"][1]
+
+    def exclude(client):
+        client.wait_stop()
+        for bad in ({"op": "filter", "filter": "glDraw*"}, {"op": "filter", "exclude": [""]},
+                    {"op": "filter", "exclude": [7]}):
+            reply = client.request(bad)
+            check(reply["type"] == "error" and "list of up to 32 globs" in reply["error"], f"{bad} got {reply}")
+        check(client.request({"op": "filter", "exclude": excluded})["type"] == "ok", "the filter op")
+        view = client.wait_view(lambda v: v["filters"]["exclude"] == excluded, what="the view's filters")
+        check(view["filters"]["filter"] == [] and view["filters"]["traced"], f"the view's filters: {view['filters']}")
+
+    status, _, err = ui_client.debug(args.launcher, ["--pause-at-call", str(frame_2), "--deterministic",
+                                                     "--output", traces["ui"]], scene, exclude)
+    check(status == 0, f"the filter op: exit {status}: {err}")
+    got = [line.split("(")[0] for line in numbered_calls(traces["ui"])]
+    want = every[:frame_2 - 1] + [n for n in every[frame_2 - 1:] if n not in excluded]
+    check(got == want, f"with {excluded} excluded from call {frame_2} on, the trace's calls are {got}, not {want}")
+    print(f"filters: {', '.join(excluded)} excluded from call {frame_2} on, as --exclude leaves them out")
+
+
 def stopped_threads(view):
     return [t["id"] for t in view["threads"] if t["state"] == "stopped"]
 
@@ -453,6 +489,7 @@ def main():
         check_token(args)
         check_golden_trace(args)
         check_call_numbers(args)
+        check_live_filters(args)
         check_threads(args)
         check_forked_child(args)
         check_mpi_ranks(args)
