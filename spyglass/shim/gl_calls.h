@@ -67,6 +67,10 @@ struct RealGl {
   SPY_GL(void, GetUniformdv, unsigned, int, double *);
   SPY_GL(void, GetBufferParameteriv, unsigned, unsigned, int *);
   SPY_GL(void, GetBufferSubData, unsigned, intptr_t, intptr_t, void *);
+  SPY_GL(void, GetActiveUniformBlockiv, unsigned, unsigned, unsigned, int *);
+  SPY_GL(void, GetActiveUniformBlockName, unsigned, unsigned, int, int *, char *);
+  SPY_GL(void, GetActiveUniformsiv, unsigned, int, const unsigned *, unsigned, int *);
+  SPY_GL(void, GetActiveUniformName, unsigned, unsigned, int, int *, char *);
   SPY_GL(void, GetVertexAttribiv, unsigned, unsigned, int *);
   SPY_GL(void, GetVertexAttribPointerv, unsigned, unsigned, void **);
   SPY_GL(unsigned char, IsTexture, unsigned);

@@ -194,6 +194,20 @@ def check_objects(label, client, stdout):
     check(content["layout"]["from"] == "vertex attribute 0" and content["layout"]["size"] == 2
           and content["values"] == [pairs[i:i + 2] for i in range(0, len(pairs), 2)],
           f"{label}: buffer {buffer} shows {content}, the program put {pairs}")
+    if "\nuniform buffer " in stdout:  # core: the fragment shader's block Tint reads it
+        ubo, made = printed(stdout, "uniform buffer ").split(":")
+        want = {}
+        for member in made.split(","):
+            name, *numbers = member.split()
+            want[name] = [float(n) for n in numbers] if len(numbers) > 1 else float(numbers[0])
+        block = shown({"what": "buffer", "name": int(ubo)},
+                      lambda stop: (stop["buffer"] or {}).get("name") == int(ubo))["buffer"].get("uniform_block") or {}
+        got = {m["name"]: m["values"] for m in block.get("members", [])}
+        types = {m["name"]: m["type"] for m in block.get("members", [])}
+        check(block.get("block") == "Tint" and got == want and
+              types == {"tint": "GL_FLOAT_VEC4", "scale": "GL_FLOAT", "alpha": "GL_INT",
+                        "warp": "GL_FLOAT_MAT2x3", "turn": "GL_FLOAT_MAT3x2"},
+              f"{label}: uniform buffer {ubo} shows {block}, the program put {want}")
 
     # The program's next two calls only ask (glGetIntegerv): the whole glGet table, indexed
     # state and pending errors at the second are what they were at the first, after that
@@ -214,8 +228,8 @@ def check_objects(label, client, stdout):
         made = printed(stdout, kind + ":").replace("\\n", "\n")
         check(sources.get(name) == made, f"{label}: the {kind}'s source shows as {sources.get(name)!r}, made {made!r}")
     check(program["link_status"] is True, f"{label}: the program view: {program}")
-    print(f"{label}: framebuffer {framebuffer}'s colour and depth, texture {texture}, buffer {buffer} and both "
-          f"shaders' sources shown as the program made them")
+    print(f"{label}: framebuffer {framebuffer}'s colour and depth, texture {texture}, buffer {buffer} (and in core "
+          f"the uniform block's) and both shaders' sources shown as the program made them")
 
 
 def check_stop_state(label, stop, frame):

@@ -30,8 +30,14 @@ static const char *const vertex_compat =
   "#version 120\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); gl_PointSize = 1.0; }\n";
 static const char *const fragment_compat = "#version 120\nvoid main() { gl_FragColor = vec4(1.0, 0.0, 0.0, 1.0); }\n";
 static const char *const vertex_core = "#version 450 core\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n";
+/* Core: the red comes from a uniform block, so a stop can show a buffer in the types its block
+   gives it. std140: tint at 0, scale at 16, alpha at 20, warp at 32 (2 columns of 3, each
+   padded to 16 bytes), turn at 64 (row-major: 2 rows of 3, each padded to 16 bytes). */
 static const char *const fragment_core =
-  "#version 450 core\nout vec4 colour;\nvoid main() { colour = vec4(1.0, 0.0, 0.0, 1.0); }\n";
+  "#version 450 core\nlayout(std140, binding = 0) uniform Tint {\n"
+  "  vec4 tint; float scale; int alpha; mat2x3 warp; layout(row_major) mat3x2 turn;\n};\n"
+  "out vec4 colour;\n"
+  "void main() { colour = vec4(tint.r * scale * warp[0][0] * turn[0][0], 0.0, 0.0, float(alpha)); }\n";
 
 static GLuint shader(GLenum type, const char *source) {
   GLuint s = glCreateShader(type);
@@ -55,8 +61,8 @@ static void print_source(const char *what, const char *source) {
 /*
  * The objects a stop shows, each printed as the program made it: a 4x4 texture made with
  * glCreateTextures and never bound, a framebuffer object with a colour and a depth
- * renderbuffer, cleared (its depth as the program reads it back), and a vertex buffer that
- * attribute 0 reads as pairs of floats. The framebuffer stays bound until the glBindFramebuffer
+ * renderbuffer, cleared (its depth as the program reads it back), a vertex buffer that
+ * attribute 0 reads as pairs of floats and (core) the uniform buffer of the block Tint. The framebuffer stays bound until the glBindFramebuffer
  * of 0 that ends this, where a test stops to look at them.
  */
 /* A GL function from the platform's getter: libOSMesa exports no GL 4.5 functions, and
@@ -128,6 +134,32 @@ static void make_objects(const char *platform, int core) {
   for (int i = 0; i < 8; ++i)
     printf(" %g", vertices[i]);
   putchar('\n');
+  if (core) {  /* the fragment shader's block Tint at binding 0 */
+    static const float warp[2][3] = {{1, 2, 3}, {4, 5, 6}};        /* [column][row] */
+    static const float turn[3][2] = {{1, 7}, {8, 9}, {10, 11}};    /* [column][row] */
+    struct { float tint[4]; float scale; int alpha; float pad[2]; float warp[2][4]; float turn[2][4]; } block = {
+      {1.0f, 0.5f, 0.25f, 0.125f}, 1.0f, 1, {0, 0}, {{0}}, {{0}}};
+    for (int c = 0; c < 2; ++c)
+      for (int r = 0; r < 3; ++r)
+        block.warp[c][r] = warp[c][r];
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 2; ++r)
+        block.turn[r][c] = turn[c][r];  /* row-major: a row's values side by side */
+    GLuint name = 0;
+    glGenBuffers(1, &name);
+    glBindBuffer(GL_UNIFORM_BUFFER, name);
+    glBufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STATIC_DRAW);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, name);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    printf("uniform buffer %u: tint %g %g %g %g, scale %g, alpha %d, warp", name, block.tint[0], block.tint[1],
+           block.tint[2], block.tint[3], block.scale, block.alpha);
+    for (int i = 0; i < 6; ++i)
+      printf(" %g", warp[i / 3][i % 3]);  /* column by column, as GL lists a matrix */
+    printf(", turn");
+    for (int i = 0; i < 6; ++i)
+      printf(" %g", turn[i / 2][i % 2]);
+    putchar('\n');
+  }
   /* A pixel pack buffer and a row length of its own across the stop: a debugger reading
      pixels must put both back. */
   GLuint pack = 0;
