@@ -9,7 +9,9 @@
      count is the number of values, or the state whose value is that number;
      indexed names the state whose value is the number of indices glGet*i_v answers it for
      (the drawable's viewports, draw buffers, buffer binding points).
-     Not here yet: per-object state (textures, buffers, programs), per texture unit state. -->
+     Not here yet: per-object state (textures, buffers, programs), per texture unit state,
+     state asked only per index (GL_MAX_COMPUTE_WORK_GROUP_COUNT and _SIZE, GL_*_BUFFER_START
+     and _SIZE, GL_VERTEX_BINDING_*) and GL_TIMESTAMP (it changes between two queries). -->
 <states>
   <table name="Transformation">
     <state name="GL_VIEWPORT" type="float" count="4" indexed="GL_MAX_VIEWPORTS"/>
@@ -167,6 +169,7 @@
   <table name="Debug output">
     <state name="GL_DEBUG_OUTPUT" type="bool" count="1"/>
     <state name="GL_DEBUG_OUTPUT_SYNCHRONOUS" type="bool" count="1"/>
+    <state name="GL_DEBUG_GROUP_STACK_DEPTH" type="int" count="1"/>
   </table>
   <table name="Implementation-dependent values">
     <state name="GL_MAJOR_VERSION" type="int" count="1"/>
@@ -208,6 +211,85 @@
     <state name="GL_COMPRESSED_TEXTURE_FORMATS" type="enum" count="GL_NUM_COMPRESSED_TEXTURE_FORMATS"/>
     <state name="GL_NUM_SHADER_BINARY_FORMATS" type="int" count="1"/>
     <state name="GL_MAX_SERVER_WAIT_TIMEOUT" type="int64" count="1"/>
+    <state name="GL_MAX_COLOR_TEXTURE_SAMPLES" type="int" count="1"/>
+    <state name="GL_MAX_DEPTH_TEXTURE_SAMPLES" type="int" count="1"/>
+    <state name="GL_MAX_INTEGER_SAMPLES" type="int" count="1"/>
+    <state name="GL_MAX_SAMPLE_MASK_WORDS" type="int" count="1"/>
+    <state name="GL_MAX_FRAMEBUFFER_WIDTH" type="int" count="1"/>
+    <state name="GL_MAX_FRAMEBUFFER_HEIGHT" type="int" count="1"/>
+    <state name="GL_MAX_FRAMEBUFFER_LAYERS" type="int" count="1"/>
+    <state name="GL_MAX_FRAMEBUFFER_SAMPLES" type="int" count="1"/>
+    <state name="GL_MAX_RECTANGLE_TEXTURE_SIZE" type="int" count="1"/>
+    <state name="GL_MAX_TEXTURE_BUFFER_SIZE" type="int" count="1"/>
+    <state name="GL_MAX_DUAL_SOURCE_DRAW_BUFFERS" type="int" count="1"/>
+    <state name="GL_MIN_PROGRAM_TEXEL_OFFSET" type="int" count="1"/>
+    <state name="GL_MAX_PROGRAM_TEXEL_OFFSET" type="int" count="1"/>
+    <state name="GL_MAX_UNIFORM_LOCATIONS" type="int" count="1"/>
+    <state name="GL_MAX_LABEL_LENGTH" type="int" count="1"/>
+    <state name="GL_MAX_VERTEX_ATTRIB_BINDINGS" type="int" count="1"/>
+    <state name="GL_MAX_VERTEX_ATTRIB_RELATIVE_OFFSET" type="int" count="1"/>
+    <state name="GL_MAX_VERTEX_UNIFORM_VECTORS" type="int" count="1"/>
+    <state name="GL_MAX_VERTEX_UNIFORM_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_VERTEX_OUTPUT_COMPONENTS" type="int" count="1"/>
+    <state name="GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS" type="int" count="1"/>
+    <state name="GL_MAX_VERTEX_ATOMIC_COUNTERS" type="int" count="1"/>
+    <state name="GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_TESS_CONTROL_UNIFORM_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_TESS_CONTROL_ATOMIC_COUNTERS" type="int" count="1"/>
+    <state name="GL_MAX_TESS_CONTROL_SHADER_STORAGE_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_TESS_EVALUATION_UNIFORM_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_TESS_EVALUATION_ATOMIC_COUNTERS" type="int" count="1"/>
+    <state name="GL_MAX_TESS_EVALUATION_SHADER_STORAGE_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_GEOMETRY_UNIFORM_COMPONENTS" type="int" count="1"/>
+    <state name="GL_MAX_GEOMETRY_UNIFORM_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_GEOMETRY_INPUT_COMPONENTS" type="int" count="1"/>
+    <state name="GL_MAX_GEOMETRY_OUTPUT_COMPONENTS" type="int" count="1"/>
+    <state name="GL_MAX_GEOMETRY_TEXTURE_IMAGE_UNITS" type="int" count="1"/>
+    <state name="GL_MAX_GEOMETRY_ATOMIC_COUNTERS" type="int" count="1"/>
+    <state name="GL_MAX_GEOMETRY_SHADER_STORAGE_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_FRAGMENT_UNIFORM_VECTORS" type="int" count="1"/>
+    <state name="GL_MAX_FRAGMENT_UNIFORM_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_FRAGMENT_INPUT_COMPONENTS" type="int" count="1"/>
+    <state name="GL_MAX_FRAGMENT_ATOMIC_COUNTERS" type="int" count="1"/>
+    <state name="GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_COMPUTE_UNIFORM_COMPONENTS" type="int" count="1"/>
+    <state name="GL_MAX_COMPUTE_UNIFORM_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS" type="int" count="1"/>
+    <state name="GL_MAX_COMPUTE_ATOMIC_COUNTERS" type="int" count="1"/>
+    <state name="GL_MAX_COMPUTE_ATOMIC_COUNTER_BUFFERS" type="int" count="1"/>
+    <state name="GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS" type="int" count="1"/>
+    <state name="GL_MAX_COMBINED_UNIFORM_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_COMBINED_ATOMIC_COUNTERS" type="int" count="1"/>
+    <state name="GL_MAX_COMBINED_SHADER_STORAGE_BLOCKS" type="int" count="1"/>
+    <state name="GL_MAX_VARYING_COMPONENTS" type="int" count="1"/>
+    <state name="GL_MAX_VARYING_VECTORS" type="int" count="1"/>
+    <state name="GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT" type="int" count="1"/>
+    <state name="GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT" type="int" count="1"/>
+    <state name="GL_TEXTURE_BUFFER_OFFSET_ALIGNMENT" type="int" count="1"/>
+    <state name="GL_MIN_MAP_BUFFER_ALIGNMENT" type="int" count="1"/>
+    <state name="GL_VIEWPORT_SUBPIXEL_BITS" type="int" count="1"/>
+    <state name="GL_NUM_PROGRAM_BINARY_FORMATS" type="int" count="1"/>
+    <state name="GL_MAX_DEBUG_GROUP_STACK_DEPTH" type="int" count="1"/>
+    <state name="GL_MAX_ELEMENT_INDEX" type="int64" count="1"/>
+    <state name="GL_MAX_COMBINED_VERTEX_UNIFORM_COMPONENTS" type="int64" count="1"/>
+    <state name="GL_MAX_COMBINED_TESS_CONTROL_UNIFORM_COMPONENTS" type="int64" count="1"/>
+    <state name="GL_MAX_COMBINED_TESS_EVALUATION_UNIFORM_COMPONENTS" type="int64" count="1"/>
+    <state name="GL_MAX_COMBINED_GEOMETRY_UNIFORM_COMPONENTS" type="int64" count="1"/>
+    <state name="GL_MAX_COMBINED_FRAGMENT_UNIFORM_COMPONENTS" type="int64" count="1"/>
+    <state name="GL_MAX_COMBINED_COMPUTE_UNIFORM_COMPONENTS" type="int64" count="1"/>
+    <state name="GL_POINT_SIZE_GRANULARITY" type="float" count="1"/>
+    <state name="GL_SMOOTH_LINE_WIDTH_GRANULARITY" type="float" count="1"/>
+    <state name="GL_VIEWPORT_BOUNDS_RANGE" type="float" count="2"/>
+    <state name="GL_LAYER_PROVOKING_VERTEX" type="enum" count="1"/>
+    <state name="GL_VIEWPORT_INDEX_PROVOKING_VERTEX" type="enum" count="1"/>
+    <state name="GL_IMPLEMENTATION_COLOR_READ_FORMAT" type="enum" count="1"/>
+    <state name="GL_IMPLEMENTATION_COLOR_READ_TYPE" type="enum" count="1"/>
+    <state name="GL_DOUBLEBUFFER" type="bool" count="1"/>
+    <state name="GL_STEREO" type="bool" count="1"/>
+    <state name="GL_SHADER_COMPILER" type="bool" count="1"/>
+    <state name="GL_PROGRAM_BINARY_FORMATS" type="enum" count="GL_NUM_PROGRAM_BINARY_FORMATS"/>
+    <state name="GL_SHADER_BINARY_FORMATS" type="enum" count="GL_NUM_SHADER_BINARY_FORMATS"/>
   </table>
   <table name="Compatibility profile only (an error in a core context)">
     <state name="GL_CURRENT_COLOR" type="float" count="4"/>
