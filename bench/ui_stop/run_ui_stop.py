@@ -12,7 +12,10 @@ transfer). Each stop is checked: its call number is N and its image is 256x256 R
 apitrace: the same program is traced once per platform it can trace (EGL, GLX), and
 `eglretrace`/`glretrace -D N` replays it from call 0 to call N and writes the state and the
 framebuffer; its wall time is the figure (apitrace counts calls from 0 and adds two calls of
-its own after the first make-current, so its call N is within 3 of spyglass's).
+its own after the first make-current, so its call N is within 3 of spyglass's). The two
+measure different things: "asked" is the stop's own cost; "seen" (launch until the client has
+the stop: the program runs to call N, numbering each call) and "replay" (the replayer's start,
+its replay of calls 0 to N and its JSON) are each tool's way to a look at call N.
 The settings alternate, --runs rounds of each; medians are printed, never judged.
 """
 import argparse
@@ -117,14 +120,13 @@ def main():
     print("  asked: the stop until the GL state and the colour buffer are in memory, on the program's thread")
     print("  seen: from launching the program until a client had the stop (the program runs to call N)")
     print("  replay: apitrace's `-D N` (replays calls 0 to N and writes the state and the framebuffer)")
-    print(f"{'platform':8} {'call':>8} {'asked ms':>9} {'seen s':>7} {'replay s':>9} {'replay/asked':>13}")
+    print(f"{'platform':8} {'call':>8} {'asked ms':>9} {'seen s':>7} {'replay s':>9}")
     for platform in platforms:
         for call in calls:
             ms = statistics.median(asked[(platform, call)])
             s = statistics.median(seen[(platform, call)])
             replay = replayed.get((platform, call))
-            replay_text = f"{statistics.median(replay):9.2f} {statistics.median(replay) * 1000 / ms:12.0f}x" \
-                if replay else f"{'-':>9} {'-':>13}"
+            replay_text = f"{statistics.median(replay):9.2f}" if replay else f"{'-':>9}"
             print(f"{platform:8} {call:8} {ms:9.2f} {s:7.2f} {replay_text}")
         first, last = statistics.median(asked[(platform, calls[0])]), statistics.median(asked[(platform, calls[-1])])
         print(f"{platform}: asked at call {calls[-1]} over call {calls[0]}: {last / first:.2f} "

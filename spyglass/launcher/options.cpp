@@ -103,7 +103,7 @@ void define_options(CLI::App &app, Options &opts) {
         ->needs(ui);
     add_value(app, "--pause-at-call", opts.pause_at_call,
               "--ui: stop before the program's call N (numbered as --dump-state-at numbers them), until the page "
-              "continues it; every call is then seen, so the program runs slower until then",
+              "continues it; every call is then seen, so the program runs slower for the whole run",
               "N", kCallNumber)
         ->needs(ui);
     app.add_option("--port", opts.port, "--ui: the TCP port of the first traced process (default 0: any free one)")

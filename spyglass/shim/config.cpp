@@ -4,7 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
+#include <mutex>
+#include <new>
 #include <cstdlib>
 #include <cstring>
 
@@ -94,7 +95,10 @@ bool first_traced_process() {
 
 namespace {
 
-std::atomic<bool> tracing_stopped{false};
+// refilter and stop_tracing, one at a time: a trace ended by --frames stays ended.
+std::mutex states_lock;
+bool tracing_stopped = false;
+TraceFilters current_filters;  // what chooses the traced calls now (the options, then the page)
 
 // The bits the options give each command, with these --filter and --exclude globs.
 std::vector<unsigned char> option_states(const std::vector<std::string> &filters,
@@ -138,11 +142,13 @@ std::vector<unsigned char> option_states(const std::vector<std::string> &filters
 void apply_states() {
   const std::vector<unsigned char> states = option_states(the_config.filters, the_config.excludes);
   std::copy(states.begin(), states.end(), spy_state);
+  current_filters = {the_config.filters, the_config.excludes};
 }
 
-bool refilter(const std::vector<std::string> &filters, const std::vector<std::string> &excludes) {
-  if (tracing_stopped.load()) return false;
-  const std::vector<unsigned char> states = option_states(filters, excludes);
+bool refilter(const TraceFilters &filters) {
+  std::lock_guard<std::mutex> lock(states_lock);
+  if (tracing_stopped) return false;
+  const std::vector<unsigned char> states = option_states(filters.filter, filters.exclude);
   for (unsigned i = 0; i < spy_command_count; ++i) {
     // What the debugger set (a breakpoint's SPY_S_UI) stays.
     unsigned char old = __atomic_load_n(&spy_state[i], __ATOMIC_RELAXED);
@@ -151,15 +157,24 @@ bool refilter(const std::vector<std::string> &filters, const std::vector<std::st
                                         __ATOMIC_RELAXED, __ATOMIC_RELAXED)) {
     }
   }
-  if (!tracing_stopped.load()) return true;
-  stop_tracing();  // --frames ended the trace meanwhile: it stays ended
-  return false;
+  current_filters = filters;
+  return true;
+}
+
+TraceFilters trace_filters() {
+  std::lock_guard<std::mutex> lock(states_lock);
+  return current_filters;
+}
+
+void states_after_fork_in_child() {
+  new (&states_lock) std::mutex;  // another thread of the parent may have held it
 }
 
 // Every command passes through, but --dump-state-at still numbers the calls and the
 // debugger still looks at what it looks at.
 void stop_tracing() {
-  tracing_stopped.store(true);
+  std::lock_guard<std::mutex> lock(states_lock);
+  tracing_stopped = true;
   // Atomically: the debugger's server thread sets and clears SPY_S_UI meanwhile.
   for (unsigned i = 0; i < spy_command_count; ++i) {
     __atomic_fetch_and(&spy_state[i], static_cast<unsigned char>(SPY_S_COUNT | SPY_S_UI), __ATOMIC_RELAXED);

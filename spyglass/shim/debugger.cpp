@@ -246,6 +246,9 @@ struct ThreadRow {
   long step_frame = 0;            // step_frame: stops at the first call of this frame
   std::string stop_next;          // a frame breakpoint's reason to stop at its next call
   std::deque<json> requests;      // while stopped: what the page asks to be shown, in order
+  // Stopped and not continued yet: what the page sees as stopped (a continued thread runs as
+  // soon as it wakes).
+  bool halted() const { return stop && resume == Resume::wait; }
 };
 
 // What a "show" request asks for, read on the stopped thread: an image or a buffer.
@@ -392,7 +395,7 @@ class Debugger {
     row.stop = std::move(view);
     row.resume = Resume::wait;
     row.stepping = Resume::run;
-    if (focus_ == 0 || !rows_[focus_].stop) focus_ = thread;
+    if (focus_ == 0 || !rows_[focus_].halted()) focus_ = thread;
     publish_locked();
     for (;;) {
       resumed_.wait(lock, [&] { return row.resume != Resume::wait || !row.requests.empty(); });
@@ -410,7 +413,7 @@ class Debugger {
     if (focus_ == thread) {
       focus_ = 0;
       for (auto &[id, other] : rows_)
-        if (other.stop) focus_ = id;
+        if (other.halted()) focus_ = id;
     }
     refresh_bits_locked();
     publish_locked();
@@ -448,7 +451,7 @@ class Debugger {
     if (op == "pause") {
       pause_all_ = true;
       bool any_stopped = false;
-      for (const auto &[id, row] : rows_) any_stopped |= row.stop != nullptr;
+      for (const auto &[id, row] : rows_) any_stopped |= row.halted();
       if (!any_stopped) reply["waiting"] = "waiting for the next GL call";
     } else if (op == "continue") {
       pause_all_ = false;
@@ -472,13 +475,12 @@ class Debugger {
     } else if (op == "show") {
       reply["queued"] = queue_show_locked(m);
     } else if (op == "filter") {
-      std::vector<std::string> filters = glob_list(m, "filter"), excludes = glob_list(m, "exclude");
+      const TraceFilters filters{glob_list(m, "filter"), glob_list(m, "exclude")};
       if (!config().trace) throw ProtocolError("nothing is traced (--no-trace)");
-      if (!refilter(filters, excludes)) throw ProtocolError("the trace has ended (--frames)");
-      filters_ = std::move(filters), excludes_ = std::move(excludes);
+      if (!refilter(filters)) throw ProtocolError("the trace has ended (--frames)");
     } else if (op == "focus") {
       const long thread = integer_field(m, "thread", 1, 1L << 30);
-      if (!rows_.count(static_cast<int>(thread)) || !rows_[static_cast<int>(thread)].stop)
+      if (!rows_.count(static_cast<int>(thread)) || !rows_[static_cast<int>(thread)].halted())
         throw ProtocolError("thread " + std::to_string(thread) + " is not stopped");
       focus_ = static_cast<int>(thread);
     } else {
@@ -523,17 +525,27 @@ class Debugger {
     if (m.contains("thread")) {
       const long thread = integer_field(m, "thread", 1, 1L << 30);
       auto it = rows_.find(static_cast<int>(thread));
-      if (it == rows_.end() || !it->second.stop)
+      if (it == rows_.end() || !it->second.halted())
         throw ProtocolError("thread " + std::to_string(thread) + " is not stopped");
       rows.push_back(&it->second);
     } else if (step) {
-      if (focus_ == 0 || !rows_[focus_].stop) throw ProtocolError("no thread is stopped");
-      rows.push_back(&rows_[focus_]);
+      const int shown = shown_locked();
+      if (shown == 0) throw ProtocolError("no thread is stopped");
+      rows.push_back(&rows_[shown]);
     } else {
       for (auto &[id, row] : rows_)
-        if (row.stop) rows.push_back(&row);
+        if (row.halted()) rows.push_back(&row);
     }
     return rows;
+  }
+
+  // The thread whose stop the page shows: the focused one while it is stopped, else the first
+  // stopped one (0: none).
+  int shown_locked() {
+    if (focus_ && rows_[focus_].halted()) return focus_;
+    for (const auto &[id, row] : rows_)
+      if (row.halted()) return id;
+    return 0;
   }
 
   // A request for the focused stopped thread (or "thread") to read an image or a buffer.
@@ -595,26 +607,26 @@ class Debugger {
     json threads = json::array();
     bool any_stopped = false;
     for (const auto &[id, row] : rows_) {
-      const bool stopped = row.stop && row.resume == Resume::wait;  // a continued one runs already
-      json t = {{"id", id}, {"state", stopped ? "stopped" : "running"}, {"context", row.context}};
-      if (stopped) t["reason"] = row.stop->reason, t["call"] = row.stop->call["text"];
-      any_stopped |= row.stop != nullptr;
+      json t = {{"id", id}, {"state", row.halted() ? "stopped" : "running"}, {"context", row.context}};
+      if (row.halted()) t["reason"] = row.stop->reason, t["call"] = row.stop->call["text"];
+      any_stopped |= row.halted();
       threads.push_back(t);
     }
     json breakpoints = json::array();
     for (const Breakpoint &b : breakpoints_) breakpoints.push_back(breakpoint_json(b));
     json calls = call_list();
+    const TraceFilters filters = trace_filters();
     dirty_.store(false, std::memory_order_relaxed);
     json view = {{"type", "view"}, {"seq", ++seq_}, {"pid", static_cast<long>(pid_)},
                  {"frame", frames_ended() + 1}, {"paused", pause_all_},
                  {"waiting", pause_all_ && !any_stopped}, {"threads", threads},
                  {"breakpoints", breakpoints}, {"calls", calls},
-                 {"filters", {{"traced", config().trace}, {"filter", filters_}, {"exclude", excludes_}}},
+                 {"filters", {{"traced", config().trace}, {"filter", filters.filter}, {"exclude", filters.exclude}}},
                  {"stop", nullptr}};
     std::string image;
-    if (focus_ && rows_[focus_].stop) {
-      const StopView &s = *rows_[focus_].stop;
-      view["stop"] = {{"id", s.id}, {"thread", focus_}, {"reason", s.reason}, {"call", s.call}, {"asked_ms", s.asked_ms},
+    if (const int shown = shown_locked()) {
+      const StopView &s = *rows_[shown].stop;
+      view["stop"] = {{"id", s.id}, {"thread", shown}, {"reason", s.reason}, {"call", s.call}, {"asked_ms", s.asked_ms},
                       {"gl", s.gl}, {"objects", s.objects}, {"image", s.image.info}, {"buffer", s.buffer}};
       image = s.image.pixels;
     }
@@ -685,10 +697,6 @@ class Debugger {
     server_config.port = static_cast<uint16_t>(first ? c.ui_port : 0);
     std::string error;
     server_ = open(server_config, handlers, error);
-    if (!server_ && !first) {
-      server_config.port = 0;
-      server_ = open(server_config, handlers, error);
-    }
     if (!server_) fail(error);
     // Registered after the library's own static destructors, so it runs before them.
     std::atexit([] { debugger_finish(); });
@@ -724,7 +732,6 @@ class Debugger {
   std::condition_variable resumed_, wake_;
   std::map<int, ThreadRow> rows_;  // by the trace's thread number
   std::vector<Breakpoint> breakpoints_;
-  std::vector<std::string> filters_ = config().filters, excludes_ = config().excludes;  // the trace's now
   int next_id_ = 1, focus_ = 0;
   bool pause_all_ = false, finishing_ = false, tried_ = false;
   long seq_ = 0, stops_ = 0;

@@ -25,6 +25,7 @@ pid_t image_pid;  // this process's; a vfork child runs on our memory with its o
 
 void after_fork_in_child() {
   image_pid = getpid();
+  states_after_fork_in_child();
   dump_after_fork_in_child();
   debugger_after_fork_in_child();
 }
@@ -86,7 +87,7 @@ namespace {
 
 __attribute__((constructor)) void start() {
   image_pid = getpid();
-  pthread_atfork(nullptr, nullptr, after_fork_in_child);
+  pthread_atfork(nullptr, dump_after_fork_in_parent, after_fork_in_child);
   load_config();
   apply_states();
   if (config().stats)

@@ -36,9 +36,14 @@ bool first_traced_process();
 long mpi_rank();  // Open MPI's or PMI's rank of this process; -1 outside MPI
 void apply_states();       // fills spy_state from the config
 void stop_tracing();       // --frames reached: every command passes through (still numbered)
-// The page's filters (--ui): from now on these globs choose what is traced, as --filter and
-// --exclude do; false once --frames ended the trace (then nothing is printed any more).
-bool refilter(const std::vector<std::string> &filters, const std::vector<std::string> &excludes);
+// What chooses the traced calls: --filter and --exclude, until the page (--ui) sets others
+// with refilter, from then on; false once --frames ended the trace (nothing is printed then).
+struct TraceFilters {
+  std::vector<std::string> filter, exclude;
+};
+bool refilter(const TraceFilters &filters);
+TraceFilters trace_filters();
+void states_after_fork_in_child();
 
 // A line being built; wrappers format into a thread's own line, then commit it whole.
 struct Line {
@@ -105,9 +110,11 @@ int thread_number();  // the calling thread's number in the trace (1: the first)
 // library's nested calls left out), under --dump-state-at or --pause-at-call only. Before
 // call N, --dump-state-at N writes the state its context answers as JSON, and at exit a
 // word if the program never made call N; --pause-at-call N stops it in the debugger.
-void count_call(unsigned command, const spy_arg *args);
+// Whether the call stopped in the debugger (--pause-at-call): it is not looked at again.
+bool count_call(unsigned command, const spy_arg *args);
 long this_threads_call_number();  // of the calling thread's last numbered call (0: none)
 void dump_after_fork_in_child();  // a forked child numbers its own calls from 1
+void dump_after_fork_in_parent();  // a child may make the calls (a wrapper script's)
 void report_unreached_calls();  // at exit: --dump-state-at or --pause-at-call beyond the last call
 
 // debugger.cpp: --ui, the live debugger. Its web server (libspyglass_ui.so) starts when the

@@ -20,6 +20,7 @@ namespace {
 
 std::atomic<long> calls_made{0};
 thread_local long last_number = 0;  // the calling thread's
+std::atomic<bool> forked{false};     // this process started a child
 
 // A forked or exec'd child numbers its own calls from 1 and writes FILE.<pid>.
 std::string dump_path() {
@@ -53,24 +54,31 @@ void write_dump(unsigned command, const spy_arg *args, long number) {
 
 }  // namespace
 
-void count_call(unsigned command, const spy_arg *args) {
+bool count_call(unsigned command, const spy_arg *args) {
   const long number = last_number = calls_made.fetch_add(1, std::memory_order_relaxed) + 1;
-  if (number == config().ui_pause_at_call) debugger_pause_at_call(command, args, number);
-  if (number != config().dump_state_at) return;
-  try {
-    write_dump(command, args, number);
-  } catch (const std::exception &e) {  // never into the program's GL call
-    std::fprintf(stderr, "spyglass: error: --dump-state-at %ld: %s\n", number, e.what());
+  if (number == config().dump_state_at) {
+    try {
+      write_dump(command, args, number);
+    } catch (const std::exception &e) {  // never into the program's GL call
+      std::fprintf(stderr, "spyglass: error: --dump-state-at %ld: %s\n", number, e.what());
+    }
   }
+  if (number != config().ui_pause_at_call) return false;
+  debugger_pause_at_call(command, args, number);
+  return true;
 }
 
 long this_threads_call_number() { return last_number; }
 
-void dump_after_fork_in_child() { calls_made.store(0), last_number = 0; }
+void dump_after_fork_in_child() { calls_made.store(0), last_number = 0, forked = false; }
 
+void dump_after_fork_in_parent() { forked = true; }
+
+// By the first traced process, or any that made calls: a wrapper (a shell) that made none but
+// started children leaves the word to them.
 void report_unreached_calls() {
   const long made = calls_made.load();
-  if (!first_traced_process()) return;
+  if (made == 0 && (!first_traced_process() || forked)) return;
   if (config().dump_state_at > made)
     std::fprintf(stderr, "spyglass: --dump-state-at %ld: the program made %ld calls; no state was written\n",
                  config().dump_state_at, made);

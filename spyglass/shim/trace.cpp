@@ -482,13 +482,12 @@ void spy_begin(struct spy_call *call, unsigned command, const spy_arg *args, con
   }
   call->state = state;
   call->command = command;
-  if (state & SPY_S_COUNT)
-    count_call(command, args);
+  const bool stopped = (state & SPY_S_COUNT) && count_call(command, args);
   if ((state & ~SPY_S_COUNT) == SPY_S_DEPTH)  // left out by a filter: only seen
     return;
   call->args = args;
   call->line = -1;
-  if (state & SPY_S_UI)
+  if ((state & SPY_S_UI) && !stopped)  // a step from --pause-at-call's stop goes on from this call
     debugger_before_call(command, args);
   if (state & SPY_S_BREAK)
     breakpoint("--break", command, args);

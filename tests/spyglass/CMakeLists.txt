@@ -26,7 +26,7 @@ set_tests_properties(spyglass.osmesa_golden PROPERTIES LABELS golden)
 add_test(NAME spyglass.ui
   COMMAND ${WITH_XVFB} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ui_test.py
           --launcher $<TARGET_FILE:spyglass_launcher> --programs ${CMAKE_CURRENT_BINARY_DIR}/programs
-          --work ${CMAKE_CURRENT_BINARY_DIR}/work/ui --golden ${PROJECT_SOURCE_DIR}/tests/golden)
+          --work ${CMAKE_CURRENT_BINARY_DIR}/work/ui)
 set_tests_properties(spyglass.ui PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
 # The page in headless Chromium, the same six cases; a screenshot of one stop is an artifact.
 add_test(NAME spyglass.ui_browser

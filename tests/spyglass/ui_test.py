@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """spyglass --ui: the debugger's protocol, against the program's own calls and read-backs.
 
-ui_test.py --launcher PATH --programs DIR --work DIR --golden DIR [--platform P ...]
+ui_test.py --launcher PATH --programs DIR --work DIR [--platform P ...]
 
 For each platform (osmesa, egl, glx; glx needs $DISPLAY) and profile (compat 2.1, core 4.5),
 spy_ui_scene runs under `spyglass --ui --pause-at-start`. The test, as a client of the
@@ -18,7 +18,8 @@ deterministic trace are byte-identical to a run without the debugger. Bad messag
 error reply, and a client without the token is refused.
 
 Once, on OSMesa:
-  - the golden trace of osmesa_calls (tests/golden/) is byte-identical under --ui with stops
+  - osmesa_calls's golden trace (a plain --deterministic run's, which spyglass.osmesa_golden
+    compares with tests/golden/) is byte-identical under --ui with stops
     taken: at its first call, after the error it raises, inside glBegin/glEnd, on a hit count;
   - --pause-at-call N stops before the trace's N-th call line of a run without the debugger
     (N = 1, before any context exists, too), a frame breakpoint stops at the first call of
@@ -252,7 +253,12 @@ def check_golden_trace(args):
     program = os.path.join(args.programs, "spy_osmesa_calls")
     direct = subprocess.run([program], capture_output=True, text=True, timeout=60)
     check(direct.returncode == 0, f"osmesa_calls alone: {direct.stderr}")
-    trace = os.path.join(args.work, "osmesa_calls.trace")
+    trace, plain_trace = (os.path.join(args.work, name) for name in ("osmesa_calls-ui.trace", "osmesa_calls.trace"))
+    # The golden trace as this build writes it (spyglass.osmesa_golden compares it with
+    # tests/golden/, where the build's pointers allow: not in the sanitized pass).
+    plain = subprocess.run([args.launcher, "--deterministic", "--output", plain_trace, "--", program],
+                           capture_output=True, text=True, timeout=60)
+    check(plain.returncode == 0, f"osmesa_calls traced: {plain.stderr}")
     reasons = []
 
     def steer(client):
@@ -270,9 +276,12 @@ def check_golden_trace(args):
                                        [program], steer)
     check(status == 0 and out == direct.stdout, f"osmesa_calls under --ui: exit {status}, printed\n{out}---\n"
                                                 f"{direct.stdout}{err}")
-    with open(trace) as got, open(os.path.join(args.golden, "osmesa_calls.trace")) as want:
+    want_reasons = ["paused", "breakpoint 2 (glVertex2f)", "breakpoint 3 (glPopAttrib, hit 2)",
+                    "raised GL_INVALID_ENUM (breakpoint 1)", "stepped to the next call"]
+    check(reasons == want_reasons, f"osmesa_calls: the stops were {reasons}, not {want_reasons}")
+    with open(trace) as got, open(plain_trace) as want:
         check(got.read() == want.read(), f"osmesa_calls's trace under --ui with stops taken differs from the golden "
-                                         f"one: diff {trace} tests/golden/osmesa_calls.trace")
+                                         f"one: diff {trace} {plain_trace}")
     print(f"osmesa_calls: the golden trace, with stops taken: {'; '.join(reasons)}")
 
 
@@ -324,6 +333,21 @@ def check_call_numbers(args):
     status, _, err = ui_client.debug(args.launcher, ["--pause-at-call", "1", "--no-trace"], scene, before_any_context)
     check(status == 0, f"--pause-at-call 1: exit {status}: {err}")
 
+    # glGenBuffers is one the debugger always looks at (it keeps the buffers): a step from a
+    # stop there goes to the next call, not to the same one again.
+    bind = next(i for i, line in enumerate(calls, 1) if line.startswith("glGenBuffers("))
+
+    def step_on(client):
+        check(client.wait_stop()["call"].get("number") == bind, f"--pause-at-call {bind}")
+        client.request({"op": "step", "to": "call"})
+        after = client.wait_stop()
+        check(after["call"].get("number") == bind + 1 and after["reason"] == "stepped to the next call",
+              f"a step from --pause-at-call {bind} ({calls[bind - 1]}) stopped at call {after['call'].get('number')}, "
+              f"{after['call']['text']}: {after['reason']}")
+
+    status, _, err = ui_client.debug(args.launcher, ["--pause-at-call", str(bind), "--no-trace"], scene, step_on)
+    check(status == 0, f"--pause-at-call {bind}: exit {status}: {err}")
+
     never = subprocess.run([args.launcher, "--ui", "--no-trace", "--pause-at-call", "1000000", "--", *scene],
                            capture_output=True, text=True, timeout=60)
     want = f"spyglass: --pause-at-call 1000000: the program made {len(calls)} calls; it never stopped there"
@@ -334,19 +358,29 @@ def check_call_numbers(args):
 
 def check_live_filters(args):
     """The page's filter op changes what is traced from the stop on, as --exclude would: the
-    trace holds every call before the stop and none of the excluded ones after it."""
+    trace is the full trace's lines before the stop, then those of an --exclude run from that
+    call on, its Error: lines too (an excluded call's error is not asked after it, so the next
+    checked call reports it, as under --exclude)."""
     import ui_client
     scene = [os.path.join(args.programs, "spy_ui_scene"), "osmesa", "compat", "3"]
-    excluded = ["glReadPixels", "glGetError"]
+    excluded = ["glReadPixels", "glGetError", "glEnable"]
     traces = {name: os.path.join(args.work, f"filter-{name}.txt") for name in ("all", "excluded", "ui")}
     for name, options in (("all", []), ("excluded", [f"--exclude={glob}" for glob in excluded])):
         run = subprocess.run([args.launcher, "--deterministic", "--output", traces[name], *options, "--", *scene],
                              capture_output=True, text=True, timeout=60)
         check(run.returncode == 0, f"ui_scene traced: {run.stderr}")
-    every = [line.split("(")[0] for line in numbered_calls(traces["all"])]
-    check([n for n in every if n not in excluded] == [line.split("(")[0] for line in numbered_calls(traces["excluded"])],
-          "--exclude left out other calls than those named")
-    frame_2 = [i for i, name in enumerate(every, 1) if name == "glViewport"][1]
+
+    def lines(name):  # pointers as one token: the runs number them in different orders
+        with open(traces[name]) as f:
+            return [re.sub(r"<ptr\d+>", "<ptr>", line) for line in f.read().splitlines()]
+
+    def second_viewport(lines_):
+        return [i for i, line in enumerate(lines_) if line.startswith("glViewport(")][1]
+
+    every, less = lines("all"), lines("excluded")
+    check(not any(line.startswith(tuple(f"{name}(" for name in excluded)) for line in less),
+          "the --exclude run still has the excluded calls")
+    frame_2 = [i for i, line in enumerate(numbered_calls(traces["all"]), 1) if line.startswith("glViewport(")][1]
 
     def exclude(client):
         client.wait_stop()
@@ -361,9 +395,9 @@ def check_live_filters(args):
     status, _, err = ui_client.debug(args.launcher, ["--pause-at-call", str(frame_2), "--deterministic",
                                                      "--output", traces["ui"]], scene, exclude)
     check(status == 0, f"the filter op: exit {status}: {err}")
-    got = [line.split("(")[0] for line in numbered_calls(traces["ui"])]
-    want = every[:frame_2 - 1] + [n for n in every[frame_2 - 1:] if n not in excluded]
-    check(got == want, f"with {excluded} excluded from call {frame_2} on, the trace's calls are {got}, not {want}")
+    got, want = lines("ui"), every[:second_viewport(every)] + less[second_viewport(less):]
+    check(got == want, f"with {excluded} excluded from call {frame_2} on, the trace is\n" + "\n".join(got) +
+          "\n--- not\n" + "\n".join(want))
     print(f"filters: {', '.join(excluded)} excluded from call {frame_2} on, as --exclude leaves them out")
 
 
@@ -372,28 +406,32 @@ def stopped_threads(view):
 
 
 def check_threads(args):
-    """Two threads, each with its context: both pause, each has its row; one continued runs
-    while the other stays stopped; focus picks whose stop is shown; a condition on glClearColor's
-    green (the program's thread index) stops the thread with index 1 only."""
+    """Two threads, each with its context, both stopped by a breakpoint on glClearColor: each
+    has its row; one continued runs while the other stays stopped; focus picks whose stop is
+    shown; a condition on glClearColor's green (the program's thread index) stops the thread
+    with index 1 only. Under --no-trace the page cannot filter the trace."""
     import ui_client
     program = os.path.join(args.programs, "spy_threads")
     seen = {}
 
     def steer(client):
+        client.wait_stop()  # call 1, before any thread has a context
+        reply = client.request({"op": "filter", "exclude": ["glClear*"]})
+        check(reply["type"] == "error" and "--no-trace" in reply["error"], f"threads: filter under --no-trace: {reply}")
+        both = client.request({"op": "break", "function": "glClearColor"})
+        client.request({"op": "continue"})
         view = client.wait_view(lambda v: len(stopped_threads(v)) == 2, what="both threads stopped")
         rows = {t["id"]: t for t in view["threads"]}
-        # A thread the pause caught before its OSMesaMakeCurrent has no context yet.
-        contexts = [rows[i]["context"] for i in stopped_threads(view) if rows[i]["context"]]
-        check(len(set(contexts)) == len(contexts) >= 1, f"threads: the rows' contexts are {contexts}")
+        contexts = [rows[i]["context"] for i in stopped_threads(view)]
+        check(len(set(contexts)) == 2 and "" not in contexts, f"threads: the rows' contexts are {contexts}")
         first = view["stop"]["thread"]
         other = next(i for i in stopped_threads(view) if i != first)
         check(client.request({"op": "focus", "thread": other})["type"] == "ok", "threads: focus")
         client.wait_view(lambda v: v["stop"] and v["stop"]["thread"] == other, what=f"thread {other}'s stop shown")
-        check(client.request({"op": "break", "function": "glClearColor", "condition": "green == 1"})["type"] == "ok",
-              "threads: the breakpoint")
+        client.request({"op": "delete", "id": both["id"]})
+        green = client.request({"op": "break", "function": "glClearColor", "condition": "green == 1"})
         check(client.request({"op": "continue", "thread": first})["type"] == "ok", "threads: continue one")
         # It runs on, or stops again at the breakpoint if its index is 1.
-        # (The server sends only the newest view to a slow client: a row, not a view, tells.)
         view = client.wait_view(lambda v: any(t["id"] == first and (t["state"] == "running" or
                                                                     t["reason"].startswith("breakpoint"))
                                               for t in v["threads"]),
@@ -401,13 +439,14 @@ def check_threads(args):
         check(other in stopped_threads(view), f"threads: thread {other} did not stay stopped: {view['threads']}")
         client.request({"op": "continue"})
         stop = client.wait_stop(name="glClearColor")
-        while "breakpoint" not in stop["reason"]:  # one still stopped by the pause
+        while f"breakpoint {green['id']}" not in stop["reason"]:  # a stop the first breakpoint made
             client.request({"op": "continue", "thread": stop["thread"]})
             stop = client.wait_stop(name="glClearColor")
         seen["green"] = {a["name"]: a["value"] for a in stop["call"]["args"]}["green"]
-        client.request({"op": "delete", "id": 1})
+        client.request({"op": "delete", "id": green["id"]})
 
-    status, out, err = ui_client.debug(args.launcher, ["--pause-at-start", "--no-trace"], [program, "2", "50"], steer)
+    status, out, err = ui_client.debug(args.launcher, ["--pause-at-call", "1", "--no-trace"], [program, "2", "50"],
+                                       steer)
     check(status == 0 and "total=100" in out, f"threads under --ui: exit {status}: {out}{err}")
     check(seen["green"] == "1", f"threads: the condition green == 1 stopped a call with green {seen['green']}")
     print("threads: two rows, one continued while the other stayed stopped, focus, a condition per thread")
@@ -459,15 +498,17 @@ def check_mpi_ranks(args):
     with socket.socket() as probe:  # a port free a moment ago; rank 0 must take exactly it
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
-    run = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", args.launcher, "--ui",
+    run = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "--tag-output", "-np", "2", args.launcher, "--ui",
                           "--port", str(port), "--no-trace", "--", os.path.join(args.programs, "spy_ui_scene"),
                           "osmesa", "compat", "1"], capture_output=True, text=True, timeout=120)
-    urls = [(int(m.group(1)), int(m.group(3))) for m in ui_client.URL.finditer(run.stderr)]
-    check(run.returncode == 0 and len(urls) == 2, f"mpirun -np 2 under --ui: exit {run.returncode}: {run.stderr}")
-    (pid_a, port_a), (pid_b, port_b) = urls
-    check(pid_a != pid_b and port in (port_a, port_b) and port_a != port_b,
-          f"the ranks' servers: {urls}, --port {port}")
-    print(f"mpi ranks: two servers, {urls}, --port {port} taken by one")
+    ports = {}  # by rank: --tag-output begins each line with [JOB,RANK]
+    for line in run.stderr.splitlines():
+        tag, url = re.match(r"\[\d+,(\d+)\]<stderr>:", line), ui_client.URL.search(line)
+        if tag and url:
+            ports[int(tag.group(1))] = int(url.group(3))
+    check(run.returncode == 0 and sorted(ports) == [0, 1], f"mpirun -np 2 under --ui: exit {run.returncode}: {run.stderr}")
+    check(ports[0] == port and ports[1] != port, f"the ranks' ports: {ports}, --port {port}")
+    print(f"mpi ranks: two servers, rank 0 on --port {port}, rank 1 on {ports[1]}")
 
 
 def check_token(args):
@@ -497,7 +538,7 @@ def main():
     except ImportError:
         print("ui_test: SKIPPED: needs python3-websocket")
         return 77
-    args = ui_client.test_arguments(__doc__, "work", "golden")
+    args = ui_client.test_arguments(__doc__, "work")
     os.makedirs(args.work, exist_ok=True)
     try:
         check_token(args)
