@@ -7,7 +7,11 @@
 // threads go on unless paused too. The page talks to the web server of libspyglass_ui.so
 // (../ui/ui_server.h), which this file loads when the process first makes a context current;
 // what each message means, and what is checked of it, is here.
+#include <arpa/inet.h>
+#include <dirent.h>
 #include <dlfcn.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <fnmatch.h>
 #include <unistd.h>
 
@@ -261,6 +265,31 @@ void show(StopView &view, const json &request) {
   } else {
     view.image = read_framebuffer(what == "depth" ? Buffer::depth : what == "stencil" ? Buffer::stencil : Buffer::colour,
                                   request.value("attachment", 0));
+  }
+}
+
+// A forked child's copies of the parent server's sockets: the listening one and each client's
+// connection, all bound to the server's port (another socket of the process could be only on
+// another address). Closed, so that the parent's page sees the parent go and its port is free
+// once the parent ends.
+void close_sockets_on_port(uint16_t port) {
+  std::vector<int> fds;
+  if (DIR *dir = opendir("/proc/self/fd")) {
+    while (const dirent *entry = readdir(dir)) {
+      char *end = nullptr;
+      const long fd = std::strtol(entry->d_name, &end, 10);
+      if (end != entry->d_name && !*end && fd != dirfd(dir)) fds.push_back(static_cast<int>(fd));
+    }
+    closedir(dir);
+  }
+  for (const int fd : fds) {
+    sockaddr_storage address{};
+    socklen_t size = sizeof address;
+    if (getsockname(fd, reinterpret_cast<sockaddr *>(&address), &size) != 0) continue;
+    const uint16_t bound = address.ss_family == AF_INET    ? ntohs(reinterpret_cast<sockaddr_in &>(address).sin_port)
+                         : address.ss_family == AF_INET6 ? ntohs(reinterpret_cast<sockaddr_in6 &>(address).sin6_port)
+                                                          : 0;
+    if (bound == port) close(fd);
   }
 }
 
@@ -721,7 +750,11 @@ class Debugger {
     (void)first;
     return *current_.load();
   }
-  static void renew_after_fork() { current_ = new Debugger; }  // the old one's locks may be held
+  // The old one's locks may be held, and its server is the parent's: its sockets go.
+  static void renew_after_fork() {
+    if (const spy_ui::Server *inherited = current_.load()->server_) close_sockets_on_port(inherited->port());
+    current_ = new Debugger;
+  }
 
  private:
   Debugger() = default;

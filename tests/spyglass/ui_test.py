@@ -452,9 +452,22 @@ def check_threads(args):
     print("threads: two rows, one continued while the other stayed stopped, focus, a condition per thread")
 
 
+def socket_inodes(pid):
+    """The sockets process pid has open, by inode."""
+    folder, inodes = f"/proc/{pid}/fd", set()
+    for fd in os.listdir(folder):
+        try:
+            link = os.readlink(os.path.join(folder, fd))
+        except FileNotFoundError:  # closed meanwhile
+            continue
+        if link.startswith("socket:"):
+            inodes.add(link)
+    return inodes
+
+
 def check_forked_child(args):
     """A forked child that makes its own context gets a server of its own (its own URL, its own
-    pid, --pause-at-start stopping it too); pausing the parent while it waits for the child
+    pid, --pause-at-start stopping it too) and none of its parent's sockets; pausing the parent while it waits for the child
     says it waits for the next GL call, and it stops at that call once the child is done."""
     import ui_client
     program = os.path.join(args.programs, "spy_forker")
@@ -471,6 +484,8 @@ def check_forked_child(args):
             f"ws://{host}:{port}/stream?token={token}", timeout=60))
         check(child.hello["pid"] == child_pid, f"forker: the child's hello {child.hello}")
         check(child.wait_stop()["call"]["name"] == "glClearDepth", "forker: the child's first stop")
+        shared = socket_inodes(traced.pid) & socket_inodes(child_pid)
+        check(not shared, f"forker: the child holds the parent's server sockets {shared}")
         reply = parent.request({"op": "pause"})
         check(reply.get("waiting") == "waiting for the next GL call", f"forker: pause while it waits: {reply}")
         parent.wait_view(lambda v: v["waiting"], what="the parent's view saying it waits")
