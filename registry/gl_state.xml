@@ -8,10 +8,10 @@
        name (an object name) (glGetIntegerv), int64 (glGetInteger64v), float (glGetFloatv);
      count is the number of values, or the state whose value is that number;
      indexed names the state whose value is the number of indices glGet*i_v answers it for
-     (the drawable's viewports, draw buffers, buffer binding points).
+     (the drawable's viewports, draw buffers, buffer binding points), or is that number;
+     plain="no": glGet*v without an index refuses it, so it is asked per index only.
      Not here yet: per-object state (textures, buffers, programs), per texture unit state,
-     state asked only per index (GL_MAX_COMPUTE_WORK_GROUP_COUNT and _SIZE, GL_*_BUFFER_START
-     and _SIZE, GL_VERTEX_BINDING_*) and GL_TIMESTAMP (it changes between two queries). -->
+     and GL_TIMESTAMP (it changes between two queries). -->
 <states>
   <table name="Transformation">
     <state name="GL_VIEWPORT" type="float" count="4" indexed="GL_MAX_VIEWPORTS"/>
@@ -155,6 +155,18 @@
     <state name="GL_TRANSFORM_FEEDBACK_BUFFER_BINDING" type="name" count="1" indexed="GL_MAX_TRANSFORM_FEEDBACK_BUFFERS"/>
     <state name="GL_UNIFORM_BUFFER_BINDING" type="name" count="1" indexed="GL_MAX_UNIFORM_BUFFER_BINDINGS"/>
     <state name="GL_ATOMIC_COUNTER_BUFFER_BINDING" type="name" count="1" indexed="GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS"/>
+    <state name="GL_UNIFORM_BUFFER_START" type="int64" count="1" indexed="GL_MAX_UNIFORM_BUFFER_BINDINGS" plain="no"/>
+    <state name="GL_UNIFORM_BUFFER_SIZE" type="int64" count="1" indexed="GL_MAX_UNIFORM_BUFFER_BINDINGS" plain="no"/>
+    <state name="GL_SHADER_STORAGE_BUFFER_START" type="int64" count="1" indexed="GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS" plain="no"/>
+    <state name="GL_SHADER_STORAGE_BUFFER_SIZE" type="int64" count="1" indexed="GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS" plain="no"/>
+    <state name="GL_TRANSFORM_FEEDBACK_BUFFER_START" type="int64" count="1" indexed="GL_MAX_TRANSFORM_FEEDBACK_BUFFERS" plain="no"/>
+    <state name="GL_TRANSFORM_FEEDBACK_BUFFER_SIZE" type="int64" count="1" indexed="GL_MAX_TRANSFORM_FEEDBACK_BUFFERS" plain="no"/>
+    <state name="GL_ATOMIC_COUNTER_BUFFER_START" type="int64" count="1" indexed="GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS" plain="no"/>
+    <state name="GL_ATOMIC_COUNTER_BUFFER_SIZE" type="int64" count="1" indexed="GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS" plain="no"/>
+    <state name="GL_VERTEX_BINDING_BUFFER" type="name" count="1" indexed="GL_MAX_VERTEX_ATTRIB_BINDINGS" plain="no"/>
+    <state name="GL_VERTEX_BINDING_OFFSET" type="int64" count="1" indexed="GL_MAX_VERTEX_ATTRIB_BINDINGS" plain="no"/>
+    <state name="GL_VERTEX_BINDING_STRIDE" type="int" count="1" indexed="GL_MAX_VERTEX_ATTRIB_BINDINGS" plain="no"/>
+    <state name="GL_VERTEX_BINDING_DIVISOR" type="int" count="1" indexed="GL_MAX_VERTEX_ATTRIB_BINDINGS" plain="no"/>
   </table>
   <table name="Programs">
     <state name="GL_CURRENT_PROGRAM" type="name" count="1"/>
@@ -259,6 +271,8 @@
     <state name="GL_MAX_COMPUTE_ATOMIC_COUNTER_BUFFERS" type="int" count="1"/>
     <state name="GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS" type="int" count="1"/>
     <state name="GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS" type="int" count="1"/>
+    <state name="GL_MAX_COMPUTE_WORK_GROUP_COUNT" type="int" count="1" indexed="3" plain="no"/>
+    <state name="GL_MAX_COMPUTE_WORK_GROUP_SIZE" type="int" count="1" indexed="3" plain="no"/>
     <state name="GL_MAX_COMBINED_UNIFORM_BLOCKS" type="int" count="1"/>
     <state name="GL_MAX_COMBINED_ATOMIC_COUNTERS" type="int" count="1"/>
     <state name="GL_MAX_COMBINED_SHADER_STORAGE_BLOCKS" type="int" count="1"/>

@@ -237,7 +237,7 @@ class SpyglassEmitter:
             counted_by = index[e.count_state] if e.count_state else -1
             indexed_by = index[e.indexed_by] if e.indexed_by else -1
             out.append(f'  {{"{e.name}", 0x{e.value:04X}u, SPY_STATE_{e.type.upper()}, {e.count}, {counted_by}, '
-                       f'{indexed_by}, "{e.table}"}},')
+                       f'{indexed_by}, {e.index_count}, {int(e.plain)}, "{e.table}"}},')
         out.append("};")
         out.append(f"const unsigned spy_state_count = {len(self.state_table)};")
         return "\n".join(out) + "\n"

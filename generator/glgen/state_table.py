@@ -20,6 +20,8 @@ STATE_TYPES = {
 
 # The most values one state may have: the shim asks into a buffer this large.
 MAX_COUNT = 64
+# The most indices a state may name as a number (indexed="3": the compute work group's axes).
+MAX_INDICES = 32
 
 
 @dataclass
@@ -32,6 +34,8 @@ class StateEntry:
     table: str
     line: int
     indexed_by: str | None = None  # the single int state that holds how many indices it has
+    index_count: int = 0           # else a fixed number of indices (0: not indexed so)
+    plain: bool = True             # False: asked only per index (glGet*v alone refuses it)
 
 
 def parse_state_table(path, registry):
@@ -53,6 +57,8 @@ def parse_state_table(path, registry):
     if not entries:
         raise GenError("no <state> in any <table>", file=display, line=root.line)
     for entry in entries:  # an index limit may be listed anywhere in the table
+        if entry.index_count:
+            continue
         limit = seen.get(entry.indexed_by) if entry.indexed_by else None
         if entry.indexed_by and (limit is None or limit.type != "int" or limit.count != 1):
             raise GenError(f"indexed {entry.indexed_by!r} is no single int state of the table",
@@ -73,12 +79,21 @@ def _entry(node, table, registry, seen, display):
         raise GenError(f"{name} is no GL enum of the registry", **where)
     if type_ not in STATE_TYPES:
         raise GenError(f"unknown type {type_!r} (expected one of {', '.join(STATE_TYPES)})", **where)
-    indexed = node.get("indexed")
+    indexed, plain = node.get("indexed"), node.get("plain", "yes")
+    if plain not in ("yes", "no"):
+        raise GenError(f"plain is yes or no, not {plain!r}", **where)
+    if plain == "no" and not indexed:
+        raise GenError("a state asked only per index (plain=\"no\") needs indexed", **where)
+    index_count = 0
+    if indexed and indexed.isdigit():
+        index_count, indexed = int(indexed), None
+        if not 1 <= index_count <= MAX_INDICES:
+            raise GenError(f"indexed {index_count} is not between 1 and {MAX_INDICES}", **where)
     if count.isdigit():
         if not 1 <= int(count) <= MAX_COUNT:
             raise GenError(f"count {count} is not between 1 and {MAX_COUNT}", **where)
-        return StateEntry(name, value, type_, int(count), None, table, node.line, indexed)
-    if indexed:
+        return StateEntry(name, value, type_, int(count), None, table, node.line, indexed, index_count, plain == "yes")
+    if indexed or index_count:
         raise GenError("an indexed state needs a count that is a number", **where)
     counted_by = seen.get(count)
     if counted_by is None or counted_by.type != "int" or counted_by.count != 1:

@@ -24,6 +24,7 @@ NO_GROUP_IN_GL_XML = {
     "GL_COPY_READ_BUFFER_BINDING", "GL_CLIP_ORIGIN", "GL_CLIP_DEPTH_MODE", "GL_CLAMP_READ_COLOR",
     "GL_ATOMIC_COUNTER_BUFFER_BINDING", "GL_MAX_TRANSFORM_FEEDBACK_BUFFERS", "GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS",
     "GL_MAX_COMBINED_TESS_CONTROL_UNIFORM_COMPONENTS", "GL_MAX_COMBINED_TESS_EVALUATION_UNIFORM_COMPONENTS",
+    "GL_ATOMIC_COUNTER_BUFFER_START", "GL_ATOMIC_COUNTER_BUFFER_SIZE", "GL_VERTEX_BINDING_BUFFER",
 }
 
 
@@ -64,7 +65,9 @@ class StateTableTest(unittest.TestCase):
         counted = next(e for e in self.entries if e.name == "GL_COMPRESSED_TEXTURE_FORMATS")
         self.assertEqual((counted.count, counted.count_state), (0, "GL_NUM_COMPRESSED_TEXTURE_FORMATS"))
         viewport = next(e for e in self.entries if e.name == "GL_VIEWPORT")
-        self.assertEqual((viewport.count, viewport.indexed_by), (4, "GL_MAX_VIEWPORTS"))
+        self.assertEqual((viewport.count, viewport.indexed_by, viewport.plain), (4, "GL_MAX_VIEWPORTS", True))
+        work_group = next(e for e in self.entries if e.name == "GL_MAX_COMPUTE_WORK_GROUP_SIZE")
+        self.assertEqual((work_group.indexed_by, work_group.index_count, work_group.plain), (None, 3, False))
 
     def broken(self, body, table="t"):
         with tempfile.TemporaryDirectory() as folder:
@@ -88,6 +91,9 @@ class StateTableTest(unittest.TestCase):
             ('<state name="GL_VIEWPORT" type="int" count="GL_BLEND"/>', "neither a number"),
             ('<state name="GL_VIEWPORT" type="int"/>', "needs name, type and count"),
             ('<state name="GL_VIEWPORT" type="float" count="4" indexed="GL_MAX_VIEWPORTS"/>', "no single int state"),
+            ('<state name="GL_VIEWPORT" type="float" count="4" plain="no"/>', "needs indexed"),
+            ('<state name="GL_VIEWPORT" type="float" count="4" indexed="2" plain="maybe"/>', "plain is yes or no"),
+            ('<state name="GL_VIEWPORT" type="float" count="4" indexed="33"/>', "not between 1 and 32"),
         ]
         for body, what in cases:
             with self.subTest(body=body):

@@ -129,6 +129,7 @@ void context_state(const RealGl &gl, nlohmann::ordered_json &state, nlohmann::or
   std::vector<long> single(spy_state_count, -1);  // each single int state's value, for counts
   for (unsigned i = 0; i < spy_state_count; ++i) {
     const spy_state_entry &s = spy_states[i];
+    if (!s.plain) continue;  // in "indexed" only
     int count = s.count;
     if (count == 0) {
       const long counted = single[static_cast<unsigned>(s.count_state)];
@@ -143,8 +144,9 @@ void context_state(const RealGl &gl, nlohmann::ordered_json &state, nlohmann::or
   }
   for (unsigned i = 0; i < spy_state_count; ++i) {  // the limits are known now, wherever listed
     const spy_state_entry &s = spy_states[i];
-    if (s.index_state < 0) continue;
-    const long indices = std::min(single[static_cast<unsigned>(s.index_state)], kMaxIndices);
+    if (s.index_state < 0 && s.index_count == 0) continue;
+    const long indices = std::min(s.index_count ? s.index_count : single[static_cast<unsigned>(s.index_state)],
+                                  kMaxIndices);
     json values = json::array();
     for (long index = 0; index < indices; ++index)
       values.push_back(answer(gl, s, s.count, static_cast<int>(index), mismatches));

@@ -95,7 +95,8 @@ enum spy_state_bit { SPY_S_PRINT = 1, SPY_S_STATS = 2, SPY_S_ERRORS = 4, SPY_S_B
 
 /* One state glGet answers (registry/gl_state.xml): how it is asked and printed, how many
    values it has (`count`, or (0) the value of spy_states[count_state]) and, where it is
-   indexed, for how many indices glGet*i_v answers it (the value of spy_states[index_state]). */
+   indexed, for how many indices glGet*i_v answers it (the value of spy_states[index_state],
+   or index_count); `plain` is 0 where glGet*v without an index refuses it. */
 enum spy_state_type {
   SPY_STATE_BOOL, SPY_STATE_INT, SPY_STATE_ENUM, SPY_STATE_BITMASK, SPY_STATE_NAME, SPY_STATE_INT64, SPY_STATE_FLOAT
 };
@@ -105,7 +106,9 @@ struct spy_state_entry {
   unsigned char type;  /* enum spy_state_type */
   unsigned char count;
   short count_state;
-  short index_state;   /* -1: not indexed */
+  short index_state;   /* -1: not indexed by a state */
+  short index_count;   /* its fixed number of indices (0: none) */
+  unsigned char plain; /* asked with glGet*v too */
   const char *table;   /* the specification's table it belongs to */
 };
 extern const struct spy_state_entry spy_states[]; /* generated: spy_states.c */

@@ -563,7 +563,15 @@ def state_table_names(path, table_prefix=""):
     """The state names of registry/gl_state.xml (of the tables whose name starts with
     table_prefix), read here with xml.etree."""
     return [node.get("name") for table in ET.parse(path).getroot().iter("table")
-            if table.get("name").startswith(table_prefix) for node in table.iter("state")]
+            if table.get("name").startswith(table_prefix) for node in table.iter("state")
+            if node.get("plain", "yes") == "yes"]
+
+
+def indexed_only_names(path):
+    """The states of the table asked per index only (plain="no"), with their number of
+    indices when the table gives it as a number."""
+    return {node.get("name"): int(node.get("indexed")) if node.get("indexed").isdigit() else None
+            for node in ET.parse(path).getroot().iter("state") if node.get("plain") == "no"}
 
 
 def check_dump(r, dump, number, label):
@@ -582,6 +590,13 @@ def check_dump(r, dump, number, label):
     viewports = dump["indexed"]["GL_VIEWPORT"]
     check(len(viewports) == min(state["GL_MAX_VIEWPORTS"], 32) and all(v == [1, 2, 30, 40] for v in viewports),
           f"{label}: the indexed viewports are {viewports}, glViewport set all {state['GL_MAX_VIEWPORTS']}")
+    for name, indices in indexed_only_names(r.args.state_table).items():
+        check(name not in state and name in dump["indexed"] and
+              (indices is None or len(dump["indexed"][name]) == indices),
+              f"{label}: {name}, asked per index only, is {state.get(name)!r} / {dump['indexed'].get(name)!r}")
+    sizes = dump["indexed"]["GL_MAX_COMPUTE_WORK_GROUP_SIZE"]
+    check(all(isinstance(v, int) and v >= 64 for v in sizes[:2]) and sizes[2] >= 64,
+          f"{label}: the compute work group's largest size per axis is {sizes} (GL 4.3 asks at least 1024, 1024, 64)")
     masks = dump["indexed"]["GL_COLOR_WRITEMASK"]
     check(len(masks) == state["GL_MAX_DRAW_BUFFERS"] and all(m == [True] * 4 for m in masks),
           f"{label}: the draw buffers' colour masks are {masks}")
